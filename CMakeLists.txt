@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because Debian's VTK package needs MPI's C interface (DESIGN.md).
+project(keelson VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(KEELSON_BUILD_IO "Build io/ and keelson-batch (needs VTK, assimp, OSMesa)" ON)
+option(KEELSON_BUILD_GUI "Build gui/ and keelson (needs Qt 5 and VTK's Qt module)" ON)
+option(KEELSON_BUILD_TESTS "Build the test suite" ON)
+option(KEELSON_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(KeelsonCompilerSettings)
+include(KeelsonDependencies)
+
+add_subdirectory(solver)
+if(KEELSON_BUILD_IO)
+  add_subdirectory(io)
+endif()
+if(KEELSON_BUILD_GUI)
+  if(NOT KEELSON_BUILD_IO)
+    message(FATAL_ERROR "KEELSON_BUILD_GUI needs KEELSON_BUILD_IO")
+  endif()
+  add_subdirectory(gui)
+endif()
+add_subdirectory(app)
+
+if(KEELSON_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,2 @@
+#include <cstdio>
+int main() { std::puts("keelson " KEELSON_VERSION); return 0; }

@@ -1,0 +1,362 @@
+#include "solver/mesh/PolyMesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace keelson {
+
+const char* toString(PatchType type)
+{
+    switch (type) {
+    case PatchType::Wall: return "wall";
+    case PatchType::Patch: return "patch";
+    case PatchType::Symmetry: return "symmetry";
+    case PatchType::Empty: return "empty";
+    case PatchType::Wedge: return "wedge";
+    }
+    return "patch";
+}
+
+std::optional<PatchType> patchTypeFromString(const std::string& name)
+{
+    if (name == "wall") return PatchType::Wall;
+    if (name == "patch") return PatchType::Patch;
+    if (name == "symmetry" || name == "symmetryPlane") return PatchType::Symmetry;
+    if (name == "empty") return PatchType::Empty;
+    if (name == "wedge") return PatchType::Wedge;
+    return std::nullopt;
+}
+
+void polygonGeometry(const VectorList& points, const PolyMesh::Face& face, Vec3& centre,
+                     Vec3& areaVector)
+{
+    const std::size_t n = face.size();
+    if (n == 3) {
+        const Vec3& a = points[face[0]];
+        const Vec3& b = points[face[1]];
+        const Vec3& c = points[face[2]];
+        centre = (a + b + c) / 3.0;
+        areaVector = 0.5 * (b - a).cross(c - a);
+        return;
+    }
+    Vec3 estimate = Vec3::Zero();
+    for (Label p : face) estimate += points[p];
+    estimate /= static_cast<Scalar>(n);
+
+    Vec3 sumArea = Vec3::Zero();
+    Vec3 sumWeightedCentre = Vec3::Zero();
+    Scalar sumWeight = 0;
+    // First pass gives the face normal; second weights the triangle centroids by their
+    // area projected on it, so a warped face gets a centre on its mean plane.
+    std::vector<Vec3> triangleAreas(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& a = points[face[i]];
+        const Vec3& b = points[face[(i + 1) % n]];
+        triangleAreas[i] = 0.5 * (b - a).cross(estimate - a);
+        sumArea += triangleAreas[i];
+    }
+    const Scalar magSum = sumArea.norm();
+    const Vec3 normal = magSum > 0 ? Vec3(sumArea / magSum) : Vec3::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& a = points[face[i]];
+        const Vec3& b = points[face[(i + 1) % n]];
+        const Scalar w = magSum > 0 ? triangleAreas[i].dot(normal) : 1.0;
+        sumWeightedCentre += w * (a + b + estimate) / 3.0;
+        sumWeight += w;
+    }
+    centre = std::abs(sumWeight) > 0 ? Vec3(sumWeightedCentre / sumWeight) : estimate;
+    areaVector = sumArea;
+}
+
+PolyMesh::PolyMesh(VectorList points, std::vector<Face> faces, LabelList owner,
+                   LabelList neighbour, std::vector<Patch> patches)
+    : points_(std::move(points)),
+      faces_(std::move(faces)),
+      owner_(std::move(owner)),
+      neighbour_(std::move(neighbour)),
+      patches_(std::move(patches))
+{
+    nCells_ = 0;
+    for (Label c : owner_) nCells_ = std::max(nCells_, c + 1);
+    for (Label c : neighbour_) nCells_ = std::max(nCells_, c + 1);
+    checkTopology();
+    computeGeometry();
+    computeSolutionDirections();
+}
+
+void PolyMesh::checkTopology() const
+{
+    auto fail = [](const std::string& what) { throw std::invalid_argument("mesh: " + what); };
+    if (owner_.size() != faces_.size()) {
+        std::ostringstream s;
+        s << "owner has " << owner_.size() << " entries but there are " << faces_.size()
+          << " faces";
+        fail(s.str());
+    }
+    if (neighbour_.size() > faces_.size()) fail("more neighbours than faces");
+    for (std::size_t f = 0; f < faces_.size(); ++f) {
+        if (faces_[f].size() < 3) {
+            fail("face " + std::to_string(f) + " has fewer than 3 points");
+        }
+        for (Label p : faces_[f]) {
+            if (p < 0 || p >= nPoints()) {
+                fail("face " + std::to_string(f) + " refers to point " + std::to_string(p) +
+                     " of " + std::to_string(nPoints()));
+            }
+        }
+        if (owner_[f] < 0) fail("face " + std::to_string(f) + " has a negative owner");
+    }
+    for (std::size_t f = 0; f < neighbour_.size(); ++f) {
+        if (neighbour_[f] < 0) fail("internal face " + std::to_string(f) + " has no neighbour");
+        if (neighbour_[f] == owner_[f]) {
+            fail("internal face " + std::to_string(f) + " has the same owner and neighbour");
+        }
+    }
+    Label expectedStart = nInternalFaces();
+    for (const Patch& patch : patches_) {
+        if (patch.start != expectedStart || patch.size < 0) {
+            fail("patch '" + patch.name + "' starts at face " + std::to_string(patch.start) +
+                 " but the previous faces end at " + std::to_string(expectedStart));
+        }
+        expectedStart += patch.size;
+    }
+    if (expectedStart != nFaces()) {
+        fail("the patches cover faces up to " + std::to_string(expectedStart) + " of " +
+             std::to_string(nFaces()) + "; every boundary face must belong to a patch");
+    }
+}
+
+void PolyMesh::computeGeometry()
+{
+    const Label nF = nFaces();
+    faceCentres_.assign(nF, Vec3::Zero());
+    faceAreas_.assign(nF, Vec3::Zero());
+    magFaceAreas_.assign(nF, 0.0);
+    for (Label f = 0; f < nF; ++f) {
+        polygonGeometry(points_, faces_[f], faceCentres_[f], faceAreas_[f]);
+        magFaceAreas_[f] = faceAreas_[f].norm();
+    }
+
+    // Cell centre estimate: mean of face centres; then pyramid decomposition about it.
+    VectorList estimate(nCells_, Vec3::Zero());
+    std::vector<int> nCellFaces(nCells_, 0);
+    for (Label f = 0; f < nF; ++f) {
+        estimate[owner_[f]] += faceCentres_[f];
+        ++nCellFaces[owner_[f]];
+    }
+    for (Label f = 0; f < nInternalFaces(); ++f) {
+        estimate[neighbour_[f]] += faceCentres_[f];
+        ++nCellFaces[neighbour_[f]];
+    }
+    for (Label c = 0; c < nCells_; ++c) {
+        if (nCellFaces[c] > 0) estimate[c] /= nCellFaces[c];
+    }
+
+    cellVolumes_.assign(nCells_, 0.0);
+    VectorList weightedCentre(nCells_, Vec3::Zero());
+    // The pyramid volume is summed over the same triangles that movePoints() sweeps, so
+    // that swept volumes match volume changes exactly on warped faces too.
+    auto pyramidVolume = [&](Label f, const Vec3& apex) {
+        const Face& face = faces_[f];
+        const std::size_t n = face.size();
+        if (n == 3) return faceAreas_[f].dot(faceCentres_[f] - apex) / 3.0;
+        Vec3 mid = Vec3::Zero();
+        for (Label p : face) mid += points_[p];
+        mid /= static_cast<Scalar>(n);
+        Scalar v = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3& a = points_[face[i]];
+            const Vec3& b = points_[face[(i + 1) % n]];
+            v += ((a + b + mid) / 3.0 - apex).dot(0.5 * (b - a).cross(mid - a));
+        }
+        return v / 3.0;
+    };
+    auto addPyramid = [&](Label cell, Label f, Scalar sign) {
+        const Scalar v = sign * pyramidVolume(f, estimate[cell]);
+        cellVolumes_[cell] += v;
+        weightedCentre[cell] += v * (0.75 * faceCentres_[f] + 0.25 * estimate[cell]);
+    };
+    for (Label f = 0; f < nF; ++f) addPyramid(owner_[f], f, 1.0);
+    for (Label f = 0; f < nInternalFaces(); ++f) addPyramid(neighbour_[f], f, -1.0);
+
+    cellCentres_.resize(nCells_);
+    for (Label c = 0; c < nCells_; ++c) {
+        cellCentres_[c] = std::abs(cellVolumes_[c]) > 0 ? Vec3(weightedCentre[c] / cellVolumes_[c])
+                                                       : estimate[c];
+    }
+
+    weights_.assign(nF, 1.0);
+    deltaCoeffs_.assign(nF, 0.0);
+    correctionVectors_.assign(nF, Vec3::Zero());
+    for (Label f = 0; f < nF; ++f) {
+        const Scalar magS = magFaceAreas_[f];
+        const Vec3 n = magS > 0 ? Vec3(faceAreas_[f] / magS) : Vec3::Zero();
+        const Vec3& cP = cellCentres_[owner_[f]];
+        Vec3 d;
+        if (f < nInternalFaces()) {
+            const Vec3& cN = cellCentres_[neighbour_[f]];
+            const Scalar dP = n.dot(faceCentres_[f] - cP);
+            const Scalar dN = n.dot(cN - faceCentres_[f]);
+            weights_[f] = (dP + dN) != 0 ? dN / (dP + dN) : 0.5;
+            d = cN - cP;
+        } else {
+            d = faceCentres_[f] - cP;
+        }
+        // Over-relaxed decomposition: S = |S| (d / (d·n)) + |S| k. The floor on d·n
+        // keeps badly non-orthogonal faces (beyond ~87°) from producing huge coefficients.
+        const Scalar dn = std::max(n.dot(d), 0.05 * d.norm());
+        deltaCoeffs_[f] = dn > 0 ? 1.0 / dn : 0.0;
+        correctionVectors_[f] = n - d * deltaCoeffs_[f];
+    }
+}
+
+void PolyMesh::computeSolutionDirections()
+{
+    solutionDirections_ = Vec3::Ones();
+    nSolvedDimensions_ = 3;
+    Vec3 emptyNormal = Vec3::Zero();
+    for (const Patch& patch : patches_) {
+        if (patch.type != PatchType::Empty) continue;
+        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
+            emptyNormal += faceAreas_[f].cwiseAbs();
+        }
+    }
+    if (emptyNormal.squaredNorm() > 0) {
+        Eigen::Index direction = 0;
+        emptyNormal.maxCoeff(&direction);
+        solutionDirections_[direction] = 0.0;
+        nSolvedDimensions_ = 2;
+    }
+}
+
+Label PolyMesh::findPatch(const std::string& name) const
+{
+    for (std::size_t i = 0; i < patches_.size(); ++i) {
+        if (patches_[i].name == name) return static_cast<Label>(i);
+    }
+    return -1;
+}
+
+Label PolyMesh::whichPatch(Label face) const
+{
+    for (std::size_t i = 0; i < patches_.size(); ++i) {
+        if (face >= patches_[i].start && face < patches_[i].start + patches_[i].size) {
+            return static_cast<Label>(i);
+        }
+    }
+    return -1;
+}
+
+const std::vector<LabelList>& PolyMesh::cellFaces() const
+{
+    if (cellFaces_.empty() && nCells_ > 0) {
+        cellFaces_.assign(nCells_, {});
+        for (Label f = 0; f < nFaces(); ++f) cellFaces_[owner_[f]].push_back(f);
+        for (Label f = 0; f < nInternalFaces(); ++f) cellFaces_[neighbour_[f]].push_back(f);
+    }
+    return cellFaces_;
+}
+
+const std::vector<LabelList>& PolyMesh::pointCells() const
+{
+    if (pointCells_.empty() && nPoints() > 0) {
+        pointCells_.assign(nPoints(), {});
+        const auto& cf = cellFaces();
+        for (Label c = 0; c < nCells_; ++c) {
+            for (Label f : cf[c]) {
+                for (Label p : faces_[f]) pointCells_[p].push_back(c);
+            }
+        }
+        for (auto& cells : pointCells_) {
+            std::sort(cells.begin(), cells.end());
+            cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+        }
+    }
+    return pointCells_;
+}
+
+namespace {
+
+// (1/3)∫ x·n dA over the bilinear patch from edge (p0, p1) at the old time to (q0, q1)
+// at the new time. The integrand has degree 2 in each parameter, so 2×2 Gauss points
+// integrate it exactly.
+Scalar bilinearPatchFlux(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1)
+{
+    static const Scalar g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+    Scalar sum = 0;
+    for (Scalar s : g) {
+        for (Scalar t : g) {
+            const Vec3 x = (1 - t) * ((1 - s) * p0 + s * p1) + t * ((1 - s) * q0 + s * q1);
+            const Vec3 xs = (1 - t) * (p1 - p0) + t * (q1 - q0);
+            const Vec3 xt = ((1 - s) * q0 + s * q1) - ((1 - s) * p0 + s * p1);
+            sum += 0.25 * x.dot(xs.cross(xt));
+        }
+    }
+    return sum / 3.0;
+}
+
+// (1/3)∫ x·n dA over a planar triangle with normal from the right-hand rule.
+Scalar triangleFlux(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    return ((a + b + c) / 3.0).dot(0.5 * (b - a).cross(c - a)) / 3.0;
+}
+
+}  // namespace
+
+ScalarList PolyMesh::movePoints(const VectorList& newPoints)
+{
+    if (newPoints.size() != points_.size()) {
+        throw std::invalid_argument("mesh: movePoints got " + std::to_string(newPoints.size()) +
+                                    " points for a mesh of " + std::to_string(points_.size()));
+    }
+    // The swept volume of each face is the volume enclosed by the face at the new time,
+    // the face at the old time (reversed) and the bilinear surfaces its edges sweep,
+    // triangulated exactly as the cell volumes are, so that the swept volumes of a
+    // cell's faces add up to its change of volume (space conservation to round-off).
+    ScalarList swept(faces_.size(), 0.0);
+    for (std::size_t f = 0; f < faces_.size(); ++f) {
+        const Face& face = faces_[f];
+        const std::size_t n = face.size();
+        Vec3 oldCentre = Vec3::Zero();
+        Vec3 newCentre = Vec3::Zero();
+        if (n > 3) {
+            for (Label p : face) {
+                oldCentre += points_[p];
+                newCentre += newPoints[p];
+            }
+            oldCentre /= static_cast<Scalar>(n);
+            newCentre /= static_cast<Scalar>(n);
+        }
+        Scalar v = 0;
+        if (n == 3) {
+            const Vec3 &a0 = points_[face[0]], &b0 = points_[face[1]], &c0 = points_[face[2]];
+            const Vec3 &a1 = newPoints[face[0]], &b1 = newPoints[face[1]], &c1 = newPoints[face[2]];
+            v += triangleFlux(a1, b1, c1) - triangleFlux(a0, b0, c0);
+            v += bilinearPatchFlux(b0, a0, b1, a1) + bilinearPatchFlux(c0, b0, c1, b1) +
+                 bilinearPatchFlux(a0, c0, a1, c1);
+        } else {
+            for (std::size_t i = 0; i < n; ++i) {
+                const Vec3& a0 = points_[face[i]];
+                const Vec3& b0 = points_[face[(i + 1) % n]];
+                const Vec3& a1 = newPoints[face[i]];
+                const Vec3& b1 = newPoints[face[(i + 1) % n]];
+                v += triangleFlux(a1, b1, newCentre) - triangleFlux(a0, b0, oldCentre);
+                v += bilinearPatchFlux(b0, a0, b1, a1);
+            }
+        }
+        swept[f] = v;
+    }
+    points_ = newPoints;
+    computeGeometry();
+    return swept;
+}
+
+Scalar PolyMesh::totalVolume() const
+{
+    return std::accumulate(cellVolumes_.begin(), cellVolumes_.end(), 0.0);
+}
+
+}  // namespace keelson

@@ -1,0 +1,126 @@
+#pragma once
+// A polyhedral, face-based finite-volume mesh ordered like OpenFOAM's polyMesh:
+// faces are point loops; internal faces come first (each with owner < neighbour, sorted
+// by owner then neighbour: upper-triangular order), then the boundary faces patch by
+// patch. A face's area vector points out of its owner cell.
+//
+// Geometry (face centres and area vectors, cell centres and volumes, interpolation
+// weights, delta coefficients) is computed on construction and after movePoints().
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solver/core/Types.h"
+
+namespace keelson {
+
+enum class PatchType {
+    Wall,      // a solid surface (wall functions, forces)
+    Patch,     // a generic inlet/outlet/open boundary
+    Symmetry,  // a symmetry plane
+    Empty,     // the front and back of a one-cell-thick 2D mesh
+    Wedge      // a side of a wedge for axisymmetric cases
+};
+
+const char* toString(PatchType type);
+std::optional<PatchType> patchTypeFromString(const std::string& name);
+
+struct Patch {
+    std::string name;
+    PatchType type = PatchType::Patch;
+    Label start = 0;  // index of the patch's first face
+    Label size = 0;   // number of faces
+};
+
+class PolyMesh {
+public:
+    using Face = std::vector<Label>;
+
+    PolyMesh() = default;
+    // Takes ownership of the topology and computes the geometry. The topology is
+    // checked for consistency (sizes, index ranges, patch ranges); an inconsistent
+    // input throws std::invalid_argument with the reason.
+    PolyMesh(VectorList points, std::vector<Face> faces, LabelList owner, LabelList neighbour,
+             std::vector<Patch> patches);
+
+    // Topology
+    Label nPoints() const { return static_cast<Label>(points_.size()); }
+    Label nFaces() const { return static_cast<Label>(faces_.size()); }
+    Label nInternalFaces() const { return static_cast<Label>(neighbour_.size()); }
+    Label nCells() const { return nCells_; }
+    const VectorList& points() const { return points_; }
+    const std::vector<Face>& faces() const { return faces_; }
+    const LabelList& owner() const { return owner_; }
+    const LabelList& neighbour() const { return neighbour_; }
+    const std::vector<Patch>& patches() const { return patches_; }
+    // Index of the patch with this name, or -1.
+    Label findPatch(const std::string& name) const;
+    // Index of the patch that holds boundary face `face`.
+    Label whichPatch(Label face) const;
+
+    // Faces of each cell (lazily built).
+    const std::vector<LabelList>& cellFaces() const;
+    // Cells around each point (lazily built).
+    const std::vector<LabelList>& pointCells() const;
+
+    // Geometry
+    const VectorList& faceCentres() const { return faceCentres_; }
+    const VectorList& faceAreas() const { return faceAreas_; }  // area vectors S_f
+    const ScalarList& faceAreaMagnitudes() const { return magFaceAreas_; }
+    const VectorList& cellCentres() const { return cellCentres_; }
+    const ScalarList& cellVolumes() const { return cellVolumes_; }
+    // Linear interpolation weight of the owner for internal faces (w; 1-w for neighbour).
+    const ScalarList& weights() const { return weights_; }
+    // 1 / (d · n) for internal faces, d = C_N - C_P (orthogonal part of the Laplacian);
+    // for boundary faces 1 / (d · n) with d from the owner centre to the face centre.
+    const ScalarList& deltaCoeffs() const { return deltaCoeffs_; }
+    // Non-orthogonal correction vectors k = n - d / (d · n) per face (zero on an
+    // orthogonal mesh), used by the over-relaxed Laplacian correction.
+    const VectorList& nonOrthCorrectionVectors() const { return correctionVectors_; }
+    // Number of dimensions that are solved (3, or 2 with empty patches).
+    int nSolvedDimensions() const { return nSolvedDimensions_; }
+    // Unit vector with 1 in the solved directions, 0 in the empty direction.
+    const Vec3& solutionDirections() const { return solutionDirections_; }
+
+    // Moves the points and recomputes the geometry. Returns the volume swept by each
+    // face on the way (positive along the old area vector), from which mesh fluxes
+    // that satisfy space conservation are formed (flux = swept volume / Δt).
+    ScalarList movePoints(const VectorList& newPoints);
+
+    // Total volume of the mesh.
+    Scalar totalVolume() const;
+
+private:
+    void checkTopology() const;
+    void computeGeometry();
+    void computeSolutionDirections();
+
+    VectorList points_;
+    std::vector<Face> faces_;
+    LabelList owner_;
+    LabelList neighbour_;
+    std::vector<Patch> patches_;
+    Label nCells_ = 0;
+
+    VectorList faceCentres_;
+    VectorList faceAreas_;
+    ScalarList magFaceAreas_;
+    VectorList cellCentres_;
+    ScalarList cellVolumes_;
+    ScalarList weights_;
+    ScalarList deltaCoeffs_;
+    VectorList correctionVectors_;
+    int nSolvedDimensions_ = 3;
+    Vec3 solutionDirections_ = Vec3::Ones();
+
+    mutable std::vector<LabelList> cellFaces_;
+    mutable std::vector<LabelList> pointCells_;
+};
+
+// Area vector and centre of a polygon (triangle fan about the point average; the
+// centre is the area-weighted centroid of the triangles).
+void polygonGeometry(const VectorList& points, const PolyMesh::Face& face, Vec3& centre,
+                     Vec3& areaVector);
+
+}  // namespace keelson
