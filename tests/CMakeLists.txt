@@ -63,9 +63,10 @@ add_test(NAME unit.layering.ioIncludesNoQt
 set_tests_properties(unit.layering.solverIncludesNoForeignHeaders unit.layering.ioIncludesNoQt
   PROPERTIES LABELS unit)
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt")
-  add_subdirectory(cli)
-endif()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/image/CMakeLists.txt")
-  add_subdirectory(image)
+if(KEELSON_BUILD_IO)
+  foreach(dir cli image benchmarks)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
 endif()

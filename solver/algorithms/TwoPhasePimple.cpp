@@ -1,0 +1,395 @@
+#include "solver/algorithms/TwoPhasePimple.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "solver/finiteVolume/ImplicitOperators.h"
+
+namespace keelson {
+
+namespace {
+
+// Face-normal gradient δ(φ_N − φ_P) inside, δ_b(φ_b − φ_P) on boundary faces.
+ScalarList snGrad(const PolyMesh& mesh, const ScalarList& cells, const ScalarList& boundary)
+{
+    ScalarList g(mesh.nFaces(), 0.0);
+    const auto& own = mesh.owner();
+    const auto& nei = mesh.neighbour();
+    const auto& delta = mesh.deltaCoeffs();
+    const Label nInternal = mesh.nInternalFaces();
+    for (Label f = 0; f < nInternal; ++f) g[f] = delta[f] * (cells[nei[f]] - cells[own[f]]);
+    for (Label f = nInternal; f < mesh.nFaces(); ++f) {
+        g[f] = delta[f] * (boundary[f - nInternal] - cells[own[f]]);
+    }
+    return g;
+}
+
+}  // namespace
+
+TwoPhasePimple::TwoPhasePimple(const PolyMesh& mesh, TwoPhaseMixture mixture, Vec3 gravity,
+                               PimpleSettings settings, VolScalarField alpha, VolVectorField U,
+                               VolScalarField pRgh)
+    : mesh_(mesh),
+      mixture_(std::move(mixture)),
+      gravity_(std::move(gravity)),
+      settings_(std::move(settings)),
+      alpha_(std::move(alpha)),
+      U_(std::move(U)),
+      pRgh_(std::move(pRgh))
+{
+    gh_.resize(mesh_.nCells());
+    for (Label c = 0; c < mesh_.nCells(); ++c) gh_[c] = gravity_.dot(mesh_.cellCentres()[c]);
+    ghf_.resize(mesh_.nFaces());
+    for (Label f = 0; f < mesh_.nFaces(); ++f) ghf_[f] = gravity_.dot(mesh_.faceCentres()[f]);
+
+    phi_.assign(mesh_.nFaces(), 0.0);
+    updateVelocityBoundary();
+    phi_ = faceFlux(U_);
+    BoundaryContext alphaContext;
+    alphaContext.faceFlux = &phi_;
+    alpha_.correctBoundaryConditions(alphaContext);
+    updateMixture();
+    rhoPhi_.resize(mesh_.nFaces());
+    const ScalarList rhoFaces = interpolateCells(mesh_, rho_);
+    for (Label f = 0; f < mesh_.nFaces(); ++f) rhoPhi_[f] = rhoFaces[f] * phi_[f];
+    updatePressureBoundary();
+    p_.resize(mesh_.nCells());
+    for (Label c = 0; c < mesh_.nCells(); ++c) p_[c] = pRgh_[c] + rho_[c] * gh_[c];
+}
+
+void TwoPhasePimple::updateMixture()
+{
+    rho_ = mixture_.density(alpha_.internal());
+    mu_ = mixture_.dynamicViscosity(alpha_.internal());
+    rhoBoundary_ = mixture_.density(alpha_.boundaryValues());
+}
+
+void TwoPhasePimple::updateVelocityBoundary()
+{
+    BoundaryContext context;
+    context.faceFlux = &phi_;
+    U_.correctBoundaryConditions(context);
+}
+
+void TwoPhasePimple::updatePressureBoundary()
+{
+    BoundaryContext context;
+    context.faceFlux = &phi_;
+    context.velocityBoundary = &U_.boundaryValues();
+    context.densityBoundary = &rhoBoundary_;
+    pRgh_.correctBoundaryConditions(context);
+}
+
+Scalar TwoPhasePimple::waterVolume() const
+{
+    Scalar v = 0;
+    for (Label c = 0; c < mesh_.nCells(); ++c) v += alpha_[c] * mesh_.cellVolumes()[c];
+    return v;
+}
+
+Scalar TwoPhasePimple::courantNumber(Scalar deltaT) const
+{
+    const ScalarList sumPhi = [&] {
+        ScalarList s(mesh_.nCells(), 0.0);
+        for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
+            s[mesh_.owner()[f]] += std::abs(phi_[f]);
+            s[mesh_.neighbour()[f]] += std::abs(phi_[f]);
+        }
+        for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
+            s[mesh_.owner()[f]] += std::abs(phi_[f]);
+        }
+        return s;
+    }();
+    Scalar co = 0;
+    for (Label c = 0; c < mesh_.nCells(); ++c) {
+        co = std::max(co, 0.5 * sumPhi[c] / mesh_.cellVolumes()[c] * deltaT);
+    }
+    return co;
+}
+
+Scalar TwoPhasePimple::interfaceCourantNumber(Scalar deltaT) const
+{
+    ScalarList s(mesh_.nCells(), 0.0);
+    for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
+        s[mesh_.owner()[f]] += std::abs(phi_[f]);
+        s[mesh_.neighbour()[f]] += std::abs(phi_[f]);
+    }
+    for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
+        s[mesh_.owner()[f]] += std::abs(phi_[f]);
+    }
+    Scalar co = 0;
+    for (Label c = 0; c < mesh_.nCells(); ++c) {
+        if (alpha_[c] > 0.01 && alpha_[c] < 0.99) {
+            co = std::max(co, 0.5 * s[c] / mesh_.cellVolumes()[c] * deltaT);
+        }
+    }
+    return co;
+}
+
+ScalarList TwoPhasePimple::surfaceTensionFlux() const
+{
+    // CSF, reference eq. (5): f_σ = σκ∇α with κ = −∇·n̂, on faces σ κ_f snGrad(α).
+    ScalarList force(mesh_.nFaces(), 0.0);
+    const Scalar sigma = mixture_.surfaceTension();
+    if (sigma == 0) return force;
+    const ScalarList nHatFlux = interfaceNormalFlux(alpha_);
+    ScalarList kappa = divergence(mesh_, nHatFlux);
+    for (Scalar& k : kappa) k = -k;
+    const ScalarList kappaFaces = interpolateCells(mesh_, kappa);
+    const ScalarList gradAlpha = snGrad(mesh_, alpha_.internal(), alpha_.boundaryValues());
+    for (Label f = 0; f < mesh_.nFaces(); ++f) force[f] = sigma * kappaFaces[f] * gradAlpha[f];
+    return force;
+}
+
+FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
+{
+    updateVelocityBoundary();
+    const bool backward = settings_.ddtScheme == "backward" && stepsTaken_ > 0;
+    FvVectorMatrix UEqn =
+        backward ? ddtBackward(U_, UOld_, UOldOld_, rho_, rhoOld_, rhoOldOld_, deltaT, deltaTOld_)
+                 : ddtEuler(U_, UOld_, rho_, rhoOld_, deltaT);
+    UEqn += convection(U_, rhoPhi_, settings_.momentumScheme, settings_.gradientScheme);
+
+    // Viscous stress: −∇·(μ∇U) implicit, −∇·(μ dev2(∇Uᵀ)) explicit.
+    ScalarList muFaces = interpolateCells(mesh_, mu_);
+    const ScalarList muBoundary = mixture_.dynamicViscosity(alpha_.boundaryValues());
+    for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
+        muFaces[f] = muBoundary[f - mesh_.nInternalFaces()];
+    }
+    UEqn += negativeLaplacian(U_, muFaces, settings_.laplacianCorrected);
+    const std::vector<Tensor3> gradU = gradient(U_, settings_.gradientScheme);
+    const std::vector<Tensor3> gradUFaces = interpolateCells(mesh_, gradU);
+    VectorList explicitStress(mesh_.nCells(), Vec3::Zero());
+    const auto& S = mesh_.faceAreas();
+    auto faceStress = [&](Label f) {
+        const Tensor3& g = gradUFaces[f];
+        return Vec3(muFaces[f] * (g * S[f] - (2.0 / 3.0) * g.trace() * S[f]));
+    };
+    for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
+        const Vec3 t = faceStress(f);
+        explicitStress[mesh_.owner()[f]] += t;
+        explicitStress[mesh_.neighbour()[f]] -= t;
+    }
+    for (const Patch& patch : mesh_.patches()) {
+        if (patch.type == PatchType::Empty) continue;
+        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
+            explicitStress[mesh_.owner()[f]] += faceStress(f);
+        }
+    }
+    const Vec3& dirs = mesh_.solutionDirections();
+    for (Vec3& v : explicitStress) v = v.cwiseProduct(dirs);
+    UEqn.addSource(explicitStress);
+    return UEqn;
+}
+
+void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool finalOuter,
+                                     StepDiagnostics& diagnostics)
+{
+    const Label nInternal = mesh_.nInternalFaces();
+    const auto& own = mesh_.owner();
+    const auto& magS = mesh_.faceAreaMagnitudes();
+    const auto& S = mesh_.faceAreas();
+    const std::vector<char> emptyFace = emptyFaceMask(mesh_);
+    const Vec3& dirs = mesh_.solutionDirections();
+
+    const ScalarList A = UEqn.A();
+    ScalarList rAU(A.size());
+    for (std::size_t c = 0; c < A.size(); ++c) rAU[c] = 1.0 / A[c];
+    const ScalarList rAUf = interpolateCells(mesh_, rAU);
+
+    // HbyA takes the boundary velocity where U is prescribed and the cell value elsewhere.
+    const VectorList H = UEqn.H();
+    VectorList HbyA(mesh_.nCells());
+    for (Label c = 0; c < mesh_.nCells(); ++c) HbyA[c] = rAU[c] * H[c];
+    VectorList HbyAFaces = interpolateCells(mesh_, HbyA);
+    for (std::size_t pi = 0; pi < mesh_.patches().size(); ++pi) {
+        const Patch& patch = mesh_.patches()[pi];
+        const bool fixed = U_.condition(static_cast<Label>(pi))->fixesValue();
+        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
+            if (fixed) HbyAFaces[f] = U_.boundaryValue(f);
+        }
+    }
+    ScalarList phiHbyA = faceFlux(mesh_, HbyAFaces);
+
+    // Temporal coupling of face flux and cell velocity (a Rhie–Chow term in time):
+    // ρ_f A_f⁻¹ c_ddt (φ⁰ − U⁰_f·S)/Δt on internal faces.
+    {
+        const VectorList UOldFaces = interpolateCells(mesh_, UOld_);
+        ScalarList rhoRAU(mesh_.nCells());
+        for (Label c = 0; c < mesh_.nCells(); ++c) rhoRAU[c] = rho_[c] * rAU[c];
+        const ScalarList rhoRAUf = interpolateCells(mesh_, rhoRAU);
+        for (Label f = 0; f < nInternal; ++f) {
+            const Scalar phiCorr = phiOld_[f] - UOldFaces[f].dot(S[f]);
+            const Scalar coupling =
+                1.0 - std::min(std::abs(phiCorr) / (std::abs(phiOld_[f]) + 1e-300), 1.0);
+            phiHbyA[f] += rhoRAUf[f] * coupling * phiCorr / deltaT;
+        }
+    }
+
+    // Buoyancy and surface tension enter as the face flux φ_g.
+    const ScalarList stf = surfaceTensionFlux();
+    const ScalarList snGradRho = snGrad(mesh_, rho_, rhoBoundary_);
+    ScalarList phig(mesh_.nFaces(), 0.0);
+    for (Label f = 0; f < mesh_.nFaces(); ++f) {
+        if (emptyFace[f]) continue;
+        phig[f] = (stf[f] - ghf_[f] * snGradRho[f]) * rAUf[f] * magS[f];
+        phiHbyA[f] += phig[f];
+    }
+    for (Label f = nInternal; f < mesh_.nFaces(); ++f) {
+        if (emptyFace[f]) phiHbyA[f] = 0;
+    }
+
+    // fixedFluxPressure: the gradient that makes the boundary flux equal U_b·S.
+    for (std::size_t pi = 0; pi < mesh_.patches().size(); ++pi) {
+        auto* ffp = dynamic_cast<FixedGradientCondition*>(pRgh_.condition(static_cast<Label>(pi)));
+        if (!ffp || ffp->type() != "fixedFluxPressure") continue;
+        const Patch& patch = mesh_.patches()[pi];
+        ScalarList& g = ffp->gradient();
+        g.resize(patch.size);
+        for (Label i = 0; i < patch.size; ++i) {
+            const Label f = patch.start + i;
+            g[i] = (phiHbyA[f] - U_.boundaryValue(f).dot(S[f])) / (magS[f] * rAUf[f]);
+        }
+    }
+    updatePressureBoundary();
+
+    const bool needsReference = !pRgh_.hasFixedValue();
+    const int nNonOrth = std::max(settings_.nNonOrthogonalCorrectors, 0);
+    const bool correctNonOrth = settings_.laplacianCorrected;
+    ScalarList pressureFlux;
+    for (int nonOrth = 0; nonOrth <= nNonOrth; ++nonOrth) {
+        FvScalarMatrix pEqn = negativeLaplacian(pRgh_, rAUf, false);
+        // Non-orthogonal part of the Laplacian, explicit from the current p_rgh; the same
+        // face values go into the corrected flux so that it matches the matrix exactly.
+        ScalarList correctionFlux(mesh_.nFaces(), 0.0);
+        if (correctNonOrth) {
+            const VectorList gradP = interpolateCells(mesh_, gradient(pRgh_));
+            const auto& k = mesh_.nonOrthCorrectionVectors();
+            for (Label f = 0; f < nInternal; ++f) {
+                correctionFlux[f] = rAUf[f] * magS[f] * k[f].dot(gradP[f]);
+            }
+        }
+        const ScalarList divPhiHbyA = surfaceSum(mesh_, phiHbyA);
+        const ScalarList divCorrection = surfaceSum(mesh_, correctionFlux);
+        for (Label c = 0; c < mesh_.nCells(); ++c) {
+            pEqn.source()[c] += divCorrection[c] - divPhiHbyA[c];
+        }
+        if (needsReference) {
+            pEqn.setReference(settings_.pressureReferenceCell, settings_.pressureReferenceValue);
+        }
+        const bool finalSolve = finalOuter && nonOrth == nNonOrth;
+        SolverPerformance perf =
+            pEqn.solve(finalSolve ? settings_.pressureFinal : settings_.pressure);
+        diagnostics.solves.push_back(perf);
+        updatePressureBoundary();
+        if (nonOrth == nNonOrth) {
+            pressureFlux = laplacianFlux(pRgh_, rAUf, false);
+            for (Label f = 0; f < nInternal; ++f) pressureFlux[f] += correctionFlux[f];
+        }
+    }
+
+    for (Label f = 0; f < mesh_.nFaces(); ++f) phi_[f] = phiHbyA[f] - pressureFlux[f];
+    for (Label f = nInternal; f < mesh_.nFaces(); ++f) {
+        if (emptyFace[f]) phi_[f] = 0;
+    }
+    ScalarList velocityFlux(mesh_.nFaces(), 0.0);
+    for (Label f = 0; f < mesh_.nFaces(); ++f) {
+        if (!emptyFace[f]) velocityFlux[f] = (phig[f] - pressureFlux[f]) / rAUf[f];
+    }
+    const VectorList correction = reconstruct(mesh_, velocityFlux);
+    auto& u = U_.internal();
+    for (Label c = 0; c < mesh_.nCells(); ++c) {
+        u[c] = (HbyA[c] + rAU[c] * correction[c]).cwiseProduct(dirs);
+    }
+    updateVelocityBoundary();
+
+    // Continuity error of the corrected flux.
+    const ScalarList div = surfaceSum(mesh_, phi_);
+    Scalar sumError = 0;
+    for (Label c = 0; c < mesh_.nCells(); ++c) sumError += std::abs(div[c]);
+    diagnostics.continuityError = deltaT * sumError / mesh_.totalVolume();
+    (void)own;
+}
+
+StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
+{
+    if (!(deltaT > 0)) throw std::invalid_argument("time step must be positive");
+    StepDiagnostics diagnostics;
+    // Shift time levels.
+    rhoOldOld_ = stepsTaken_ > 0 ? rhoOld_ : rho_;
+    UOldOld_ = stepsTaken_ > 0 ? UOld_ : U_.internal();
+    alphaOld_ = alpha_.internal();
+    rhoOld_ = rho_;
+    UOld_ = U_.internal();
+    phiOld_ = phi_;
+
+    const int nOuter = std::max(settings_.nOuterCorrectors, 1);
+    for (int outer = 0; outer < nOuter; ++outer) {
+        const bool finalOuter = outer == nOuter - 1;
+        const ScalarList alphaPhi = advanceAlpha(alpha_, alphaOld_, phi_, deltaT, settings_.alpha);
+        updateMixture();
+        const Scalar rho1 = mixture_.fluid1().density;
+        const Scalar rho2 = mixture_.fluid2().density;
+        for (Label f = 0; f < mesh_.nFaces(); ++f) {
+            rhoPhi_[f] = alphaPhi[f] * (rho1 - rho2) + phi_[f] * rho2;
+        }
+        checkFinite("alpha transport");
+
+        FvVectorMatrix UEqn = assembleMomentum(deltaT);
+        if (settings_.momentumPredictor) {
+            // Solve with the pressure, buoyancy and surface-tension forces of the last
+            // corrector reconstructed from their face fluxes.
+            const ScalarList stf = surfaceTensionFlux();
+            const ScalarList snGradRho = snGrad(mesh_, rho_, rhoBoundary_);
+            const ScalarList snGradP = snGrad(mesh_, pRgh_.internal(), pRgh_.boundaryValues());
+            const std::vector<char> emptyFace = emptyFaceMask(mesh_);
+            ScalarList forceFlux(mesh_.nFaces(), 0.0);
+            for (Label f = 0; f < mesh_.nFaces(); ++f) {
+                if (emptyFace[f]) continue;
+                forceFlux[f] = (stf[f] - ghf_[f] * snGradRho[f] - snGradP[f]) *
+                               mesh_.faceAreaMagnitudes()[f];
+            }
+            const VectorList force = reconstruct(mesh_, forceFlux);
+            FvVectorMatrix predictor = UEqn;
+            VectorList integrated(mesh_.nCells());
+            for (Label c = 0; c < mesh_.nCells(); ++c) {
+                integrated[c] = force[c] * mesh_.cellVolumes()[c];
+            }
+            predictor.addSource(integrated);
+            diagnostics.solves.push_back(predictor.solve(settings_.velocity));
+            updateVelocityBoundary();
+        }
+        const int nCorr = std::max(settings_.nCorrectors, 1);
+        for (int corr = 0; corr < nCorr; ++corr) {
+            correctPressure(UEqn, deltaT, finalOuter && corr == nCorr - 1, diagnostics);
+        }
+        for (Label c = 0; c < mesh_.nCells(); ++c) p_[c] = pRgh_[c] + rho_[c] * gh_[c];
+        checkFinite("pressure correction");
+    }
+    deltaTOld_ = deltaT;
+    ++stepsTaken_;
+    const auto [mn, mx] = std::minmax_element(alpha_.internal().begin(), alpha_.internal().end());
+    diagnostics.alphaMin = *mn;
+    diagnostics.alphaMax = *mx;
+    return diagnostics;
+}
+
+void TwoPhasePimple::checkFinite(const std::string& stage) const
+{
+    auto report = [&](const std::string& field, Label cell) {
+        std::ostringstream s;
+        const Vec3& c = mesh_.cellCentres()[cell];
+        s << "non-finite " << field << " after " << stage << " in cell " << cell << " at ("
+          << c.x() << ", " << c.y() << ", " << c.z() << ") m";
+        throw std::runtime_error(s.str());
+    };
+    for (Label c = 0; c < mesh_.nCells(); ++c) {
+        if (!std::isfinite(alpha_[c])) report("alpha", c);
+        if (!std::isfinite(pRgh_[c])) report("p_rgh", c);
+        if (!U_[c].allFinite()) report("U", c);
+    }
+}
+
+}  // namespace keelson

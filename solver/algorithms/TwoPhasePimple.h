@@ -1,0 +1,115 @@
+#pragma once
+// Incompressible two-phase flow (VOF) with the PIMPLE pressure–velocity algorithm in the
+// p_rgh formulation, as in the reference study (eqs. 1–5):
+//   ∂(ρU)/∂t + ∇·(ρφU) − ∇·(μ(∇U + ∇Uᵀ)) = −∇p_rgh − (g·x)∇ρ + σκ∇α
+//   ∇·U = 0,   p = p_rgh + ρ g·x
+// Each time step: for every outer corrector, transport α (AlphaTransport), update ρ, μ,
+// assemble the momentum matrix (solved only with a momentum predictor), then the
+// pressure correctors: HbyA = H/A, the face flux φ* = HbyA_f·S + ddt coupling + the
+// gravity/surface-tension flux, the pressure equation ∇·(A_f⁻¹ ∇p_rgh) = ∇·φ* with
+// non-orthogonal correctors, and the corrected flux and velocity.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solver/fields/VolField.h"
+#include "solver/finiteVolume/FaceInterpolation.h"
+#include "solver/finiteVolume/FvMatrix.h"
+#include "solver/finiteVolume/Gradient.h"
+#include "solver/linearSolvers/LinearSolver.h"
+#include "solver/twoPhase/AlphaTransport.h"
+#include "solver/twoPhase/TwoPhaseMixture.h"
+
+namespace keelson {
+
+struct PimpleSettings {
+    int nOuterCorrectors = 1;
+    int nCorrectors = 3;
+    int nNonOrthogonalCorrectors = 0;
+    bool momentumPredictor = false;
+    std::string ddtScheme = "Euler";  // "Euler" or "backward"
+    ConvectionScheme momentumScheme = ConvectionScheme::LinearUpwind;
+    GradientScheme gradientScheme = GradientScheme::GaussLinear;
+    bool laplacianCorrected = true;  // non-orthogonal correction of the Laplacian
+    LinearSolverSettings pressure{"PCG", 1e-7, 0.05, 1000, 0};
+    LinearSolverSettings pressureFinal{"PCG", 1e-7, 0.0, 1000, 0};
+    LinearSolverSettings velocity{"symGaussSeidel", 1e-6, 0.0, 1000, 0};
+    AlphaSettings alpha;
+    Label pressureReferenceCell = 0;
+    Scalar pressureReferenceValue = 0;
+};
+
+// Residuals and diagnostics of one time step.
+struct StepDiagnostics {
+    std::vector<SolverPerformance> solves;  // every linear solve of the step
+    Scalar continuityError = 0;             // Δt Σ|∇·φ| V / ΣV (dimensionless)
+    Scalar alphaMin = 0, alphaMax = 0;
+};
+
+class TwoPhasePimple {
+public:
+    TwoPhasePimple(const PolyMesh& mesh, TwoPhaseMixture mixture, Vec3 gravity,
+                   PimpleSettings settings, VolScalarField alpha, VolVectorField U,
+                   VolScalarField pRgh);
+
+    // Advances the solution by Δt; throws std::runtime_error when a linear solve or the
+    // solution produces a non-finite value (naming the field and cell).
+    StepDiagnostics advance(Scalar deltaT);
+
+    // Largest Courant numbers for a step of Δt: over all cells, and over cells in the
+    // interface band (0.01 < α < 0.99).
+    Scalar courantNumber(Scalar deltaT) const;
+    Scalar interfaceCourantNumber(Scalar deltaT) const;
+
+    const PolyMesh& mesh() const { return mesh_; }
+    const VolScalarField& alpha() const { return alpha_; }
+    const VolVectorField& U() const { return U_; }
+    const VolScalarField& pRgh() const { return pRgh_; }
+    const ScalarList& p() const { return p_; }
+    const ScalarList& rho() const { return rho_; }
+    const ScalarList& phi() const { return phi_; }
+    const TwoPhaseMixture& mixture() const { return mixture_; }
+    const Vec3& gravity() const { return gravity_; }
+    const PimpleSettings& settings() const { return settings_; }
+    PimpleSettings& settings() { return settings_; }
+
+    // Total volume of fluid 1 (Σ α V) [m³].
+    Scalar waterVolume() const;
+
+private:
+    void updateMixture();
+    void updateVelocityBoundary();
+    void updatePressureBoundary();
+    FvVectorMatrix assembleMomentum(Scalar deltaT);
+    void correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool finalOuter,
+                         StepDiagnostics& diagnostics);
+    ScalarList surfaceTensionFlux() const;
+    void checkFinite(const std::string& stage) const;
+
+    const PolyMesh& mesh_;
+    TwoPhaseMixture mixture_;
+    Vec3 gravity_;
+    PimpleSettings settings_;
+
+    VolScalarField alpha_;
+    VolVectorField U_;
+    VolScalarField pRgh_;
+    ScalarList p_;
+    ScalarList phi_;      // volumetric face flux [m³/s]
+    ScalarList rhoPhi_;   // mass face flux [kg/s]
+    ScalarList rho_;      // mixture density per cell [kg/m³]
+    ScalarList rhoBoundary_;
+    ScalarList mu_;       // mixture dynamic viscosity per cell [Pa s]
+    ScalarList gh_;       // g·x at cell centres [m²/s²]
+    ScalarList ghf_;      // g·x at face centres
+
+    // Old-time levels.
+    ScalarList alphaOld_, rhoOld_, rhoOldOld_, phiOld_;
+    VectorList UOld_, UOldOld_;
+    Scalar deltaTOld_ = 0;
+    long stepsTaken_ = 0;
+};
+
+}  // namespace keelson

@@ -1,0 +1,158 @@
+#include "solver/fields/BoundaryCondition.h"
+
+#include "solver/mesh/PolyMesh.h"
+
+namespace keelson {
+
+namespace {
+
+template <class T>
+void resize(const Patch& patch, BoundaryCoefficients<T>& coeffs)
+{
+    coeffs.internal.resize(patch.size);
+    coeffs.boundary.resize(patch.size);
+}
+
+}  // namespace
+
+template <class T>
+void FixedValueCondition<T>::update(const PolyMesh&, const Patch& patch, const std::vector<T>&,
+                                    const BoundaryContext&, BoundaryCoefficients<T>& coeffs)
+{
+    resize(patch, coeffs);
+    for (Label i = 0; i < patch.size; ++i) {
+        coeffs.internal[i] = zeroValue<T>();
+        coeffs.boundary[i] = value_;
+    }
+}
+
+template <class T>
+void ZeroGradientCondition<T>::update(const PolyMesh&, const Patch& patch,
+                                      const std::vector<T>&, const BoundaryContext&,
+                                      BoundaryCoefficients<T>& coeffs)
+{
+    resize(patch, coeffs);
+    for (Label i = 0; i < patch.size; ++i) {
+        coeffs.internal[i] = oneValue<T>();
+        coeffs.boundary[i] = zeroValue<T>();
+    }
+}
+
+template <class T>
+void InletOutletCondition<T>::update(const PolyMesh&, const Patch& patch,
+                                     const std::vector<T>&, const BoundaryContext& context,
+                                     BoundaryCoefficients<T>& coeffs)
+{
+    resize(patch, coeffs);
+    for (Label i = 0; i < patch.size; ++i) {
+        const Scalar flux = context.faceFlux ? (*context.faceFlux)[patch.start + i] : 0.0;
+        const bool inflow = flux < 0;
+        coeffs.internal[i] = inflow ? zeroValue<T>() : oneValue<T>();
+        coeffs.boundary[i] = inflow ? inletValue_ : zeroValue<T>();
+    }
+}
+
+template <class T>
+void EmptyCondition<T>::update(const PolyMesh&, const Patch& patch, const std::vector<T>&,
+                               const BoundaryContext&, BoundaryCoefficients<T>& coeffs)
+{
+    // The face value mirrors the cell (for output); operators skip empty patches.
+    resize(patch, coeffs);
+    for (Label i = 0; i < patch.size; ++i) {
+        coeffs.internal[i] = oneValue<T>();
+        coeffs.boundary[i] = zeroValue<T>();
+    }
+}
+
+template class FixedValueCondition<Scalar>;
+template class FixedValueCondition<Vec3>;
+template class ZeroGradientCondition<Scalar>;
+template class ZeroGradientCondition<Vec3>;
+template class InletOutletCondition<Scalar>;
+template class InletOutletCondition<Vec3>;
+template class EmptyCondition<Scalar>;
+template class EmptyCondition<Vec3>;
+
+void FixedGradientCondition::update(const PolyMesh& mesh, const Patch& patch, const ScalarList&,
+                                    const BoundaryContext&, BoundaryCoefficients<Scalar>& coeffs)
+{
+    resize(patch, coeffs);
+    gradient_.resize(patch.size, 0.0);
+    const ScalarList& deltaCoeffs = mesh.deltaCoeffs();
+    for (Label i = 0; i < patch.size; ++i) {
+        coeffs.internal[i] = 1.0;
+        coeffs.boundary[i] = gradient_[i] / deltaCoeffs[patch.start + i];
+    }
+}
+
+void TotalPressureCondition::update(const PolyMesh& mesh, const Patch& patch, const ScalarList&,
+                                    const BoundaryContext& context,
+                                    BoundaryCoefficients<Scalar>& coeffs)
+{
+    resize(patch, coeffs);
+    for (Label i = 0; i < patch.size; ++i) {
+        const Label face = patch.start + i;
+        Scalar p = p0_;
+        const Scalar flux = context.faceFlux ? (*context.faceFlux)[face] : 0.0;
+        if (flux < 0 && context.velocityBoundary && context.densityBoundary) {
+            const Label b = face - mesh.nInternalFaces();
+            p -= 0.5 * (*context.densityBoundary)[b] * (*context.velocityBoundary)[b].squaredNorm();
+        }
+        coeffs.internal[i] = 0.0;
+        coeffs.boundary[i] = p;
+    }
+}
+
+void SlipCondition::update(const PolyMesh& mesh, const Patch& patch, const VectorList& internal,
+                           const BoundaryContext&, BoundaryCoefficients<Vec3>& coeffs)
+{
+    // U_b = (I − n n) U_P: the diagonal of the projection is implicit, the rest explicit.
+    resize(patch, coeffs);
+    for (Label i = 0; i < patch.size; ++i) {
+        const Label face = patch.start + i;
+        const Vec3 n = mesh.faceAreas()[face] / mesh.faceAreaMagnitudes()[face];
+        const Vec3& uP = internal[mesh.owner()[face]];
+        const Vec3 value = uP - n.dot(uP) * n;
+        const Vec3 a = Vec3::Ones() - n.cwiseProduct(n);
+        coeffs.internal[i] = a;
+        coeffs.boundary[i] = value - a.cwiseProduct(uP);
+    }
+}
+
+void PressureInletOutletVelocityCondition::update(const PolyMesh& mesh, const Patch& patch,
+                                                  const VectorList& internal,
+                                                  const BoundaryContext& context,
+                                                  BoundaryCoefficients<Vec3>& coeffs)
+{
+    resize(patch, coeffs);
+    for (Label i = 0; i < patch.size; ++i) {
+        const Label face = patch.start + i;
+        const Scalar flux = context.faceFlux ? (*context.faceFlux)[face] : 0.0;
+        if (flux >= 0) {
+            coeffs.internal[i] = Vec3::Ones();
+            coeffs.boundary[i] = Vec3::Zero();
+            continue;
+        }
+        // Inflow: U_b = (n n) U_P, tangential components held at zero.
+        const Vec3 n = mesh.faceAreas()[face] / mesh.faceAreaMagnitudes()[face];
+        const Vec3& uP = internal[mesh.owner()[face]];
+        const Vec3 value = n.dot(uP) * n;
+        const Vec3 a = n.cwiseProduct(n);
+        coeffs.internal[i] = a;
+        coeffs.boundary[i] = value - a.cwiseProduct(uP);
+    }
+}
+
+void MovingWallVelocityCondition::update(const PolyMesh&, const Patch& patch, const VectorList&,
+                                         const BoundaryContext&,
+                                         BoundaryCoefficients<Vec3>& coeffs)
+{
+    resize(patch, coeffs);
+    wallVelocity_.resize(patch.size, Vec3::Zero());
+    for (Label i = 0; i < patch.size; ++i) {
+        coeffs.internal[i] = Vec3::Zero();
+        coeffs.boundary[i] = wallVelocity_[i];
+    }
+}
+
+}  // namespace keelson

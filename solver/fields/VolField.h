@@ -1,0 +1,108 @@
+#pragma once
+// A cell-centred field with its boundary values: the internal values (one per cell),
+// one boundary condition per patch, and the boundary-face values and coefficients those
+// conditions produce (indexed by face − nInternalFaces).
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "solver/fields/BoundaryCondition.h"
+#include "solver/mesh/PolyMesh.h"
+
+namespace keelson {
+
+template <class T>
+class VolField {
+public:
+    VolField(std::string name, const PolyMesh& mesh, T initial)
+        : name_(std::move(name)),
+          mesh_(&mesh),
+          internal_(mesh.nCells(), initial),
+          boundaryValues_(mesh.nFaces() - mesh.nInternalFaces(), initial),
+          conditions_(mesh.patches().size()),
+          coefficients_(mesh.patches().size())
+    {
+    }
+    VolField(const VolField& other) { *this = other; }
+    VolField& operator=(const VolField& other)
+    {
+        if (this == &other) return *this;
+        name_ = other.name_;
+        mesh_ = other.mesh_;
+        internal_ = other.internal_;
+        boundaryValues_ = other.boundaryValues_;
+        coefficients_ = other.coefficients_;
+        conditions_.clear();
+        for (const auto& c : other.conditions_) conditions_.push_back(c ? c->clone() : nullptr);
+        return *this;
+    }
+    VolField(VolField&&) noexcept = default;
+    VolField& operator=(VolField&&) noexcept = default;
+
+    const std::string& name() const { return name_; }
+    const PolyMesh& mesh() const { return *mesh_; }
+
+    std::vector<T>& internal() { return internal_; }
+    const std::vector<T>& internal() const { return internal_; }
+    T& operator[](Label cell) { return internal_[cell]; }
+    const T& operator[](Label cell) const { return internal_[cell]; }
+
+    // Value on boundary face `face` (a global face index ≥ nInternalFaces).
+    const T& boundaryValue(Label face) const { return boundaryValues_[face - mesh_->nInternalFaces()]; }
+    const std::vector<T>& boundaryValues() const { return boundaryValues_; }
+
+    void setCondition(Label patch, BoundaryConditionPtr<T> condition)
+    {
+        conditions_.at(patch) = std::move(condition);
+    }
+    BoundaryCondition<T>* condition(Label patch) const { return conditions_.at(patch).get(); }
+    const BoundaryCoefficients<T>& coefficients(Label patch) const { return coefficients_.at(patch); }
+
+    // Updates the conditions' coefficients and the boundary values from the current
+    // internal field.
+    void correctBoundaryConditions(const BoundaryContext& context = {})
+    {
+        const auto& patches = mesh_->patches();
+        const auto& owner = mesh_->owner();
+        for (std::size_t p = 0; p < patches.size(); ++p) {
+            if (!conditions_[p]) {
+                throw std::logic_error("field '" + name_ + "' has no condition on patch '" +
+                                       patches[p].name + "'");
+            }
+            auto& coeffs = coefficients_[p];
+            conditions_[p]->update(*mesh_, patches[p], internal_, context, coeffs);
+            const Label start = patches[p].start;
+            for (Label i = 0; i < patches[p].size; ++i) {
+                const Label face = start + i;
+                boundaryValues_[face - mesh_->nInternalFaces()] =
+                    multiply(coeffs.internal[i], internal_[owner[face]]) + coeffs.boundary[i];
+            }
+        }
+    }
+
+    // True when some patch fixes the value (else an elliptic equation needs a reference).
+    bool hasFixedValue() const
+    {
+        for (const auto& c : conditions_) {
+            if (c && c->fixesValue()) return true;
+        }
+        return false;
+    }
+
+    static Scalar multiply(Scalar a, Scalar b) { return a * b; }
+    static Vec3 multiply(const Vec3& a, const Vec3& b) { return a.cwiseProduct(b); }
+
+private:
+    std::string name_;
+    const PolyMesh* mesh_ = nullptr;
+    std::vector<T> internal_;
+    std::vector<T> boundaryValues_;
+    std::vector<BoundaryConditionPtr<T>> conditions_;
+    std::vector<BoundaryCoefficients<T>> coefficients_;
+};
+
+using VolScalarField = VolField<Scalar>;
+using VolVectorField = VolField<Vec3>;
+
+}  // namespace keelson

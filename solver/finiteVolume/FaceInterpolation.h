@@ -1,0 +1,48 @@
+#pragma once
+// Cell-to-face interpolation and face-flux helpers (explicit operators).
+
+#include <string>
+
+#include "solver/fields/VolField.h"
+
+namespace keelson {
+
+// Linear interpolation on internal faces, the boundary-condition value on boundary faces.
+// Result has one value per face.
+template <class T>
+std::vector<T> interpolateLinear(const VolField<T>& field);
+
+// Linear interpolation of a plain cell list; boundary faces take the owner's value.
+template <class T>
+std::vector<T> interpolateCells(const PolyMesh& mesh, const std::vector<T>& cells);
+
+// U_f · S_f on every face [m³/s].
+ScalarList faceFlux(const VolVectorField& U);
+ScalarList faceFlux(const PolyMesh& mesh, const VectorList& faceValues);
+
+// Σ_f ±F_f over each cell's faces (+ for owner, − for neighbour), empty patches skipped:
+// the volume integral of the divergence of a face flux.
+ScalarList surfaceSum(const PolyMesh& mesh, const ScalarList& faceValues);
+// Divergence (surfaceSum / V).
+ScalarList divergence(const PolyMesh& mesh, const ScalarList& faceValues);
+
+// Cell vector from face fluxes (least-squares inverse of the face projection):
+// U_P = (Σ S Sᵀ/|S|)⁻¹ Σ S F/|S|.
+VectorList reconstruct(const PolyMesh& mesh, const ScalarList& faceValues);
+
+// Convection schemes for face values of a transported quantity.
+enum class ConvectionScheme { Upwind, LinearUpwind, VanLeer, LimitedLinear, Linear };
+ConvectionScheme convectionSchemeFromString(const std::string& name);
+
+// Face values by the chosen scheme for flux direction `flux`; `gradient` is the cell
+// gradient of the field (needed by all but upwind and linear). Boundary faces take the
+// boundary value.
+ScalarList convectedFaceValues(const VolScalarField& field, const ScalarList& flux,
+                               ConvectionScheme scheme, const VectorList& gradient);
+VectorList convectedFaceValues(const VolVectorField& field, const ScalarList& flux,
+                               ConvectionScheme scheme, const std::vector<Tensor3>& gradient);
+
+// True for faces on empty patches (no part in the discretisation).
+std::vector<char> emptyFaceMask(const PolyMesh& mesh);
+
+}  // namespace keelson

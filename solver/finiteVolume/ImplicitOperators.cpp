@@ -1,0 +1,187 @@
+#include "solver/finiteVolume/ImplicitOperators.h"
+
+#include <algorithm>
+
+namespace keelson {
+
+namespace {
+
+Scalar projectGradient(const Vec3& k, const Vec3& grad) { return k.dot(grad); }
+Vec3 projectGradient(const Vec3& k, const Tensor3& grad) { return grad.transpose() * k; }
+
+}  // namespace
+
+template <class T>
+FvMatrix<T> ddtEuler(VolField<T>& field, const std::vector<T>& oldValues, const ScalarList& rho,
+                     const ScalarList& rhoOld, Scalar deltaT)
+{
+    FvMatrix<T> m(field);
+    const auto& V = field.mesh().cellVolumes();
+    const Scalar rDeltaT = 1.0 / deltaT;
+    for (Label c = 0; c < field.mesh().nCells(); ++c) {
+        m.diag()[c] = rho[c] * V[c] * rDeltaT;
+        m.source()[c] = rhoOld[c] * V[c] * rDeltaT * oldValues[c];
+    }
+    return m;
+}
+
+template <class T>
+FvMatrix<T> ddtBackward(VolField<T>& field, const std::vector<T>& old, const std::vector<T>& oldOld,
+                        const ScalarList& rho, const ScalarList& rhoOld,
+                        const ScalarList& rhoOldOld, Scalar deltaT, Scalar deltaT0)
+{
+    // Three-level backward difference on a variable step (coefficients of the quadratic
+    // through t⁰⁰, t⁰ and t, differentiated at t).
+    const Scalar c = 1.0 + deltaT / (deltaT + deltaT0);
+    const Scalar c00 = deltaT * deltaT / (deltaT0 * (deltaT + deltaT0));
+    const Scalar c0 = c + c00;
+    FvMatrix<T> m(field);
+    const auto& V = field.mesh().cellVolumes();
+    const Scalar rDeltaT = 1.0 / deltaT;
+    for (Label i = 0; i < field.mesh().nCells(); ++i) {
+        m.diag()[i] = c * rho[i] * V[i] * rDeltaT;
+        m.source()[i] = V[i] * rDeltaT * (c0 * rhoOld[i] * old[i] - c00 * rhoOldOld[i] * oldOld[i]);
+    }
+    return m;
+}
+
+template <class T>
+FvMatrix<T> convection(VolField<T>& field, const ScalarList& flux, ConvectionScheme scheme,
+                       GradientScheme gradientScheme)
+{
+    const PolyMesh& mesh = field.mesh();
+    FvMatrix<T> m(field);
+    m.setAsymmetric();
+    const auto& own = mesh.owner();
+    const auto& nei = mesh.neighbour();
+    const Label nInternal = mesh.nInternalFaces();
+    for (Label f = 0; f < nInternal; ++f) {
+        const Scalar F = flux[f];
+        const Scalar wUp = F >= 0 ? 1.0 : 0.0;
+        // Owner row gains F φ_f, neighbour row loses it; φ_f = w φ_P + (1 − w) φ_N.
+        m.diag()[own[f]] += F * wUp;
+        m.upper()[f] += F * (1.0 - wUp);
+        m.diag()[nei[f]] -= F * (1.0 - wUp);
+        m.lower()[f] -= F * wUp;
+    }
+    for (const Patch& p : mesh.patches()) {
+        if (p.type == PatchType::Empty) continue;
+        const Label pi = mesh.findPatch(p.name);
+        const auto& coeffs = field.coefficients(pi);
+        for (Label i = 0; i < p.size; ++i) {
+            const Label f = p.start + i;
+            m.internalCoeffs()[f - nInternal] += flux[f] * coeffs.internal[i];
+            m.boundaryCoeffs()[f - nInternal] -= flux[f] * coeffs.boundary[i];
+        }
+    }
+    if (scheme != ConvectionScheme::Upwind) {
+        // Deferred correction: the higher-order minus the upwind face value, explicit.
+        std::vector<T> high;
+        if constexpr (std::is_same_v<T, Scalar>) {
+            const VectorList g = scheme == ConvectionScheme::Linear
+                                     ? VectorList(mesh.nCells(), Vec3::Zero())
+                                     : gradient(field, gradientScheme);
+            high = convectedFaceValues(field, flux, scheme, g);
+        } else {
+            const std::vector<Tensor3> g = scheme == ConvectionScheme::Linear
+                                               ? std::vector<Tensor3>(mesh.nCells(), Tensor3::Zero())
+                                               : gradient(field, gradientScheme);
+            high = convectedFaceValues(field, flux, scheme, g);
+        }
+        const auto& x = field.internal();
+        for (Label f = 0; f < nInternal; ++f) {
+            const T& upwind = flux[f] >= 0 ? x[own[f]] : x[nei[f]];
+            const T correction = flux[f] * (high[f] - upwind);
+            m.source()[own[f]] -= correction;
+            m.source()[nei[f]] += correction;
+        }
+    }
+    return m;
+}
+
+template <class T>
+FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
+                              bool nonOrthogonalCorrection)
+{
+    const PolyMesh& mesh = field.mesh();
+    FvMatrix<T> m(field);
+    const auto& own = mesh.owner();
+    const auto& nei = mesh.neighbour();
+    const auto& magS = mesh.faceAreaMagnitudes();
+    const auto& delta = mesh.deltaCoeffs();
+    const Label nInternal = mesh.nInternalFaces();
+    for (Label f = 0; f < nInternal; ++f) {
+        const Scalar c = gammaFace[f] * magS[f] * delta[f];
+        m.diag()[own[f]] += c;
+        m.diag()[nei[f]] += c;
+        m.upper()[f] -= c;
+        m.lower()[f] -= c;
+    }
+    for (const Patch& p : mesh.patches()) {
+        if (p.type == PatchType::Empty) continue;
+        const auto& coeffs = field.coefficients(mesh.findPatch(p.name));
+        for (Label i = 0; i < p.size; ++i) {
+            const Label f = p.start + i;
+            // −Γ|S| snGrad with snGrad = δ((a − 1) φ_P + b).
+            const Scalar c = gammaFace[f] * magS[f] * delta[f];
+            m.internalCoeffs()[f - nInternal] += c * (oneValue<T>() - coeffs.internal[i]);
+            m.boundaryCoeffs()[f - nInternal] += c * coeffs.boundary[i];
+        }
+    }
+    if (nonOrthogonalCorrection) {
+        const auto grad = gradient(field);
+        const auto gradFaces = interpolateCells(mesh, grad);
+        const auto& k = mesh.nonOrthCorrectionVectors();
+        for (Label f = 0; f < nInternal; ++f) {
+            const T correction = gammaFace[f] * magS[f] * projectGradient(k[f], gradFaces[f]);
+            m.source()[own[f]] += correction;
+            m.source()[nei[f]] -= correction;
+        }
+    }
+    return m;
+}
+
+ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
+                         bool nonOrthogonalCorrection)
+{
+    const PolyMesh& mesh = field.mesh();
+    ScalarList flux(mesh.nFaces(), 0.0);
+    const auto& own = mesh.owner();
+    const auto& nei = mesh.neighbour();
+    const auto& magS = mesh.faceAreaMagnitudes();
+    const auto& delta = mesh.deltaCoeffs();
+    const auto& x = field.internal();
+    VectorList gradFaces;
+    if (nonOrthogonalCorrection) gradFaces = interpolateCells(mesh, gradient(field));
+    const auto& k = mesh.nonOrthCorrectionVectors();
+    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
+        flux[f] = gammaFace[f] * magS[f] * delta[f] * (x[nei[f]] - x[own[f]]);
+        if (nonOrthogonalCorrection) flux[f] += gammaFace[f] * magS[f] * k[f].dot(gradFaces[f]);
+    }
+    for (const Patch& p : mesh.patches()) {
+        if (p.type == PatchType::Empty) continue;
+        for (Label f = p.start; f < p.start + p.size; ++f) {
+            flux[f] = gammaFace[f] * magS[f] * delta[f] * (field.boundaryValue(f) - x[own[f]]);
+        }
+    }
+    return flux;
+}
+
+template FvMatrix<Scalar> ddtEuler(VolField<Scalar>&, const ScalarList&, const ScalarList&,
+                                   const ScalarList&, Scalar);
+template FvMatrix<Vec3> ddtEuler(VolField<Vec3>&, const VectorList&, const ScalarList&,
+                                 const ScalarList&, Scalar);
+template FvMatrix<Scalar> ddtBackward(VolField<Scalar>&, const ScalarList&, const ScalarList&,
+                                      const ScalarList&, const ScalarList&, const ScalarList&,
+                                      Scalar, Scalar);
+template FvMatrix<Vec3> ddtBackward(VolField<Vec3>&, const VectorList&, const VectorList&,
+                                    const ScalarList&, const ScalarList&, const ScalarList&,
+                                    Scalar, Scalar);
+template FvMatrix<Scalar> convection(VolField<Scalar>&, const ScalarList&, ConvectionScheme,
+                                     GradientScheme);
+template FvMatrix<Vec3> convection(VolField<Vec3>&, const ScalarList&, ConvectionScheme,
+                                   GradientScheme);
+template FvMatrix<Scalar> negativeLaplacian(VolField<Scalar>&, const ScalarList&, bool);
+template FvMatrix<Vec3> negativeLaplacian(VolField<Vec3>&, const ScalarList&, bool);
+
+}  // namespace keelson

@@ -1,0 +1,41 @@
+#pragma once
+// Implicit finite-volume operators: each returns the matrix of one term, to be added
+// into an equation. Conventions: the matrix represents the left-hand side, terms move
+// to the right-hand side through `source`.
+
+#include "solver/finiteVolume/FaceInterpolation.h"
+#include "solver/finiteVolume/FvMatrix.h"
+#include "solver/finiteVolume/Gradient.h"
+
+namespace keelson {
+
+// ∂(ρφ)/∂t, Euler implicit: (ρ φ − ρ⁰ φ⁰) V / Δt. ρ per cell (pass ones for φ alone).
+template <class T>
+FvMatrix<T> ddtEuler(VolField<T>& field, const std::vector<T>& oldValues, const ScalarList& rho,
+                     const ScalarList& rhoOld, Scalar deltaT);
+
+// ∂(ρφ)/∂t, second-order backward: (1.5 ρφ − 2 ρ⁰φ⁰ + 0.5 ρ⁰⁰φ⁰⁰) V / Δt for constant Δt
+// (the coefficients for a changing Δt are used when deltaT != deltaT0).
+template <class T>
+FvMatrix<T> ddtBackward(VolField<T>& field, const std::vector<T>& old, const std::vector<T>& oldOld,
+                        const ScalarList& rho, const ScalarList& rhoOld,
+                        const ScalarList& rhoOldOld, Scalar deltaT, Scalar deltaT0);
+
+// ∇·(F φ) with F the face (mass or volume) flux: implicit upwind, and the difference
+// to the chosen higher-order scheme as an explicit deferred correction.
+template <class T>
+FvMatrix<T> convection(VolField<T>& field, const ScalarList& flux, ConvectionScheme scheme,
+                       GradientScheme gradientScheme = GradientScheme::GaussLinear);
+
+// −∇·(Γ ∇φ) with Γ given on faces. The orthogonal part is implicit; with
+// `nonOrthogonalCorrection` the part along the correction vectors is explicit.
+template <class T>
+FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
+                              bool nonOrthogonalCorrection);
+
+// Face flux of Γ∇φ·S for the current field (the flux of the Laplacian that
+// negativeLaplacian discretises), e.g. the pressure flux after a pressure solve.
+ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
+                         bool nonOrthogonalCorrection);
+
+}  // namespace keelson

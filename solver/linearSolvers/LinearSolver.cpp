@@ -1,0 +1,296 @@
+#include "solver/linearSolvers/LinearSolver.h"
+
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace keelson {
+
+void CsrMatrix::multiply(const ScalarList& x, ScalarList& y) const
+{
+    y.resize(n);
+#pragma omp parallel for schedule(static)
+    for (Label i = 0; i < n; ++i) {
+        Scalar sum = diagonal[i] * x[i];
+        for (Label k = rowStart[i]; k < rowStart[i + 1]; ++k) sum += value[k] * x[column[k]];
+        y[i] = sum;
+    }
+}
+
+LduAddressing::LduAddressing(Label cells, const LabelList& owner, const LabelList& neighbour)
+    : nCells(cells)
+{
+    const Label nInternal = static_cast<Label>(neighbour.size());
+    LabelList count(nCells + 1, 0);
+    for (Label f = 0; f < nInternal; ++f) {
+        ++count[owner[f] + 1];
+        ++count[neighbour[f] + 1];
+    }
+    rowStart.assign(nCells + 1, 0);
+    for (Label i = 0; i < nCells; ++i) rowStart[i + 1] = rowStart[i] + count[i + 1];
+    column.assign(rowStart[nCells], 0);
+    entryFace.assign(rowStart[nCells], 0);
+    entryIsUpper.assign(rowStart[nCells], 0);
+    // Faces are in upper-triangular order, so filling rows face by face, lower entries
+    // (column = owner < row) first, keeps each row's columns ascending.
+    LabelList next(rowStart.begin(), rowStart.end() - 1);
+    for (Label f = 0; f < nInternal; ++f) {
+        const Label k = next[neighbour[f]]++;
+        column[k] = owner[f];
+        entryFace[k] = f;
+        entryIsUpper[k] = 0;
+    }
+    for (Label f = 0; f < nInternal; ++f) {
+        const Label k = next[owner[f]]++;
+        column[k] = neighbour[f];
+        entryFace[k] = f;
+        entryIsUpper[k] = 1;
+    }
+}
+
+void LduAddressing::fill(const ScalarList& diag, const ScalarList& upper, const ScalarList& lower,
+                         CsrMatrix& matrix) const
+{
+    matrix.n = nCells;
+    if (matrix.rowStart.size() != rowStart.size()) {
+        matrix.rowStart = rowStart;
+        matrix.column = column;
+        // Partner entries: the upper and lower entries of the same face.
+        LabelList upperEntry(upper.size()), lowerEntry(upper.size());
+        for (std::size_t k = 0; k < column.size(); ++k) {
+            (entryIsUpper[k] ? upperEntry : lowerEntry)[entryFace[k]] = static_cast<Label>(k);
+        }
+        matrix.transposeEntry.resize(column.size());
+        for (std::size_t k = 0; k < column.size(); ++k) {
+            const Label f = entryFace[k];
+            matrix.transposeEntry[k] = entryIsUpper[k] ? lowerEntry[f] : upperEntry[f];
+        }
+    }
+    matrix.diagonal = diag;
+    matrix.value.resize(column.size());
+#pragma omp parallel for schedule(static)
+    for (Label k = 0; k < static_cast<Label>(column.size()); ++k) {
+        matrix.value[k] = entryIsUpper[k] ? upper[entryFace[k]] : lower[entryFace[k]];
+    }
+}
+
+namespace {
+
+Scalar sumMagnitude(const ScalarList& v)
+{
+    Scalar s = 0;
+#pragma omp parallel for reduction(+ : s) schedule(static)
+    for (Label i = 0; i < static_cast<Label>(v.size()); ++i) s += std::abs(v[i]);
+    return s;
+}
+
+// OpenFOAM-style normalisation factor, so residuals are independent of the scale of the
+// equation and of the level of the solution.
+Scalar normFactor(const CsrMatrix& A, const ScalarList& x, const ScalarList& b,
+                  const ScalarList& Ax)
+{
+    const Label n = A.n;
+    Scalar mean = 0;
+    for (Label i = 0; i < n; ++i) mean += x[i];
+    mean = n > 0 ? mean / n : 0;
+    ScalarList rowSum(n);
+    ScalarList meanVec(n, mean);
+    A.multiply(meanVec, rowSum);
+    Scalar s = 0;
+    for (Label i = 0; i < n; ++i) s += std::abs(Ax[i] - rowSum[i]) + std::abs(b[i] - rowSum[i]);
+    return s + 1e-20;
+}
+
+// Diagonal incomplete factorisation: the DIC preconditioner for symmetric matrices and
+// DILU for asymmetric ones, M = (D* + L) D*⁻¹ (D* + U). Only D* is stored.
+ScalarList incompleteDiagonal(const CsrMatrix& A)
+{
+    ScalarList rD(A.diagonal);
+    for (Label i = 0; i < A.n; ++i) {
+        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
+            const Label j = A.column[k];
+            if (j >= i) break;
+            rD[i] -= A.value[k] * A.value[A.transposeEntry[k]] / rD[j];
+        }
+    }
+    for (Scalar& d : rD) d = 1.0 / d;
+    return rD;
+}
+
+void applyIncompletePreconditioner(const CsrMatrix& A, const ScalarList& rD, const ScalarList& r,
+                                   ScalarList& z)
+{
+    z.resize(A.n);
+    for (Label i = 0; i < A.n; ++i) {
+        Scalar s = r[i];
+        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
+            const Label j = A.column[k];
+            if (j >= i) break;
+            s -= A.value[k] * z[j];
+        }
+        z[i] = rD[i] * s;
+    }
+    for (Label i = A.n - 1; i >= 0; --i) {
+        Scalar s = 0;
+        for (Label k = A.rowStart[i + 1] - 1; k >= A.rowStart[i]; --k) {
+            const Label j = A.column[k];
+            if (j <= i) break;
+            s += A.value[k] * z[j];
+        }
+        z[i] -= rD[i] * s;
+    }
+}
+
+Scalar dot(const ScalarList& a, const ScalarList& b)
+{
+    Scalar s = 0;
+#pragma omp parallel for reduction(+ : s) schedule(static)
+    for (Label i = 0; i < static_cast<Label>(a.size()); ++i) s += a[i] * b[i];
+    return s;
+}
+
+bool converged(const SolverPerformance& perf, const LinearSolverSettings& settings)
+{
+    return perf.finalResidual < settings.tolerance ||
+           (settings.relTol > 0 && perf.finalResidual < settings.relTol * perf.initialResidual);
+}
+
+SolverPerformance preconditionedConjugateGradient(const CsrMatrix& A, ScalarList& x,
+                                                  const ScalarList& b,
+                                                  const LinearSolverSettings& settings)
+{
+    SolverPerformance perf;
+    perf.solver = "PCG";
+    const Label n = A.n;
+    ScalarList r(n), z(n), p(n), q(n);
+    A.multiply(x, q);
+    const Scalar norm = normFactor(A, x, b, q);
+    for (Label i = 0; i < n; ++i) r[i] = b[i] - q[i];
+    perf.initialResidual = perf.finalResidual = sumMagnitude(r) / norm;
+    if (perf.finalResidual < settings.tolerance && settings.minIterations == 0) {
+        perf.converged = true;
+        return perf;
+    }
+    const ScalarList rD = incompleteDiagonal(A);
+    Scalar rzOld = 0;
+    while (perf.iterations < settings.maxIterations) {
+        applyIncompletePreconditioner(A, rD, r, z);
+        const Scalar rz = dot(r, z);
+        if (perf.iterations == 0) {
+            p = z;
+        } else {
+            const Scalar beta = rz / rzOld;
+            for (Label i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+        }
+        rzOld = rz;
+        A.multiply(p, q);
+        const Scalar pq = dot(p, q);
+        if (pq == 0) break;
+        const Scalar alpha = rz / pq;
+        for (Label i = 0; i < n; ++i) {
+            x[i] += alpha * p[i];
+            r[i] -= alpha * q[i];
+        }
+        ++perf.iterations;
+        perf.finalResidual = sumMagnitude(r) / norm;
+        if (perf.iterations >= settings.minIterations && converged(perf, settings)) break;
+    }
+    perf.converged = converged(perf, settings);
+    return perf;
+}
+
+SolverPerformance biConjugateGradientStabilised(const CsrMatrix& A, ScalarList& x,
+                                                const ScalarList& b,
+                                                const LinearSolverSettings& settings)
+{
+    SolverPerformance perf;
+    perf.solver = "PBiCGStab";
+    const Label n = A.n;
+    ScalarList r(n), r0(n), p(n, 0.0), v(n, 0.0), y(n), s(n), zs(n), t(n);
+    A.multiply(x, t);
+    const Scalar norm = normFactor(A, x, b, t);
+    for (Label i = 0; i < n; ++i) r[i] = b[i] - t[i];
+    perf.initialResidual = perf.finalResidual = sumMagnitude(r) / norm;
+    if (perf.finalResidual < settings.tolerance && settings.minIterations == 0) {
+        perf.converged = true;
+        return perf;
+    }
+    const ScalarList rD = incompleteDiagonal(A);
+    r0 = r;
+    Scalar rho = 1, alpha = 1, omega = 1;
+    while (perf.iterations < settings.maxIterations) {
+        const Scalar rhoNew = dot(r0, r);
+        if (rhoNew == 0) break;
+        const Scalar beta = (rhoNew / rho) * (alpha / omega);
+        rho = rhoNew;
+        for (Label i = 0; i < n; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
+        applyIncompletePreconditioner(A, rD, p, y);
+        A.multiply(y, v);
+        const Scalar r0v = dot(r0, v);
+        if (r0v == 0) break;
+        alpha = rho / r0v;
+        for (Label i = 0; i < n; ++i) s[i] = r[i] - alpha * v[i];
+        ++perf.iterations;
+        perf.finalResidual = sumMagnitude(s) / norm;
+        if (perf.iterations >= settings.minIterations && converged(perf, settings)) {
+            for (Label i = 0; i < n; ++i) x[i] += alpha * y[i];
+            break;
+        }
+        applyIncompletePreconditioner(A, rD, s, zs);
+        A.multiply(zs, t);
+        const Scalar tt = dot(t, t);
+        omega = tt > 0 ? dot(t, s) / tt : 0;
+        for (Label i = 0; i < n; ++i) {
+            x[i] += alpha * y[i] + omega * zs[i];
+            r[i] = s[i] - omega * t[i];
+        }
+        perf.finalResidual = sumMagnitude(r) / norm;
+        if (perf.iterations >= settings.minIterations && converged(perf, settings)) break;
+        if (omega == 0) break;
+    }
+    perf.converged = converged(perf, settings);
+    return perf;
+}
+
+SolverPerformance symmetricGaussSeidel(const CsrMatrix& A, ScalarList& x, const ScalarList& b,
+                                       const LinearSolverSettings& settings)
+{
+    SolverPerformance perf;
+    perf.solver = "symGaussSeidel";
+    const Label n = A.n;
+    ScalarList Ax(n), r(n);
+    A.multiply(x, Ax);
+    const Scalar norm = normFactor(A, x, b, Ax);
+    for (Label i = 0; i < n; ++i) r[i] = b[i] - Ax[i];
+    perf.initialResidual = perf.finalResidual = sumMagnitude(r) / norm;
+    auto sweep = [&](Label i) {
+        Scalar s = b[i];
+        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) s -= A.value[k] * x[A.column[k]];
+        x[i] = s / A.diagonal[i];
+    };
+    while (perf.iterations < settings.maxIterations &&
+           (perf.iterations < settings.minIterations || !converged(perf, settings))) {
+        for (Label i = 0; i < n; ++i) sweep(i);
+        for (Label i = n - 1; i >= 0; --i) sweep(i);
+        ++perf.iterations;
+        A.multiply(x, Ax);
+        for (Label i = 0; i < n; ++i) r[i] = b[i] - Ax[i];
+        perf.finalResidual = sumMagnitude(r) / norm;
+    }
+    perf.converged = converged(perf, settings);
+    return perf;
+}
+
+}  // namespace
+
+SolverPerformance solveLinearSystem(const CsrMatrix& A, ScalarList& x, const ScalarList& b,
+                                    const LinearSolverSettings& settings)
+{
+    if (settings.method == "PCG") return preconditionedConjugateGradient(A, x, b, settings);
+    if (settings.method == "PBiCGStab") return biConjugateGradientStabilised(A, x, b, settings);
+    if (settings.method == "symGaussSeidel") return symmetricGaussSeidel(A, x, b, settings);
+    throw std::invalid_argument("unknown linear solver '" + settings.method +
+                                "' (valid: PCG, PBiCGStab, symGaussSeidel)");
+}
+
+}  // namespace keelson

@@ -1,0 +1,104 @@
+#include "solver/twoPhase/AlphaTransport.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/finiteVolume/Gradient.h"
+#include "solver/twoPhase/MulesLimiter.h"
+
+namespace keelson {
+
+ScalarList interfaceNormalFlux(const VolScalarField& alpha)
+{
+    const PolyMesh& mesh = alpha.mesh();
+    const VectorList gradAlpha = gradient(alpha);
+    const VectorList gradAlphaFaces = interpolateCells(mesh, gradAlpha);
+    // δ_N keeps n̂ finite where α is uniform; scaled with the mean cell size as is usual.
+    const Scalar meanVolume = mesh.totalVolume() / mesh.nCells();
+    const Scalar deltaN = 1e-8 / std::cbrt(meanVolume);
+    ScalarList nHatFlux(mesh.nFaces(), 0.0);
+    const auto& S = mesh.faceAreas();
+    for (Label f = 0; f < mesh.nFaces(); ++f) {
+        nHatFlux[f] = gradAlphaFaces[f].dot(S[f]) / (gradAlphaFaces[f].norm() + deltaN);
+    }
+    return nHatFlux;
+}
+
+namespace {
+
+void updateBoundary(VolScalarField& alpha, const ScalarList& phi)
+{
+    BoundaryContext context;
+    context.faceFlux = &phi;
+    alpha.correctBoundaryConditions(context);
+}
+
+// One explicit MULES step of length dt from alphaStart; returns the limited flux of α.
+ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const ScalarList& phi,
+                     Scalar dt, const AlphaSettings& settings)
+{
+    const PolyMesh& mesh = alpha.mesh();
+    const Label nInternal = mesh.nInternalFaces();
+    const auto& own = mesh.owner();
+    const auto& nei = mesh.neighbour();
+    const auto& magS = mesh.faceAreaMagnitudes();
+
+    ScalarList alphaFlux(mesh.nFaces(), 0.0);
+    for (int corr = 0; corr < settings.nAlphaCorr; ++corr) {
+        updateBoundary(alpha, phi);
+        const VectorList grad = gradient(alpha);
+        const ScalarList alphaFaces = convectedFaceValues(alpha, phi, settings.scheme, grad);
+        const ScalarList alphaLinear = interpolateLinear(alpha);
+        const ScalarList nHatFlux = interfaceNormalFlux(alpha);
+
+        Scalar maxPhic = 0;
+        for (Label f = 0; f < mesh.nFaces(); ++f) {
+            if (magS[f] > 0) maxPhic = std::max(maxPhic, std::abs(phi[f]) / magS[f]);
+        }
+        ScalarList lowFlux(mesh.nFaces()), antidiffusive(mesh.nFaces(), 0.0);
+        const auto& a = alpha.internal();
+        for (Label f = 0; f < nInternal; ++f) {
+            const Scalar phic = std::min(settings.cAlpha * std::abs(phi[f]) / magS[f], maxPhic);
+            const Scalar phir = phic * nHatFlux[f];
+            const Scalar high = phi[f] * alphaFaces[f] +
+                                phir * alphaLinear[f] * (1.0 - alphaLinear[f]);
+            lowFlux[f] = phi[f] * (phi[f] >= 0 ? a[own[f]] : a[nei[f]]);
+            antidiffusive[f] = high - lowFlux[f];
+        }
+        // Boundary faces carry the boundary value; compression acts only inside.
+        for (Label f = nInternal; f < mesh.nFaces(); ++f) {
+            lowFlux[f] = phi[f] * alpha.boundaryValue(f);
+        }
+        const ScalarList lambda = mulesLimiter(mesh, alphaStart, lowFlux, antidiffusive, dt,
+                                               MulesBounds{0.0, 1.0}, settings.nLimiterIter);
+        for (Label f = 0; f < mesh.nFaces(); ++f) {
+            alphaFlux[f] = lowFlux[f] + lambda[f] * antidiffusive[f];
+        }
+        // α = α⁰ − Δt/V Σ ±φ_α, restarting from the start of the step each correction.
+        const ScalarList divFlux = divergence(mesh, alphaFlux);
+        auto& x = alpha.internal();
+        for (Label c = 0; c < mesh.nCells(); ++c) x[c] = alphaStart[c] - dt * divFlux[c];
+    }
+    updateBoundary(alpha, phi);
+    return alphaFlux;
+}
+
+}  // namespace
+
+ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const ScalarList& phi,
+                        Scalar deltaT, const AlphaSettings& settings)
+{
+    const int nSub = std::max(settings.nAlphaSubCycles, 1);
+    if (nSub == 1) return mulesStep(alpha, alphaOld, phi, deltaT, settings);
+    const Scalar dt = deltaT / nSub;
+    ScalarList total(alpha.mesh().nFaces(), 0.0);
+    ScalarList start = alphaOld;
+    for (int s = 0; s < nSub; ++s) {
+        const ScalarList flux = mulesStep(alpha, start, phi, dt, settings);
+        for (std::size_t f = 0; f < total.size(); ++f) total[f] += flux[f] / nSub;
+        start = alpha.internal();
+    }
+    return total;
+}
+
+}  // namespace keelson

@@ -1,0 +1,31 @@
+#pragma once
+// Explicit transport of the volume fraction α with interface compression, reference
+// eq. (3):  ∂α/∂t + ∇·(α u) + ∇·(α (1 − α) u_r) = 0,
+// with the compression velocity u_r = c_α |u| n̂ (n̂ the interface normal ∇α/|∇α|) taken
+// on faces as the flux φ_r = min(c_α |φ|/|S|, max|φ|/|S|) n̂_f·S_f. The convective flux
+// uses a TVD scheme (van Leer by default), the compression flux linear interpolation,
+// and the MULES limiter keeps 0 ≤ α ≤ 1.
+
+#include "solver/fields/VolField.h"
+#include "solver/finiteVolume/FaceInterpolation.h"
+
+namespace keelson {
+
+struct AlphaSettings {
+    int nAlphaCorr = 2;        // flux re-evaluations per (sub-)step
+    int nAlphaSubCycles = 1;   // sub-steps per time step
+    Scalar cAlpha = 1.0;       // compression coefficient
+    int nLimiterIter = 3;      // MULES limiter iterations
+    ConvectionScheme scheme = ConvectionScheme::VanLeer;
+};
+
+// Advances α over Δt in place from `alphaOld` (cell values at the start of the step),
+// with volumetric flux φ. Returns the face flux of α [m³/s] averaged over the step,
+// from which the mass flux ρφ = φ_α (ρ₁ − ρ₂) + φ ρ₂ is formed.
+ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const ScalarList& phi,
+                        Scalar deltaT, const AlphaSettings& settings);
+
+// Interface normal on faces n̂_f·S_f (zero where ∇α vanishes).
+ScalarList interfaceNormalFlux(const VolScalarField& alpha);
+
+}  // namespace keelson
