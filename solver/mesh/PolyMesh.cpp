@@ -6,6 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+// cross() is declared by Eigen/Core but defined in Eigen/Geometry.
+#include <Eigen/Geometry>
+
 namespace keelson {
 
 const char* toString(PatchType type)
