@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <Eigen/LU>
+
 #include "solver/finiteVolume/FaceInterpolation.h"
 
 namespace keelson {
