@@ -9,46 +9,15 @@
 #include <gtest/gtest.h>
 
 #include "solver/mesh/BlockMesher.h"
+#include "tests/unit/solver/BlockMesherTestCases.h"
 
 namespace keelson {
 namespace {
 
 using ::testing::HasSubstr;
 
-// The eight vertices of an axis-aligned box, in blockMesh's order.
-VectorList boxVertices(const Vec3& lo, const Vec3& hi)
-{
-    return {{lo.x(), lo.y(), lo.z()}, {hi.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), lo.z()},
-            {lo.x(), hi.y(), lo.z()}, {lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()},
-            {hi.x(), hi.y(), hi.z()}, {lo.x(), hi.y(), hi.z()}};
-}
-
-// OpenFOAM's interFoam laminar damBreak tutorial (system/blockMeshDict, v1912).
-BlockMeshDescription damBreakDescription()
-{
-    BlockMeshDescription d;
-    d.convertToMeters = 0.146;
-    const Scalar xs[4] = {0, 2, 2.16438, 4};
-    const Scalar ys[3] = {0, 0.32876, 4};
-    for (Scalar z : {0.0, 0.1}) {
-        for (Scalar y : ys) {
-            for (Scalar x : xs) d.vertices.emplace_back(x, y, z);
-        }
-    }
-    d.blocks = {{{0, 1, 5, 4, 12, 13, 17, 16}, {23, 8, 1}, {1, 1, 1}},
-                {{2, 3, 7, 6, 14, 15, 19, 18}, {19, 8, 1}, {1, 1, 1}},
-                {{4, 5, 9, 8, 16, 17, 21, 20}, {23, 42, 1}, {1, 1, 1}},
-                {{5, 6, 10, 9, 17, 18, 22, 21}, {4, 42, 1}, {1, 1, 1}},
-                {{6, 7, 11, 10, 18, 19, 23, 22}, {19, 42, 1}, {1, 1, 1}}};
-    d.patches = {
-        {"leftWall", PatchType::Wall, {{0, 12, 16, 4}, {4, 16, 20, 8}}},
-        {"rightWall", PatchType::Wall, {{7, 19, 15, 3}, {11, 23, 19, 7}}},
-        {"lowerWall",
-         PatchType::Wall,
-         {{0, 1, 13, 12}, {1, 5, 17, 13}, {5, 6, 18, 17}, {2, 14, 18, 6}, {2, 3, 15, 14}}},
-        {"atmosphere", PatchType::Patch, {{8, 20, 21, 9}, {9, 21, 22, 10}, {10, 22, 23, 11}}}};
-    return d;
-}
+using testing::boxVertices;
+using testing::damBreakDescription;
 
 // Sum of each cell's outward area vectors; zero for a closed cell.
 VectorList cellAreaSums(const PolyMesh& mesh)
