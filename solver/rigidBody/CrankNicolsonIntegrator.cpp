@@ -9,6 +9,7 @@ RigidBodyState CrankNicolsonIntegrator::advance(const RigidBodyDynamics& dynamic
 {
     checkTimeStep(dt);
     const MotionConstraint& constraint = dynamics.constraint();
+    const Scalar length = dynamics.properties().characteristicLength();
     const RigidBodyLoad midLoad = 0.5 * (start.externalLoad + endExternalLoad);
     const Velocities v0 = velocities(start.state);
 
@@ -21,7 +22,7 @@ RigidBodyState CrankNicolsonIntegrator::advance(const RigidBodyDynamics& dynamic
         const Velocities midVelocities = velocities(mid);
         RigidBodyState endState = drift(constraint, start.state, midVelocities, dt);
         const Velocities next = constrained(constraint, endState, kick(v0, mid, a, dt));
-        const bool done = converged(end, next, v0);
+        const bool done = converged(end, next, v0, length);
         end = next;
         if (done) {
             endState.linearVelocity = endState.toBody(end.linear);

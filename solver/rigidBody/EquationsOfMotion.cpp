@@ -42,7 +42,7 @@ BodyAcceleration solveEquationsOfMotion(const RigidBodyProperties& properties,
     const Vector6 rhs = bodyLoad(state, earthLoad) - coriolisCentripetalTerms(properties, state);
     Vector6 nuDot = Vector6::Zero();
     if (constraint.allDegreesFree()) {
-        nuDot = mass.ldlt().solve(rhs);
+        nuDot = properties.inverseMassMatrix() * rhs;
     } else if (constraint.freeCount() > 0) {
         using Reduced = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
         using ReducedVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>;

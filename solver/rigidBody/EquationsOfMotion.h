@@ -15,8 +15,8 @@
 //
 // The body-axes load tau comes from the earth-axes force and moment about O by the
 // projection (11)-(12): F = R^T F_e, M = R^T M_e (R^T = J1^{-1}). M is symmetric
-// positive definite, so the 6x6 system is solved by LDL^T; with constraints the reduced
-// system of MotionConstraint.h is solved instead.
+// positive definite and constant; its inverse is formed once (RigidBodyProperties). With
+// constraints the reduced system of MotionConstraint.h is solved by LDL^T instead.
 
 #include "solver/core/Types.h"
 #include "solver/rigidBody/MotionConstraint.h"

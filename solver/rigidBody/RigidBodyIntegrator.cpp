@@ -47,13 +47,15 @@ RigidBodyIntegrator::Velocities RigidBodyIntegrator::kick(const Velocities& v,
 }
 
 bool RigidBodyIntegrator::converged(const Velocities& previous, const Velocities& next,
-                                    const Velocities& start)
+                                    const Velocities& start, Scalar length)
 {
-    const auto small = [](const Vec3& change, const Vec3& a, const Vec3& b) {
-        return change.norm() <= tolerance * std::max(a.norm(), b.norm());
+    const auto size = [length](const Vec3& linear, const Vec3& angular) {
+        return linear.norm() + length * angular.norm();
     };
-    return small(next.linear - previous.linear, next.linear, start.linear) &&
-           small(next.angular - previous.angular, next.angular, start.angular);
+    const Scalar change = size(next.linear - previous.linear, next.angular - previous.angular);
+    const Scalar scale = size(next.linear, next.angular) + size(start.linear, start.angular) +
+                         size(next.linear - start.linear, next.angular - start.angular);
+    return change <= tolerance * scale;
 }
 
 void RigidBodyIntegrator::throwNotConverged(const RigidBodyState& start, Scalar dt) const

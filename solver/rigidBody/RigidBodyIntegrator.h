@@ -82,11 +82,14 @@ protected:
                            const BodyAcceleration& acceleration, Scalar time);
 
     // Fixed-point iteration on the end-of-step velocities: at most maxIterations sweeps,
-    // converged when both changes fall below `tolerance` relative to the velocities.
+    // converged when |dV| + L |dv2| between sweeps is below `tolerance` times the same
+    // measure of the velocities and of their change over the step (L:
+    // RigidBodyProperties::characteristicLength), so round-off in either part cannot stall
+    // the test.
     static constexpr int maxIterations = 100;
     static constexpr Scalar tolerance = 1e-13;
     static bool converged(const Velocities& previous, const Velocities& next,
-                          const Velocities& start);
+                          const Velocities& start, Scalar length);
     [[noreturn]] void throwNotConverged(const RigidBodyState& start, Scalar dt) const;
     void checkTimeStep(Scalar dt) const;
 };

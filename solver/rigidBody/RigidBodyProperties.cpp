@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 namespace keelson {
@@ -92,12 +93,18 @@ RigidBodyProperties::RigidBodyProperties(Scalar mass, const Vec3& centreOfRotati
     massMatrix_.topRightCorner<3, 3>() = -mass * s;
     massMatrix_.bottomLeftCorner<3, 3>() = mass * s;
     massMatrix_.bottomRightCorner<3, 3>() = inertiaO_;
+    inverseMassMatrix_ = massMatrix_.ldlt().solve(Matrix6::Identity());
 }
 
 Vec3 RigidBodyProperties::principalMomentsAboutCentreOfGravity() const
 {
     return Eigen::SelfAdjointEigenSolver<Tensor3>(inertiaG_, Eigen::EigenvaluesOnly)
         .eigenvalues();
+}
+
+Scalar RigidBodyProperties::characteristicLength() const
+{
+    return std::sqrt(inertiaG_.trace() / (2 * mass_)) + cogOffset_.norm();
 }
 
 Tensor3 RigidBodyProperties::inertiaTensor(Scalar ixx, Scalar iyy, Scalar izz, Scalar ixy,

@@ -79,8 +79,14 @@ public:
     Scalar iyz() const { return -inertiaO_(1, 2); }
     Scalar ixz() const { return -inertiaO_(0, 2); }
 
+    // sqrt(trace(I_G) / (2 m)) + |r_g|: the rms distance of the mass from G plus the
+    // offset of G, the length that makes angular velocities comparable with linear ones.
+    Scalar characteristicLength() const;
+
     // M of eq. (13), see above.
     const Matrix6& massMatrix() const { return massMatrix_; }
+    // Its inverse (computed once by LDL^T; M is symmetric positive definite).
+    const Matrix6& inverseMassMatrix() const { return inverseMassMatrix_; }
 
 private:
     Scalar mass_;
@@ -89,6 +95,7 @@ private:
     Tensor3 inertiaO_;
     Tensor3 inertiaG_;
     Matrix6 massMatrix_;
+    Matrix6 inverseMassMatrix_;
 };
 
 // S(a), the cross-product matrix: S(a) b = a x b.

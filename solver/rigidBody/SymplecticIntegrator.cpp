@@ -9,6 +9,7 @@ RigidBodyState SymplecticIntegrator::advance(const RigidBodyDynamics& dynamics,
 {
     checkTimeStep(dt);
     const MotionConstraint& constraint = dynamics.constraint();
+    const Scalar length = dynamics.properties().characteristicLength();
     const Velocities v0 = velocities(start.state);
     const Velocities half = constrained(
         constraint, start.state, kick(v0, start.state, start.acceleration, 0.5 * dt));
@@ -22,7 +23,7 @@ RigidBodyState SymplecticIntegrator::advance(const RigidBodyDynamics& dynamics,
         end.angularVelocity = trial.angular;
         const BodyAcceleration a = dynamics.acceleration(end, endExternalLoad);
         const Velocities next = constrained(constraint, end, kick(half, end, a, 0.5 * dt));
-        const bool done = converged(trial, next, v0);
+        const bool done = converged(trial, next, v0, length);
         trial = next;
         if (done) {
             end.linearVelocity = end.toBody(trial.linear);
