@@ -63,13 +63,13 @@ GridConvergenceResult gridConvergence(Scalar fine, Scalar medium, Scalar coarse,
     if (!std::isfinite(fine) || !std::isfinite(medium) || !std::isfinite(coarse)) {
         invalid("the three solutions must be finite numbers");
     }
-    if (!(r21 > 1) || !(r32 > 1) || !std::isfinite(r21) || !std::isfinite(r32)) {
+    if (!std::isfinite(r21) || !std::isfinite(r32) || !(r21 > 1) || !(r32 > 1)) {
         std::ostringstream s;
         s << "the refinement ratios must exceed 1 (coarse h / fine h), got r21 = " << r21
           << ", r32 = " << r32;
         invalid(s.str());
     }
-    if (!(safetyFactor > 0) || !std::isfinite(safetyFactor)) {
+    if (!std::isfinite(safetyFactor) || !(safetyFactor > 0)) {
         std::ostringstream s;
         s << "the safety factor F_s must be positive, got " << safetyFactor;
         invalid(s.str());

@@ -10,7 +10,7 @@ namespace {
 
 void requirePositive(Scalar value, const char* name, const char* where)
 {
-    if (!(value > 0) || !std::isfinite(value)) {
+    if (!std::isfinite(value) || !(value > 0)) {
         std::ostringstream s;
         s << where << ": " << name << " must be positive and finite, got " << value;
         throw std::invalid_argument(s.str());
@@ -44,7 +44,7 @@ Scalar resistanceCoefficient(Scalar resistance, Scalar density, Scalar speed,
 
 Scalar ittc1957FrictionCoefficient(Scalar reynolds)
 {
-    if (!(reynolds > 100.0) || !std::isfinite(reynolds)) {
+    if (!std::isfinite(reynolds) || !(reynolds > 100.0)) {
         std::ostringstream s;
         s << "ittc1957FrictionCoefficient: the Reynolds number must exceed 100 (the line "
           << "0.075 / (log10 Re - 2)^2 is singular at Re = 100), got " << reynolds;

@@ -11,7 +11,7 @@ namespace {
 
 void requirePositive(Scalar value, const char* name, const char* where)
 {
-    if (!(value > 0) || !std::isfinite(value)) {
+    if (!std::isfinite(value) || !(value > 0)) {
         std::ostringstream s;
         s << where << ": " << name << " must be positive and finite, got " << value;
         throw std::invalid_argument(s.str());

@@ -90,10 +90,10 @@ ActuatorDiskDistribution buildActuatorDiskDistribution(const ActuatorDisk& disk,
                                                        const PolyMesh& mesh,
                                                        const DiskQuadratureSettings& settings)
 {
-    if (settings.pointsPerCellWidth < 1 || settings.maxLines < 1) {
+    if (settings.linesPerCellWidth < 1 || settings.maxLines < 1) {
         throw std::invalid_argument(
-            "ActuatorDisk quadrature: pointsPerCellWidth and maxLines must be at least 1, got " +
-            std::to_string(settings.pointsPerCellWidth) + " and " +
+            "ActuatorDisk quadrature: linesPerCellWidth and maxLines must be at least 1, got " +
+            std::to_string(settings.linesPerCellWidth) + " and " +
             std::to_string(settings.maxLines));
     }
     const ActuatorDiskGeometry& g = disk.geometry();
@@ -131,7 +131,7 @@ ActuatorDiskDistribution buildActuatorDiskDistribution(const ActuatorDisk& disk,
     ActuatorDiskDistribution result;
     if (cellSize == std::numeric_limits<Scalar>::max()) return result;  // disk off the mesh
 
-    Scalar spacing = cellSize / settings.pointsPerCellWidth;
+    Scalar spacing = cellSize / settings.linesPerCellWidth;
     QuadratureRule radial = radialRule(g.hubRadius, g.tipRadius, spacing);
     int nAzimuth = azimuthalLines(g.tipRadius, spacing);
     while (radial.nodes.size() * static_cast<std::size_t>(nAzimuth) > settings.maxLines) {

@@ -11,10 +11,12 @@
 //     thickness, to the in-plane line spacing across the radius and azimuth -- and a disk
 //     thinner than a cell needs nothing special;
 //   * the sum over cells is the quadrature of the whole annulus: T and Q to the quadrature
-//     error (below 1e-5 relative for any spacing), with no rescaling. Parts of the disk outside the mesh
-//     (inside a hull, beyond a symmetry plane) are missing; the captured fractions say how
-//     much.
-// Lines are spaced at (cell size) / pointsPerCellWidth in the disk plane, the cell size
+//     error (below 1e-5 relative for any spacing), with no rescaling. The torque that the
+//     momentum equation receives, with the cell centres as lever arms, differs from Q by
+//     8e-4, 3e-4, 4e-5 relative on meshes with 4, 8, 16 cells across R_P - R_H. Parts of
+//     the disk outside the mesh (inside a hull, beyond a symmetry plane) are missing; the
+//     captured fractions say how much.
+// Lines are spaced at (cell size) / linesPerCellWidth in the disk plane, the cell size
 // being the smallest cube root of the volume of the cells the disk may touch. The line
 // pattern is fixed in body axes, so on a mesh that moves with the body every cell force
 // turns with it exactly.
@@ -33,9 +35,11 @@ class PolyMesh;
 
 struct DiskQuadratureSettings {
     // Lines per cell width in the radial and azimuthal directions. More lines resolve the
-    // share of each cut cell better; the totals do not depend on it beyond the quadrature
-    // error.
-    int pointsPerCellWidth = 4;
+    // share of each cut cell better (at first order or better in the spacing: on a mesh with
+    // 4 cells across R_P - R_H, 3.7 % of the force, in the L1 sense, sits in a neighbouring
+    // cell with 4 lines per cell, 1.4 % with 8, 0.5 % with 16; see the verification test).
+    // The totals do not depend on it beyond the quadrature error.
+    int linesPerCellWidth = 4;
     // Upper bound on the number of lines; the spacing grows to keep within it (the
     // smallest rule has 96 lines).
     std::size_t maxLines = 1'000'000;
@@ -58,7 +62,7 @@ struct ActuatorDiskDistribution {
 };
 
 // Builds the distribution for the disk at its current body pose on the mesh's current
-// geometry. Throws std::invalid_argument for pointsPerCellWidth < 1 or maxLines < 1.
+// geometry. Throws std::invalid_argument for linesPerCellWidth < 1 or maxLines < 1.
 ActuatorDiskDistribution buildActuatorDiskDistribution(const ActuatorDisk& disk,
                                                        const PolyMesh& mesh,
                                                        const DiskQuadratureSettings& settings);

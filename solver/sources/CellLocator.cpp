@@ -13,6 +13,16 @@ namespace {
 constexpr Scalar relativeTolerance = 1e-9;
 constexpr Scalar infinity = std::numeric_limits<Scalar>::infinity();
 
+// num / den, or +-infinity where the quotient would exceed 1e300 (den zero or denormal):
+// segment parameters that large mean "never" and must not raise an overflow trap.
+Scalar safeRatio(Scalar num, Scalar den)
+{
+    if (std::abs(num) / 1e300 >= std::abs(den)) {
+        return (num >= 0) == (den >= 0) ? infinity : -infinity;
+    }
+    return num / den;
+}
+
 bool lexicographicallyPositive(const Vec3& v)
 {
     if (v.x() != 0) return v.x() > 0;
@@ -150,8 +160,8 @@ void CellLocator::clipSegment(const Vec3& start, const Vec3& end,
             if (start[d] < region_.min[d] || start[d] > region_.max[d]) return;
             continue;
         }
-        Scalar a = (region_.min[d] - start[d]) / direction[d];
-        Scalar b = (region_.max[d] - start[d]) / direction[d];
+        Scalar a = safeRatio(region_.min[d] - start[d], direction[d]);
+        Scalar b = safeRatio(region_.max[d] - start[d], direction[d]);
         if (a > b) std::swap(a, b);
         tEnter = std::max(tEnter, a);
         tExit = std::min(tExit, b);
@@ -171,8 +181,8 @@ void CellLocator::clipSegment(const Vec3& start, const Vec3& end,
         }
         step[d] = direction[d] > 0 ? 1 : -1;
         const Scalar boundary = region_.min[d] + (bin[d] + (step[d] > 0 ? 1 : 0)) * binSize_[d];
-        tNext[d] = (boundary - start[d]) / direction[d];
-        tDelta[d] = binSize_[d] / std::abs(direction[d]);
+        tNext[d] = safeRatio(boundary - start[d], direction[d]);
+        tDelta[d] = safeRatio(binSize_[d], std::abs(direction[d]));
     }
     while (true) {
         const auto& cellsInBin = bins_[binIndex(bin)];
@@ -203,7 +213,7 @@ void CellLocator::clipSegment(const Vec3& start, const Vec3& end,
                 }
                 continue;
             }
-            const Scalar crossing = -height / rate;
+            const Scalar crossing = safeRatio(-height, rate);
             if (rate > 0) {
                 t1 = std::min(t1, crossing);
             } else {

@@ -26,7 +26,7 @@ PropellerLoading PropellerLoading::fromOpenWater(OpenWaterTable table, Scalar di
                                                  Scalar revolutionsPerSecond, Scalar density)
 {
     auto requirePositive = [](Scalar value, const char* name) {
-        if (!(value > 0) || !std::isfinite(value)) {
+        if (!std::isfinite(value) || !(value > 0)) {
             std::ostringstream s;
             s << "PropellerLoading: " << name << " must be positive and finite, got " << value;
             throw std::invalid_argument(s.str());

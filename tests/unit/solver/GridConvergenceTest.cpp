@@ -84,6 +84,7 @@ TEST(GridConvergence, RejectsDegenerateInput)
     EXPECT_THROW(gridConvergence(1.0, 1.1, 1.3, 1.0), std::invalid_argument);  // r = 1
     EXPECT_THROW(gridConvergence(1.0, 1.1, 1.3, 2.0, 0.0), std::invalid_argument);
     EXPECT_THROW(gridConvergence(1.0, std::nan(""), 1.3, 2.0), std::invalid_argument);
+    EXPECT_THROW(gridConvergence(1.0, 1.1, 1.3, std::nan("")), std::invalid_argument);
     // C1 = 0: the relative errors are undefined but the rest is reported.
     const GridConvergenceResult zero = gridConvergence(0.0, 0.1, 0.3, 2.0);
     EXPECT_FALSE(zero.approximateRelativeError.has_value());

@@ -29,6 +29,7 @@ TEST(Ittc1957, FrictionLineFallsWithReynoldsNumber)
     }
     EXPECT_THROW(ittc1957FrictionCoefficient(100.0), std::invalid_argument);
     EXPECT_THROW(ittc1957FrictionCoefficient(-1.0), std::invalid_argument);
+    EXPECT_THROW(ittc1957FrictionCoefficient(std::nan("")), std::invalid_argument);
 }
 
 TEST(Ittc1957, KcsSimilarityNumbers)

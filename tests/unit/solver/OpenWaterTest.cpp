@@ -22,10 +22,10 @@ TEST(OpenWater, CoefficientsAgainstHandValues)
     EXPECT_NEAR(thrustCoefficient(4.321, rho, 17.95, 0.090), 0.204771, 0.5e-6);
     EXPECT_NEAR(torqueCoefficient(0.0872, rho, 17.95, 0.090), 0.0459153, 0.5e-7);
     EXPECT_NEAR(openWaterEfficiency(0.470443, 0.204771, 0.0459153), 0.333916, 1e-6);
-    EXPECT_NEAR(thrustFromCoefficient(thrustCoefficient(4.321, rho, 17.95, 0.09), rho, 17.95, 0.09),
-                4.321, 1e-13);
-    EXPECT_NEAR(torqueFromCoefficient(torqueCoefficient(0.0872, rho, 17.95, 0.09), rho, 17.95, 0.09),
-                0.0872, 1e-15);
+    const Scalar kt = thrustCoefficient(4.321, rho, 17.95, 0.09);
+    const Scalar kq = torqueCoefficient(0.0872, rho, 17.95, 0.09);
+    EXPECT_NEAR(thrustFromCoefficient(kt, rho, 17.95, 0.09), 4.321, 1e-13);
+    EXPECT_NEAR(torqueFromCoefficient(kq, rho, 17.95, 0.09), 0.0872, 1e-15);
     EXPECT_THROW(advanceRatio(1.0, 0.0, 0.09), std::invalid_argument);
     EXPECT_THROW(thrustCoefficient(1.0, rho, 17.95, 0.0), std::invalid_argument);
     EXPECT_THROW(torqueCoefficient(1.0, -1.0, 17.95, 0.09), std::invalid_argument);

@@ -300,7 +300,7 @@ TEST(ActuatorDiskDistribution, CellSharesConvergeToTheExactCellIntegrals)
     Scalar previousError = 0;
     for (int linesPerCell : {4, 8, 16}) {
         DiskQuadratureSettings settings;
-        settings.pointsPerCellWidth = linesPerCell;
+        settings.linesPerCellWidth = linesPerCell;
         const VectorList force =
             disk.computeDistribution(mesh, settings).forces(thrust, torque, mesh.nCells());
         const Scalar error = relativeL1Difference(force, reference);
@@ -382,7 +382,7 @@ TEST(ActuatorDiskDistribution, ReportsThePartOfTheDiskOutsideTheMesh)
     EXPECT_EQ(none.capturedThrustFraction, 0.0);
 }
 
-TEST(ActuatorDiskDistribution, PointBudgetCoarsensTheQuadratureButKeepsTheLoad)
+TEST(ActuatorDiskDistribution, LineBudgetCoarsensTheQuadratureButKeepsTheLoad)
 {
     const PolyMesh mesh = meshAroundDisk(0.1);
     const ActuatorDisk disk(diskGeometry(0.2, offCentre, Vec3::UnitX()));
@@ -393,7 +393,7 @@ TEST(ActuatorDiskDistribution, PointBudgetCoarsensTheQuadratureButKeepsTheLoad)
     EXPECT_GT(d.lineSpacing, 0.1 / 4);
     EXPECT_NEAR(d.capturedThrustFraction, 1.0, 1e-5);
     EXPECT_NEAR(d.capturedTorqueFraction, 1.0, 1e-5);
-    settings.pointsPerCellWidth = 0;
+    settings.linesPerCellWidth = 0;
     EXPECT_THROW(disk.computeDistribution(mesh, settings), std::invalid_argument);
 }
 
@@ -429,6 +429,21 @@ TEST(CellLocator, FindsTheCellOfEveryCentreAndNothingOutside)
     }
     EXPECT_NEAR(pieces.front().t0, 0.25, 1e-12);  // enters at y = 0 of y in [-1, 3]
     EXPECT_NEAR(pieces.back().t1, 0.75, 1e-12);   // leaves at y = 2
+}
+
+TEST(CellLocator, SegmentInASharedFacePlaneIsCountedOnce)
+{
+    // Grid planes at y = 0, 1, 2; the segment runs along x inside the plane y = 1 that the
+    // cells j = 0 and j = 1 share.
+    const PolyMesh mesh = makeHexMesh(linspace(0.0, 1.0, 4), linspace(0.0, 2.0, 2),
+                                      linspace(0.0, 1.0, 1));
+    const CellLocator locator(mesh, BoundingBox{Vec3::Constant(-1), Vec3::Constant(3)});
+    std::vector<SegmentPiece> pieces;
+    locator.clipSegment(Vec3(-1.0, 1.0, 0.3), Vec3(3.0, 1.0, 0.3), pieces);
+    ASSERT_EQ(pieces.size(), 4u);  // one row of four cells, not two
+    Scalar covered = 0;
+    for (const SegmentPiece& piece : pieces) covered += piece.t1 - piece.t0;
+    EXPECT_NEAR(covered, 0.25, 1e-15);  // x in [0, 1] of [-1, 3]
 }
 
 }  // namespace
