@@ -27,6 +27,8 @@ RigidBodyState CrankNicolsonIntegrator::advance(const RigidBodyDynamics& dynamic
         if (done) {
             endState.linearVelocity = endState.toBody(end.linear);
             endState.angularVelocity = end.angular;
+            // Again in body axes, so that constrained components are exactly zero there.
+            constraint.constrainVelocity(endState);
             return endState;
         }
     }

@@ -28,6 +28,8 @@ RigidBodyState SymplecticIntegrator::advance(const RigidBodyDynamics& dynamics,
         if (done) {
             end.linearVelocity = end.toBody(trial.linear);
             end.angularVelocity = trial.angular;
+            // Again in body axes, so that constrained components are exactly zero there.
+            constraint.constrainVelocity(end);
             return end;
         }
     }
