@@ -76,7 +76,7 @@ TriSurface makeBox(const Vec3& min, const Vec3& max, int nx, int ny, int nz)
         int u;
         int v;
     };
-    const Face faces[6] = {{0, false, 2, 1}, {0, true, 1, 2}, {1, false, 0, 2},
+    const Face faces[6] = {{0, false, 2, 1}, {0, true, 1, 2},  {1, false, 0, 2},
                            {1, true, 2, 0},  {2, false, 1, 0}, {2, true, 0, 1}};
     for (const Face& f : faces) {
         for (int a = 0; a < n[f.u]; ++a) {
@@ -135,8 +135,8 @@ TriSurface makeSphere(const Vec3& centre, Scalar radius, int nLatitude, int nLon
     return TriSurface(std::move(points), std::move(triangles), {}, {"sphere"});
 }
 
-TriSurface makeCylinderAlongX(const Vec3& firstEndCentre, Scalar radius, Scalar length,
-                              int nAround, int nAlong)
+TriSurface makeCylinderAlongX(const Vec3& firstEndCentre, Scalar radius, Scalar length, int nAround,
+                              int nAlong)
 {
     requireCount(nAround, 3, "nAround", "makeCylinderAlongX");
     requireCount(nAlong, 1, "nAlong", "makeCylinderAlongX");

@@ -24,8 +24,8 @@ TriSurface makeSphere(const Vec3& centre, Scalar radius, int nLatitude, int nLon
 // Cylinder with its axis along x from `firstEndCentre` to firstEndCentre + length e_x: a
 // regular nAround-gon prism (inscribed in the circle of `radius`, a vertex at the +y
 // side), nAlong stations along the axis (>= 1), flat ends fanned from their centres.
-TriSurface makeCylinderAlongX(const Vec3& firstEndCentre, Scalar radius, Scalar length,
-                              int nAround, int nAlong = 1);
+TriSurface makeCylinderAlongX(const Vec3& firstEndCentre, Scalar radius, Scalar length, int nAround,
+                              int nAlong = 1);
 
 // The Wigley hull  y = ±(B/2) (1 − ξ²) (1 − ζ²),  ξ = 2x/L ∈ [−1, 1],  ζ = (z − T)/T,
 // for 0 <= z <= T (keel at z = 0, design waterline at z = T, midship at x = 0), wall-sided
@@ -36,10 +36,10 @@ struct WigleyHullParameters {
     Scalar length = 1.0;
     Scalar beam = 0.1;
     Scalar draft = 0.0625;
-    Scalar depth = 0.1;   // deck height above the keel, > draft
-    int nLength = 40;     // intervals along x (even, so that x = 0 is a station)
-    int nDraft = 16;      // intervals from keel to waterline
-    int nAbove = 2;       // intervals from waterline to deck
+    Scalar depth = 0.1;      // deck height above the keel, > draft
+    int nLength = 40;        // intervals along x (even, so that x = 0 is a station)
+    int nDraft = 16;         // intervals from keel to waterline
+    int nAbove = 2;          // intervals from waterline to deck
     bool halfModel = false;  // port side only (y >= 0), open along the centre plane
 };
 TriSurface makeWigleyHull(const WigleyHullParameters& parameters);

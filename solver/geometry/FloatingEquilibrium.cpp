@@ -28,8 +28,8 @@ Residual residual(const HydrostaticHull& hull, const FloatingPosition& position,
 }
 
 // ∂F/∂(T, θ) from the waterplane integrals (see the header).
-Eigen::Matrix2d jacobian(const HydrostaticProperties& h, Scalar density, Scalar mass,
-                         const Vec3& g, Scalar length)
+Eigen::Matrix2d jacobian(const HydrostaticProperties& h, Scalar density, Scalar mass, const Vec3& g,
+                         Scalar length)
 {
     const Vec3& n = h.waterplaneNormal;
     const Vec3& u = h.waterplaneAxisU;
@@ -56,8 +56,8 @@ Eigen::Matrix2d jacobian(const HydrostaticProperties& h, Scalar density, Scalar 
 std::string describe(const FloatingPosition& p)
 {
     std::ostringstream out;
-    out << "draft " << p.draft << " m, trim " << p.trim * 180.0 / std::numbers::pi
-        << " deg, heel " << p.heel * 180.0 / std::numbers::pi << " deg";
+    out << "draft " << p.draft << " m, trim " << p.trim * 180.0 / std::numbers::pi << " deg, heel "
+        << p.heel * 180.0 / std::numbers::pi << " deg";
     return out.str();
 }
 

@@ -19,17 +19,17 @@
 namespace keelson {
 
 struct FloatingEquilibriumOptions {
-    Scalar heel = 0.0;          // rad, held fixed
+    Scalar heel = 0.0;  // rad, held fixed
     int maxIterations = 50;
-    Scalar tolerance = 1e-12;   // on |F1| and |F2|
+    Scalar tolerance = 1e-12;  // on |F1| and |F2|
 };
 
 struct FloatingEquilibrium {
     FloatingPosition position;
     HydrostaticProperties properties;
     int iterations = 0;
-    Scalar massResidual = 0.0;     // ρ∇ − m, kg
-    Scalar trimmingLever = 0.0;    // [(B − G) × n]_y, m
+    Scalar massResidual = 0.0;   // ρ∇ − m, kg
+    Scalar trimmingLever = 0.0;  // [(B − G) × n]_y, m
 };
 
 // Throws std::invalid_argument for a non-positive mass or a non-finite G,

@@ -31,8 +31,8 @@ std::string describeOpenSurface(const std::string& name, const TriSurface& surfa
             << (afterMirroring ? "after mirroring the half model it still has " : "it has ")
             << topology.openEdges().size() << " open edges";
     if (!topology.openEdges().empty()) {
-        message << " (the first at " << formatPoint(topology.edgeMidpoint(surface, topology.openEdges().front()))
-                << ")";
+        message << " (the first at "
+                << formatPoint(topology.edgeMidpoint(surface, topology.openEdges().front())) << ")";
     }
     message << " and " << topology.nonManifoldEdges().size() << " non-manifold edges";
     if (!topology.nonManifoldEdges().empty()) {
@@ -129,6 +129,13 @@ HydrostaticHull::HydrostaticHull(const TriSurface& surface, HydrostaticHullOptio
     if (surface_.empty()) {
         throw std::invalid_argument("hydrostatics of '" + options_.name +
                                     "': the surface has no triangles");
+    }
+    for (const Vec3& p : surface_.points()) {
+        if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
+            throw std::invalid_argument("hydrostatics of '" + options_.name +
+                                        "': the surface has a NaN or infinite coordinate "
+                                        "(clean it with cleanSurface first)");
+        }
     }
     box_ = surface_.boundingBox();
     const Scalar tolerance = options_.centrePlaneTolerance.value_or(1e-6 * box_.diagonal());
@@ -289,9 +296,8 @@ HydrostaticProperties HydrostaticHull::evaluate(const FloatingPosition& position
     return h;
 }
 
-std::vector<HydrostaticProperties> HydrostaticHull::curves(const ScalarList& drafts, Scalar trim,
-                                                           Scalar heel,
-                                                           std::optional<Scalar> keelToGravity) const
+std::vector<HydrostaticProperties> HydrostaticHull::curves(
+    const ScalarList& drafts, Scalar trim, Scalar heel, std::optional<Scalar> keelToGravity) const
 {
     std::vector<HydrostaticProperties> table;
     table.reserve(drafts.size());

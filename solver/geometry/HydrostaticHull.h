@@ -55,10 +55,10 @@ struct FloatingPosition {
 };
 
 struct HydrostaticHullOptions {
-    std::string name = "hull";             // used in error messages
-    std::optional<Scalar> keelHeight;      // z of the keel; default the lowest hull point
-    std::optional<Scalar> referenceX;      // draft station; default the bounding-box middle
-    Scalar waterDensity = 1025.0;          // kg/m³ (sea water; the towing tank is ~999)
+    std::string name = "hull";         // used in error messages
+    std::optional<Scalar> keelHeight;  // z of the keel; default the lowest hull point
+    std::optional<Scalar> referenceX;  // draft station; default the bounding-box middle
+    Scalar waterDensity = 1025.0;      // kg/m³ (sea water; the towing tank is ~999)
     // Open edges within this distance of y = 0 mark a half model; default 1e-6 of the
     // bounding-box diagonal.
     std::optional<Scalar> centrePlaneTolerance;
@@ -66,41 +66,41 @@ struct HydrostaticHullOptions {
 
 struct HydrostaticProperties {
     FloatingPosition position;
-    Vec3 waterplanePoint = Vec3::Zero();   // P_ref
-    Vec3 waterplaneNormal = Vec3::UnitZ(); // n (ship axes)
-    Vec3 waterplaneAxisU = Vec3::UnitX();  // u: ship x projected into the waterplane
-    Vec3 waterplaneAxisV = Vec3::UnitY();  // v = n × u
+    Vec3 waterplanePoint = Vec3::Zero();    // P_ref
+    Vec3 waterplaneNormal = Vec3::UnitZ();  // n (ship axes)
+    Vec3 waterplaneAxisU = Vec3::UnitX();   // u: ship x projected into the waterplane
+    Vec3 waterplaneAxisV = Vec3::UnitY();   // v = n × u
 
     Scalar volume = 0.0;                   // displaced volume ∇, m³
     Scalar displacement = 0.0;             // mass ρ∇, kg
     Vec3 centreOfBuoyancy = Vec3::Zero();  // (LCB, TCB, VCB), ship axes
     Scalar wettedSurface = 0.0;            // m²
 
-    Scalar waterplaneArea = 0.0;           // A_wp, m²
-    Vec3 centreOfFlotation = Vec3::Zero(); // F, ship axes; x is the LCF
+    Scalar waterplaneArea = 0.0;                 // A_wp, m²
+    Vec3 centreOfFlotation = Vec3::Zero();       // F, ship axes; x is the LCF
     Scalar waterplaneInertiaTransverse = 0.0;    // I_T = ∫(t − t_F)² dA, m⁴
     Scalar waterplaneInertiaLongitudinal = 0.0;  // I_L = ∫(s − s_F)² dA, m⁴
     Scalar waterplaneProductOfInertia = 0.0;     // ∫(s − s_F)(t − t_F) dA, m⁴
 
-    Scalar metacentricRadiusTransverse = 0.0;    // BM_T
-    Scalar metacentricRadiusLongitudinal = 0.0;  // BM_L
-    Scalar keelToBuoyancy = 0.0;                 // KB
-    Scalar keelToMetacentreTransverse = 0.0;     // KM_T
-    Scalar keelToMetacentreLongitudinal = 0.0;   // KM_L
-    std::optional<Scalar> metacentricHeightTransverse;   // GM_T, when KG is given
-    std::optional<Scalar> metacentricHeightLongitudinal; // GM_L, when KG is given
+    Scalar metacentricRadiusTransverse = 0.0;             // BM_T
+    Scalar metacentricRadiusLongitudinal = 0.0;           // BM_L
+    Scalar keelToBuoyancy = 0.0;                          // KB
+    Scalar keelToMetacentreTransverse = 0.0;              // KM_T
+    Scalar keelToMetacentreLongitudinal = 0.0;            // KM_L
+    std::optional<Scalar> metacentricHeightTransverse;    // GM_T, when KG is given
+    std::optional<Scalar> metacentricHeightLongitudinal;  // GM_L, when KG is given
 
-    Scalar waterlineLength = 0.0;          // L_wl
-    Scalar waterlineBeam = 0.0;            // B_wl
-    Scalar maximumDraft = 0.0;             // T_max, depth of the lowest wetted point
-    Scalar midshipX = 0.0;                 // x_M, middle of the waterline length
-    Scalar midshipSectionArea = 0.0;       // A_M, wetted part of the section x = x_M
+    Scalar waterlineLength = 0.0;     // L_wl
+    Scalar waterlineBeam = 0.0;       // B_wl
+    Scalar maximumDraft = 0.0;        // T_max, depth of the lowest wetted point
+    Scalar midshipX = 0.0;            // x_M, middle of the waterline length
+    Scalar midshipSectionArea = 0.0;  // A_M, wetted part of the section x = x_M
 
     // Zero when the waterplane does not cut the hull (fully submerged).
-    Scalar blockCoefficient = 0.0;         // C_b
-    Scalar prismaticCoefficient = 0.0;     // C_p
-    Scalar midshipCoefficient = 0.0;       // C_m
-    Scalar waterplaneCoefficient = 0.0;    // C_wp
+    Scalar blockCoefficient = 0.0;       // C_b
+    Scalar prismaticCoefficient = 0.0;   // C_p
+    Scalar midshipCoefficient = 0.0;     // C_m
+    Scalar waterplaneCoefficient = 0.0;  // C_wp
 };
 
 class HydrostaticHull {
@@ -126,10 +126,9 @@ public:
                                    std::optional<Scalar> keelToGravity = std::nullopt) const;
 
     // Hydrostatic curves: one row per draft at a fixed trim and heel.
-    std::vector<HydrostaticProperties> curves(const ScalarList& drafts, Scalar trim = 0.0,
-                                              Scalar heel = 0.0,
-                                              std::optional<Scalar> keelToGravity =
-                                                  std::nullopt) const;
+    std::vector<HydrostaticProperties> curves(
+        const ScalarList& drafts, Scalar trim = 0.0, Scalar heel = 0.0,
+        std::optional<Scalar> keelToGravity = std::nullopt) const;
 
 private:
     TriSurface surface_;

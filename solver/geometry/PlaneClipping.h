@@ -29,6 +29,7 @@ struct ClipPolygon {
 // the edge's ends in a fixed (lexicographic) order, so the two triangles sharing an edge
 // produce bit-identical points. onPlane of the result is true for vertices with
 // distance exactly 0 and for the crossing points.
-ClipPolygon clipBelowPlane(const ClipPolygon& polygon, const std::array<Scalar, ClipPolygon::kCapacity>& distance);
+ClipPolygon clipBelowPlane(const ClipPolygon& polygon,
+                           const std::array<Scalar, ClipPolygon::kCapacity>& distance);
 
 }  // namespace keelson

@@ -2,22 +2,31 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <cstring>
 #include <unordered_map>
 
 namespace keelson {
 
 namespace {
 
-bool lexicographicLess(const Vec3& a, const Vec3& b)
+// A hash of the bit patterns, equal for equal points (−0 is folded onto +0, the one pair
+// of equal doubles with different bits; finite coordinates only).
+std::uint64_t bitHash(const Vec3& p)
 {
-    if (a.x() != b.x()) {
-        return a.x() < b.x();
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (int k = 0; k < 3; ++k) {
+        const double value = p[k] == 0.0 ? 0.0 : p[k];
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &value, sizeof(bits));
+        // splitmix64 finaliser on the running hash (Steele, Lea and Flood 2014).
+        h ^= bits + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+        h ^= h >> 30;
+        h *= 0xbf58476d1ce4e5b9ULL;
+        h ^= h >> 27;
+        h *= 0x94d049bb133111ebULL;
+        h ^= h >> 31;
     }
-    if (a.y() != b.y()) {
-        return a.y() < b.y();
-    }
-    return a.z() < b.z();
+    return h;
 }
 
 struct CellHash {
@@ -33,32 +42,45 @@ struct CellHash {
 LabelList mergeCoincidentPoints(const VectorList& points, const std::vector<std::uint8_t>& use,
                                 Scalar tolerance, Label& nMerged)
 {
-    LabelList order;
-    order.reserve(points.size());
+    // Sort (hash of the coordinates' bits, index) pairs, then resolve equal points within
+    // runs of equal hashes: contiguous integer sorting instead of comparing scattered
+    // points, which matters for the 3 million corners of a million-facet STL.
+    struct Keyed {
+        std::uint64_t hash;
+        Label index;
+    };
+    std::vector<Keyed> keyed;
+    keyed.reserve(points.size());
     for (std::size_t p = 0; p < points.size(); ++p) {
         if (use[p] != 0) {
-            order.push_back(static_cast<Label>(p));
+            keyed.push_back({bitHash(points[p]), static_cast<Label>(p)});
         }
     }
-    std::sort(order.begin(), order.end(), [&](Label a, Label b) {
-        if (points[a] == points[b]) {
-            return a < b;
-        }
-        return lexicographicLess(points[a], points[b]);
+    std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+        return a.hash < b.hash || (a.hash == b.hash && a.index < b.index);
     });
 
     LabelList representative(points.size(), -1);
     nMerged = 0;
-    for (std::size_t i = 0; i < order.size();) {
+    for (std::size_t i = 0; i < keyed.size();) {
         std::size_t j = i + 1;
-        while (j < order.size() && points[order[j]] == points[order[i]]) {
+        while (j < keyed.size() && keyed[j].hash == keyed[i].hash) {
             ++j;
         }
-        // order[i] is the smallest index of this run (ties sort by index).
+        // Runs are as long as the number of facets around a point (about six); within one,
+        // the first equal point (the smallest index, as runs are sorted by index) represents.
         for (std::size_t k = i; k < j; ++k) {
-            representative[order[k]] = order[i];
+            const Label p = keyed[k].index;
+            representative[p] = p;
+            for (std::size_t m = i; m < k; ++m) {
+                const Label q = keyed[m].index;
+                if (representative[q] == q && points[q] == points[p]) {
+                    representative[p] = q;
+                    ++nMerged;
+                    break;
+                }
+            }
         }
-        nMerged += static_cast<Label>(j - i - 1);
         i = j;
     }
 

@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "solver/geometry/HalfModel.h"
 #include "solver/geometry/PointMerging.h"
 #include "solver/geometry/TriSurfaceTopology.h"
 
@@ -55,6 +56,14 @@ struct WorkingTriangles {
     LabelList regions;
     LabelList source;
     std::vector<std::uint8_t> alive;
+
+    void reserve(std::size_t n)
+    {
+        triangles.reserve(n);
+        regions.reserve(n);
+        source.reserve(n);
+        alive.reserve(n);
+    }
 
     Label add(const Triangle& t, Label region, Label from)
     {
@@ -147,14 +156,6 @@ void repairZeroAreaTriangles(const VectorList& points, WorkingTriangles& work,
     }
 }
 
-struct TripleHash {
-    std::size_t operator()(const Triangle& t) const
-    {
-        return static_cast<std::size_t>(t[0]) * 2654435761u ^
-               static_cast<std::size_t>(t[1]) * 40503u ^ static_cast<std::size_t>(t[2]);
-    }
-};
-
 Triangle sortedTriple(Triangle t)
 {
     std::sort(t.begin(), t.end());
@@ -172,6 +173,7 @@ CleanedSurface cleanSurface(const TriSurface& raw, const SurfaceCleanupOptions& 
 
     // 1. Non-finite coordinates.
     WorkingTriangles work;
+    work.reserve(raw.triangles().size());
     std::vector<std::uint8_t> finitePoint(points.size());
     for (std::size_t p = 0; p < points.size(); ++p) {
         finitePoint[p] = isFinite(points[p]) ? 1 : 0;
@@ -196,34 +198,41 @@ CleanedSurface cleanSurface(const TriSurface& raw, const SurfaceCleanupOptions& 
     // 3. Collapsed triangles.
     for (std::size_t t = 0; t < work.triangles.size(); ++t) {
         Triangle& tri = work.triangles[t];
-        const Vec3 centre = (points[tri[0]] + points[tri[1]] + points[tri[2]]) / 3.0;
         for (Label& p : tri) {
             p = representative[p];
         }
         if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) {
             work.alive[t] = 0;
-            report.collapsedTriangles.add(work.source[t], centre);
+            report.collapsedTriangles.add(work.source[t],
+                                          (points[tri[0]] + points[tri[1]] + points[tri[2]]) / 3.0);
         }
     }
 
     // 4. Zero-area triangles with distinct corners.
     repairZeroAreaTriangles(points, work, report);
 
-    // 5. Duplicates.
+    // 5. Duplicates: sort the alive triangles by their sorted corner triple.
     {
-        std::unordered_set<Triangle, TripleHash> seen;
-        seen.reserve(work.triangles.size());
+        std::vector<std::pair<Triangle, Label>> keys;
+        keys.reserve(work.triangles.size());
         for (std::size_t t = 0; t < work.triangles.size(); ++t) {
-            if (work.alive[t] == 0) {
-                continue;
+            if (work.alive[t] != 0) {
+                keys.emplace_back(sortedTriple(work.triangles[t]), static_cast<Label>(t));
             }
-            if (!seen.insert(sortedTriple(work.triangles[t])).second) {
-                work.alive[t] = 0;
-                const Triangle& tri = work.triangles[t];
-                report.duplicateTriangles.add(work.source[t],
-                                              (points[tri[0]] + points[tri[1]] + points[tri[2]]) /
-                                                  3.0);
+        }
+        std::sort(keys.begin(), keys.end());
+        std::vector<Label> duplicates;
+        for (std::size_t i = 1; i < keys.size(); ++i) {
+            if (keys[i].first == keys[i - 1].first) {
+                duplicates.push_back(keys[i].second);  // a later copy; the first one stays
             }
+        }
+        std::sort(duplicates.begin(), duplicates.end());
+        for (const Label t : duplicates) {
+            work.alive[t] = 0;
+            const Triangle& tri = work.triangles[t];
+            report.duplicateTriangles.add(work.source[t],
+                                          (points[tri[0]] + points[tri[1]] + points[tri[2]]) / 3.0);
         }
     }
 
@@ -233,6 +242,10 @@ CleanedSurface cleanSurface(const TriSurface& raw, const SurfaceCleanupOptions& 
     std::vector<Triangle> outTriangles;
     LabelList outRegions;
     CleanedSurface result;
+    outPoints.reserve(points.size() - static_cast<std::size_t>(report.mergedPoints));
+    outTriangles.reserve(work.triangles.size());
+    outRegions.reserve(work.triangles.size());
+    result.sourceTriangle.reserve(work.triangles.size());
     for (std::size_t t = 0; t < work.triangles.size(); ++t) {
         if (work.alive[t] == 0) {
             continue;
@@ -275,6 +288,9 @@ CleanedSurface cleanSurface(const TriSurface& raw, const SurfaceCleanupOptions& 
         report.nonManifoldEdgeLocations.push_back(topology.edgeMidpoint(result.surface, e));
     }
     report.closed = topology.isClosed();
+    report.halfModel = !result.surface.empty() &&
+                       isCentrePlaneHalfModel(result.surface, topology,
+                                              1e-6 * result.surface.boundingBox().diagonal());
     report.outputPoints = result.surface.nPoints();
     report.outputTriangles = result.surface.nTriangles();
     result.report = std::move(report);
@@ -299,15 +315,15 @@ void writeLocations(std::ostream& out, const VectorList& locations, Label total)
     }
 }
 
-void writeIssue(std::ostream& out, const SurfaceIssues& issue, const char* what,
-                const char* action)
+void writeIssue(std::ostream& out, const SurfaceIssues& issue, const char* what, const char* action,
+                const std::function<std::string(Label)>& describe)
 {
     if (issue.count == 0) {
         return;
     }
     out << issue.count << ' ' << what << ' ' << action;
     if (!issue.triangles.empty()) {
-        out << " (input triangle " << issue.triangles.front();
+        out << " (" << describe(issue.triangles.front());
         if (issue.count > 1) {
             out << " and " << issue.count - 1 << " more";
         }
@@ -319,21 +335,28 @@ void writeIssue(std::ostream& out, const SurfaceIssues& issue, const char* what,
 
 }  // namespace
 
-std::string SurfaceCleanupReport::summary() const
+std::string SurfaceCleanupReport::summary(
+    const std::function<std::string(Label)>& describeTriangle) const
 {
+    const std::function<std::string(Label)> describe =
+        describeTriangle ? describeTriangle
+                         : [](Label t) { return "input triangle " + std::to_string(t); };
     std::ostringstream out;
     out << inputTriangles << " triangles, " << inputPoints << " points read; " << outputTriangles
         << " triangles, " << outputPoints << " points kept\n";
-    writeIssue(out, nonFiniteTriangles, "triangles with NaN or infinite coordinates", "dropped");
+    writeIssue(out, nonFiniteTriangles, "triangles with NaN or infinite coordinates", "dropped",
+               describe);
     if (mergedPoints > 0) {
         out << mergedPoints << " coincident point copies merged\n";
     }
-    writeIssue(out, collapsedTriangles, "collapsed triangles (repeated corner)", "dropped");
-    writeIssue(out, zeroAreaTriangles, "zero-area triangles (collinear corners)", "dropped");
+    writeIssue(out, collapsedTriangles, "collapsed triangles (repeated corner)", "dropped",
+               describe);
+    writeIssue(out, zeroAreaTriangles, "zero-area triangles (collinear corners)", "dropped",
+               describe);
     if (tJunctionsRepaired > 0) {
         out << tJunctionsRepaired << " neighbours of zero-area triangles split to close the gap\n";
     }
-    writeIssue(out, duplicateTriangles, "duplicate triangles", "dropped");
+    writeIssue(out, duplicateTriangles, "duplicate triangles", "dropped", describe);
     if (orientation.flippedTriangles > 0) {
         out << orientation.flippedTriangles
             << " triangles reoriented (consistent, outward normals)";
@@ -354,9 +377,14 @@ std::string SurfaceCleanupReport::summary() const
         writeLocations(out, nonManifoldEdgeLocations, nonManifoldEdges);
         out << "\n";
     }
-    out << (closed ? "closed surface (encloses a volume)"
-                   : "not closed: usable for display, not for hydrostatics")
-        << "\n";
+    if (closed) {
+        out << "closed surface (encloses a volume)\n";
+    } else if (halfModel) {
+        out << "half model, open only along the centre plane y = 0 (mirrored for hydrostatics)\n";
+    } else {
+        out << "not closed: usable for display, not for hydrostatics (which need a closed "
+               "surface)\n";
+    }
     return out.str();
 }
 

@@ -18,6 +18,7 @@
 //      surface stays usable for display, and hydrostatics refuses it with a message.
 // Every dropped or flipped triangle is reported by its index in the input.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,7 @@ namespace keelson {
 // A count with the first few examples (input triangle indices and locations).
 struct SurfaceIssues {
     Label count = 0;
-    LabelList triangles;  // input triangle indices (at most kMaxExamples)
+    LabelList triangles;   // input triangle indices (at most kMaxExamples)
     VectorList locations;  // matching locations (finite ones only)
 
     static constexpr std::size_t kMaxExamples = 20;
@@ -53,8 +54,8 @@ struct SurfaceCleanupReport {
     Label outputTriangles = 0;
 
     SurfaceIssues nonFiniteTriangles;
-    Label mergedPoints = 0;   // point copies merged into another point (step 2)
-    Label unusedPoints = 0;   // points no kept triangle uses (step 6)
+    Label mergedPoints = 0;  // point copies merged into another point (step 2)
+    Label unusedPoints = 0;  // points no kept triangle uses (step 6)
     SurfaceIssues collapsedTriangles;
     SurfaceIssues zeroAreaTriangles;
     Label tJunctionsRepaired = 0;  // neighbours split in step 4
@@ -66,9 +67,13 @@ struct SurfaceCleanupReport {
     Label nonManifoldEdges = 0;
     VectorList nonManifoldEdgeLocations;
     bool closed = false;  // no open and no non-manifold edges
+    // Open only along the centre plane y = 0 (within 1e-6 of the bounding-box diagonal):
+    // a half model, which hydrostatics mirror.
+    bool halfModel = false;
 
-    // A few lines of plain text (one per finding that is not zero).
-    std::string summary() const;
+    // A few lines of plain text (one per finding that is not zero). Input triangles are
+    // named by `describeTriangle` (default "input triangle <index>").
+    std::string summary(const std::function<std::string(Label)>& describeTriangle = {}) const;
 };
 
 struct CleanedSurface {

@@ -97,8 +97,8 @@ OrientationReport orientOutward(TriSurface& surface, const TriSurfaceTopology& t
         Scalar volume = 0.0;
         if (closed) {
             ++report.closedComponents;
-            volume = signedVolume(surface, triangleSet, flip, surface.points()[triangles
-                                                                  [triangleSet.front()][0]]);
+            volume = signedVolume(surface, triangleSet, flip,
+                                  surface.points()[triangles[triangleSet.front()][0]]);
         } else {
             Vec3 boundaryCentre = Vec3::Zero();
             Scalar boundaryLength = 0.0;

@@ -9,9 +9,9 @@
 namespace keelson {
 
 struct SurfaceTransform {
-    Vec3 scale = Vec3::Ones();            // per-axis factors; negative factors mirror
+    Vec3 scale = Vec3::Ones();               // per-axis factors; negative factors mirror
     Tensor3 rotation = Tensor3::Identity();  // proper rotation (orthonormal, det = +1)
-    Vec3 translation = Vec3::Zero();      // metres
+    Vec3 translation = Vec3::Zero();         // metres
 
     // p' = R (S p) + t
     Vec3 apply(const Vec3& p) const;

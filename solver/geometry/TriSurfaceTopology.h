@@ -47,7 +47,7 @@ public:
 
 private:
     std::vector<Edge> edges_;
-    LabelList edgeStart_;          // CSR offsets into edgeTriangleList_
+    LabelList edgeStart_;  // CSR offsets into edgeTriangleList_
     LabelList edgeTriangleList_;
     std::vector<std::array<Label, 3>> triangleEdges_;
     LabelList openEdges_;

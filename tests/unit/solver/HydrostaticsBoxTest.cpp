@@ -86,8 +86,10 @@ TEST_P(HydrostaticsBox, MatchesTheClosedFormExactly)
                      }) / volume);
         const Scalar plan = (hi.x() - lo.x()) * (hi.y() - lo.y());
         const Scalar sides =
-            integrate1(lo.y(), hi.y(), [&](Scalar y) { return height(lo.x(), y) + height(hi.x(), y); }) +
-            integrate1(lo.x(), hi.x(), [&](Scalar x) { return height(x, lo.y()) + height(x, hi.y()); });
+            integrate1(lo.y(), hi.y(),
+                       [&](Scalar y) { return height(lo.x(), y) + height(hi.x(), y); }) +
+            integrate1(lo.x(), hi.x(),
+                       [&](Scalar x) { return height(x, lo.y()) + height(x, hi.y()); });
 
         expectRelative(h.volume, volume, "volume");
         expectRelative(h.displacement, 998.8 * volume, "displacement");
@@ -96,7 +98,8 @@ TEST_P(HydrostaticsBox, MatchesTheClosedFormExactly)
         // The waterplane is a parallelogram over the plan: area plan/|n_z|, centroid above
         // the plan's centre; its second moments from the same quadrature.
         const Vec3 planCentre(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.0);
-        const Vec3 flotation(planCentre.x(), planCentre.y(), waterZ(planCentre.x(), planCentre.y()));
+        const Vec3 flotation(planCentre.x(), planCentre.y(),
+                             waterZ(planCentre.x(), planCentre.y()));
         expectRelative(h.waterplaneArea, plan / n.z(), "waterplane area");
         EXPECT_LT((h.centreOfFlotation - flotation).norm(), kRelative) << "centre of flotation";
         const auto along = [&](const Vec3& axis, Scalar x, Scalar y) {
@@ -104,12 +107,12 @@ TEST_P(HydrostaticsBox, MatchesTheClosedFormExactly)
         };
         const Vec3& u = h.waterplaneAxisU;
         const Vec3& v = h.waterplaneAxisV;
-        const Scalar inertiaT = integrate2(lo, hi, [&](Scalar x, Scalar y) {
-                                    return std::pow(along(v, x, y), 2);
-                                }) / n.z();
-        const Scalar inertiaL = integrate2(lo, hi, [&](Scalar x, Scalar y) {
-                                    return std::pow(along(u, x, y), 2);
-                                }) / n.z();
+        const Scalar inertiaT =
+            integrate2(lo, hi, [&](Scalar x, Scalar y) { return std::pow(along(v, x, y), 2); }) /
+            n.z();
+        const Scalar inertiaL =
+            integrate2(lo, hi, [&](Scalar x, Scalar y) { return std::pow(along(u, x, y), 2); }) /
+            n.z();
         expectRelative(h.waterplaneInertiaTransverse, inertiaT, "I_T");
         expectRelative(h.waterplaneInertiaLongitudinal, inertiaL, "I_L");
         expectRelative(h.metacentricRadiusTransverse, inertiaT / volume, "BM_T");

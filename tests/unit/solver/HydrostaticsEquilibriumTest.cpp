@@ -52,13 +52,15 @@ TEST(FloatingEquilibrium, TrimmedBoxSatisfiesTheClosedForm)
     const Scalar a = e.position.draft - slope * 0.5;  // immersion at x = 0
     const auto integral = [](Scalar c0, Scalar c1, Scalar c2, Scalar x0, Scalar x1) {
         // ∫ (c0 + c1 x + c2 x²) dx
-        return c0 * (x1 - x0) + c1 * (x1 * x1 - x0 * x0) / 2.0 + c2 * (x1 * x1 * x1 - x0 * x0 * x0) / 3.0;
+        return c0 * (x1 - x0) + c1 * (x1 * x1 - x0 * x0) / 2.0 +
+               c2 * (x1 * x1 * x1 - x0 * x0 * x0) / 3.0;
     };
     const Scalar breadth = 1.2;
     const Scalar volume = breadth * integral(a, slope, 0.0, kLo.x(), kHi.x());
     const Scalar xB = breadth * integral(0.0, a, slope, kLo.x(), kHi.x()) / volume;
-    const Scalar zB = kLo.z() + breadth * integral(a * a / 2.0, a * slope, slope * slope / 2.0,
-                                                   kLo.x(), kHi.x()) / volume;
+    const Scalar zB =
+        kLo.z() +
+        breadth * integral(a * a / 2.0, a * slope, slope * slope / 2.0, kLo.x(), kHi.x()) / volume;
     const Vec3 n = waterplaneNormal(e.position.trim, 0.0);
     const Vec3 lever = (Vec3(xB, 0.0, zB) - g).cross(n);
     EXPECT_NEAR(1000.0 * volume, mass, 1e-9 * mass);

@@ -164,9 +164,9 @@ void expectSecondOrder(const std::vector<std::array<Scalar, N>>& errors, Scalar 
 TEST(HydrostaticsSphere, MatchesThePolyhedronExactly)
 {
     const TriSurface sphere = makeSphere(Vec3(0.3, 0.0, 1.0), 1.0, 12, 20);
-    for (const Attitude a : {Attitude{0.3, 0.0, 0.0}, Attitude{1.0, 5.0, -3.0},
-                             Attitude{1.7, 0.0, 20.0}, Attitude{0.8, -12.0, 0.0},
-                             Attitude{1.2, 7.0, 11.0}}) {
+    for (const Attitude a :
+         {Attitude{0.3, 0.0, 0.0}, Attitude{1.0, 5.0, -3.0}, Attitude{1.7, 0.0, 20.0},
+          Attitude{0.8, -12.0, 0.0}, Attitude{1.2, 7.0, 11.0}}) {
         SCOPED_TRACE(a.draft);
         expectMatchesPolyhedron(sphere, a);
     }
@@ -175,9 +175,9 @@ TEST(HydrostaticsSphere, MatchesThePolyhedronExactly)
 TEST(HydrostaticsCylinder, MatchesThePolyhedronExactly)
 {
     const TriSurface cylinder = makeCylinderAlongX(Vec3(-2.0, 0.0, 0.5), 0.5, 4.0, 24, 3);
-    for (const Attitude a : {Attitude{0.2, 0.0, 0.0}, Attitude{0.5, 0.0, 8.0},
-                             Attitude{0.7, 3.0, 0.0}, Attitude{0.4, -4.0, 15.0},
-                             Attitude{0.6, 2.0, -25.0}}) {
+    for (const Attitude a :
+         {Attitude{0.2, 0.0, 0.0}, Attitude{0.5, 0.0, 8.0}, Attitude{0.7, 3.0, 0.0},
+          Attitude{0.4, -4.0, 15.0}, Attitude{0.6, 2.0, -25.0}}) {
         SCOPED_TRACE(a.draft);
         expectMatchesPolyhedron(cylinder, a);
     }
@@ -200,11 +200,11 @@ TEST(HydrostaticsSphere, ConvergesToTheSmoothSphereAtSecondOrder)
         const Scalar volume = std::numbers::pi * cap * cap * (3.0 * radius - cap) / 3.0;
         const Vec3 buoyancy = centre - h.waterplaneNormal * 3.0 * std::pow(2.0 * radius - cap, 2) /
                                            (4.0 * (3.0 * radius - cap));
-        errors.push_back({std::abs(h.volume / volume - 1.0),
-                          std::abs(h.waterplaneArea /
-                                       (std::numbers::pi * (radius * radius - d * d)) - 1.0),
-                          std::abs(h.wettedSurface / (2.0 * std::numbers::pi * radius * cap) - 1.0),
-                          (h.centreOfBuoyancy - buoyancy).norm() / radius});
+        errors.push_back(
+            {std::abs(h.volume / volume - 1.0),
+             std::abs(h.waterplaneArea / (std::numbers::pi * (radius * radius - d * d)) - 1.0),
+             std::abs(h.wettedSurface / (2.0 * std::numbers::pi * radius * cap) - 1.0),
+             (h.centreOfBuoyancy - buoyancy).norm() / radius});
     }
     expectSecondOrder(errors, std::numbers::pi / 64.0);
 }

@@ -27,8 +27,8 @@ WigleyHullParameters wigley(int nLength, int nDraft)
 {
     WigleyHullParameters p;
     p.length = 4.0;
-    p.beam = 0.4;           // L/B = 10
-    p.draft = 0.25;         // B/T = 1.6
+    p.beam = 0.4;    // L/B = 10
+    p.draft = 0.25;  // B/T = 1.6
     p.depth = 0.4;
     p.nLength = nLength;
     p.nDraft = nDraft;

@@ -51,12 +51,12 @@ TEST(SurfaceCleanup, DropsNonFiniteCollapsedAndDuplicateTriangles)
     points.emplace_back(nan, 0.0, 0.0);
     points.emplace_back(0.0, std::numeric_limits<Scalar>::infinity(), 0.0);
     const auto bad = static_cast<Label>(points.size() - 2);
-    triangles.push_back({0, 1, bad});                 // input triangle 12: NaN
-    triangles.push_back({bad + 1, 2, 3});             // 13: infinite
-    triangles.push_back({0, 0, 1});                   // 14: collapsed
-    triangles.push_back(box.triangles()[4]);          // 15: duplicate
+    triangles.push_back({0, 1, bad});         // input triangle 12: NaN
+    triangles.push_back({bad + 1, 2, 3});     // 13: infinite
+    triangles.push_back({0, 0, 1});           // 14: collapsed
+    triangles.push_back(box.triangles()[4]);  // 15: duplicate
     const auto& t = box.triangles()[7];
-    triangles.push_back({t[0], t[2], t[1]});          // 16: duplicate, reversed
+    triangles.push_back({t[0], t[2], t[1]});  // 16: duplicate, reversed
     const CleanedSurface cleaned = cleanSurface(TriSurface(points, triangles));
     const SurfaceCleanupReport& r = cleaned.report;
     EXPECT_EQ(r.nonFiniteTriangles.count, 2);
