@@ -16,8 +16,8 @@
 // Why: for linear dynamics this is the trapezoidal rule (A-stable, no numerical damping,
 // second order). The midpoint form preserves every quadratic invariant of the body's own
 // dynamics, so the kinetic energy 1/2 v2.I v2 and |I v2| of torque-free rotation are
-// conserved to round-off for any time step, and stable and unstable principal-axis spins
-// behave as in nature. The end pose depends on the end load, so each outer iteration of
+// conserved to round-off for any time step, and the stability of spin about each principal
+// axis is that of the exact motion. The end pose depends on the end load, so each outer iteration of
 // a PIMPLE loop moves the body, which is what strongly coupled cases need.
 
 #include "solver/rigidBody/RigidBodyIntegrator.h"

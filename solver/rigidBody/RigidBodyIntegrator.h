@@ -26,8 +26,8 @@
 // - "crankNicolson" (CrankNicolsonIntegrator.h): implicit, second order, the external load
 //   averaged between t_n and t_{n+1} and the body's dynamics at the midpoint of the step.
 //   The end pose responds to the end load, which makes it the choice for strongly
-//   coupled cases (water entry, light bodies); it conserves the kinetic energy and
-//   angular momentum of torque-free rotation exactly.
+//   coupled cases (water entry, light bodies); it conserves the kinetic energy and the
+//   angular-momentum magnitude of torque-free rotation to round-off.
 
 #include <memory>
 #include <string>
