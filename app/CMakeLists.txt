@@ -1,9 +1,10 @@
 # Executables: main() only; everything else lives in the libraries.
 if(KEELSON_BUILD_IO)
-  add_executable(keelson-batch batch/main.cpp)
+  include(KeelsonOsmesa)
+  add_executable(keelson-batch batch/main.cpp batch/BatchCommands.cpp)
   target_link_libraries(keelson-batch PRIVATE keelson_io keelson_warnings)
-  # The headless renderer exports its GLX stand-ins so GLEW binds to them (DESIGN.md).
-  set_target_properties(keelson-batch PROPERTIES ENABLE_EXPORTS ON)
+  # Off-screen rendering: GLX stand-ins exported, libOSMesa first (DESIGN.md).
+  keelson_link_osmesa(keelson-batch)
   install(TARGETS keelson-batch RUNTIME DESTINATION bin)
 endif()
 if(KEELSON_BUILD_GUI)

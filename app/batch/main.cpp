@@ -1,3 +1,84 @@
-// keelson-batch: the headless front end (placeholder until the batch CLI lands).
+// keelson-batch: the headless front end. Runs cases, draws figures off-screen (OSMesa)
+// and converts cases, with progress on stderr and documented exit codes (--help).
+#include <atomic>
+#include <csignal>
 #include <cstdio>
-int main() { std::puts("keelson-batch " KEELSON_VERSION); return 0; }
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/batch/BatchCommands.h"
+
+namespace {
+
+const char* kUsage =
+    "Usage: keelson-batch COMMAND [OPTIONS]\n"
+    "\n"
+    "Commands:\n"
+    "  run CASE.json [--figures] [--threads N] [--results DIR] [--end-time T]\n"
+    "        Run a case headless. Writes fields (VTU + PVD), monitors.csv, log.txt and,\n"
+    "        with --figures, the case's figures (PNG) into the results folder.\n"
+    "  render RESULTS --figure SPEC [--figure SPEC ...] [--output DIR]\n"
+    "        Draw figures of a results folder without rerunning, e.g.\n"
+    "        --figure kind=slice,field=alpha,time=0.4,size=1600x1000\n"
+    "        (kinds: surface, slice, residuals, forces, motions, waterVolume, monitors,\n"
+    "        comparison; see the README for every key).\n"
+    "  check CASE.json\n"
+    "        Validate a case file and build its mesh; prints a summary.\n"
+    "\n"
+    "Options:\n"
+    "  --help       this text\n"
+    "  --version    the version\n"
+    "\n"
+    "Exit status:\n"
+    "  0   success\n"
+    "  1   usage error or an unexpected failure\n"
+    "  2   a file cannot be read or written\n"
+    "  3   malformed JSON             4  unsupported case version\n"
+    "  5   missing required key       6  unknown key\n"
+    "  7   wrong type                 8  value out of range\n"
+    "  9   invalid value              10 inconsistent case\n"
+    "  11  other schema violation\n"
+    "  12  the case cannot be set up (mesh, patches, conditions)\n"
+    "  13  the run diverged (the last good written state is kept)\n"
+    "  14  a figure could not be drawn (e.g. no OSMesa context)\n"
+    "  130 interrupted (SIGINT/SIGTERM); the state at the stop is written\n";
+
+std::atomic<bool> gStop{false};
+
+void onSignal(int) { gStop.store(true); }
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) {
+        std::fputs(kUsage, stderr);
+        return 1;
+    }
+    if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        std::fputs(kUsage, stdout);
+        return 0;
+    }
+    if (args[0] == "--version") {
+        std::printf("keelson-batch %s\n", KEELSON_VERSION);
+        return 0;
+    }
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    const std::string command = args[0];
+    args.erase(args.begin());
+    try {
+        if (command == "run") return keelson::batch::runCommand(args, gStop);
+        if (command == "render") return keelson::batch::renderCommand(args);
+        if (command == "check") return keelson::batch::checkCommand(args);
+    } catch (const keelson::batch::UsageError& e) {
+        std::fprintf(stderr, "keelson-batch %s: %s\n(keelson-batch --help lists the options)\n",
+                     command.c_str(), e.what());
+        return 1;
+    }
+    std::fprintf(stderr, "keelson-batch: unknown command '%s'\n\n%s", command.c_str(), kUsage);
+    return 1;
+}

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products, quaternions
+#include <Eigen/LU>        // 3x3 inverses
 
 namespace keelson {
 

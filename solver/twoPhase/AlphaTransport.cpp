@@ -56,18 +56,27 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
             if (magS[f] > 0) maxPhic = std::max(maxPhic, std::abs(phi[f]) / magS[f]);
         }
         ScalarList lowFlux(mesh.nFaces()), antidiffusive(mesh.nFaces(), 0.0);
-        const auto& a = alpha.internal();
         for (Label f = 0; f < nInternal; ++f) {
             const Scalar phic = std::min(settings.cAlpha * std::abs(phi[f]) / magS[f], maxPhic);
             const Scalar phir = phic * nHatFlux[f];
             const Scalar high = phi[f] * alphaFaces[f] +
                                 phir * alphaLinear[f] * (1.0 - alphaLinear[f]);
-            lowFlux[f] = phi[f] * (phi[f] >= 0 ? a[own[f]] : a[nei[f]]);
+            // The bounded low-order flux is upwind from the start of the step, so that the
+            // low-order update is monotone whatever α the high-order flux was evaluated at.
+            lowFlux[f] = phi[f] * (phi[f] >= 0 ? alphaStart[own[f]] : alphaStart[nei[f]]);
             antidiffusive[f] = high - lowFlux[f];
         }
         // Boundary faces carry the boundary value; compression acts only inside.
-        for (Label f = nInternal; f < mesh.nFaces(); ++f) {
-            lowFlux[f] = phi[f] * alpha.boundaryValue(f);
+        for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
+            const Patch& patch = mesh.patches()[pi];
+            const auto& coeffs = alpha.coefficients(static_cast<Label>(pi));
+            for (Label i = 0; i < patch.size; ++i) {
+                const Label f = patch.start + i;
+                const Scalar alphaBoundaryStart =
+                    coeffs.internal[i] * alphaStart[own[f]] + coeffs.boundary[i];
+                lowFlux[f] = phi[f] * alphaBoundaryStart;
+                antidiffusive[f] = phi[f] * alpha.boundaryValue(f) - lowFlux[f];
+            }
         }
         const ScalarList lambda = mulesLimiter(mesh, alphaStart, lowFlux, antidiffusive, dt,
                                                MulesBounds{0.0, 1.0}, settings.nLimiterIter);

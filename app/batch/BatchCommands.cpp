@@ -1,0 +1,264 @@
+#include "app/batch/BatchCommands.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/case/CaseFile.h"
+#include "io/render/FigureSpec.h"
+#include "io/render/RenderFigure.h"
+#include "io/results/ResultsLayout.h"
+#include "io/setup/CaseRun.h"
+
+namespace keelson::batch {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kExitSetup = 12;
+constexpr int kExitDiverged = 13;
+constexpr int kExitFigure = 14;
+constexpr int kExitInterrupted = 130;
+
+std::string takeValue(const std::vector<std::string>& args, std::size_t& i)
+{
+    if (i + 1 >= args.size()) throw UsageError("option " + args[i] + " needs a value");
+    return args[++i];
+}
+
+// The case file's figure entry in the text form of FigureSpec.
+std::string figureSpecText(const nlohmann::json& figure, double time)
+{
+    const std::string kind = figure.value("kind", "slice");
+    std::ostringstream s;
+    if (kind == "freeSurface") s << "kind=surface";
+    else if (kind == "timeSeries") s << "kind=monitors";
+    else s << "kind=" << kind;
+    if (figure.contains("field") && (kind == "slice" || kind == "freeSurface")) {
+        s << ",field=" << figure["field"].get<std::string>();
+    }
+    if (figure.contains("camera")) s << ",camera=" << figure["camera"].get<std::string>();
+    if (figure.contains("size")) {
+        s << ",size=" << figure["size"][0].get<int>() << "x" << figure["size"][1].get<int>();
+    }
+    if (figure.contains("series")) {
+        s << ",columns=";
+        bool first = true;
+        for (const auto& c : figure["series"]) {
+            s << (first ? "" : ";") << c.get<std::string>();
+            first = false;
+        }
+    }
+    if (kind == "slice" || kind == "freeSurface") s << ",time=" << time;
+    return s.str();
+}
+
+class Progress {
+public:
+    void update(const StepReport& r, bool force = false)
+    {
+        const auto now = std::chrono::steady_clock::now();
+        if (!force && now - last_ < std::chrono::seconds(1)) return;
+        last_ = now;
+        const double fraction = r.endTime > 0 ? r.time / r.endTime : 0;
+        const double left = fraction > 0 ? r.wallSeconds * (1 - fraction) / fraction : 0;
+        std::fprintf(stderr,
+                     "  t = %.4g / %.4g s (%5.1f %%)  step %ld  dt = %.3g s  Co = %.3f  "
+                     "wall %.1f s, about %.0f s left\n",
+                     r.time, r.endTime, 100 * fraction, r.step, r.deltaT, r.courant,
+                     r.wallSeconds, left);
+    }
+
+private:
+    std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace
+
+int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& stop)
+{
+    fs::path caseFile, resultsDir;
+    bool figures = false;
+    int threads = 0;
+    double endTime = -1;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == "--figures") figures = true;
+        else if (args[i] == "--threads") threads = std::stoi(takeValue(args, i));
+        else if (args[i] == "--results") resultsDir = takeValue(args, i);
+        else if (args[i] == "--end-time") endTime = std::stod(takeValue(args, i));
+        else if (!args[i].empty() && args[i][0] == '-') throw UsageError("unknown option " + args[i]);
+        else if (caseFile.empty()) caseFile = args[i];
+        else throw UsageError("more than one case file given");
+    }
+    if (caseFile.empty()) throw UsageError("no case file given");
+
+    nlohmann::json doc;
+    try {
+        doc = loadCase(caseFile);
+    } catch (const CaseError& e) {
+        std::fprintf(stderr, "keelson-batch: %s\n", e.what());
+        return e.exitCode();
+    }
+    if (endTime > 0) doc["solver"]["endTime"] = endTime;
+
+    std::ofstream logStream;
+    auto logLine = [&](const std::string& line) {
+        std::fprintf(stderr, "%s\n", line.c_str());
+        if (logStream) logStream << line << '\n' << std::flush;
+    };
+    std::unique_ptr<CaseRun> run;
+    try {
+        CaseRunOptions options;
+        options.resultsDirectory = resultsDir;
+        options.threads = threads;
+        options.log = logLine;
+        std::fprintf(stderr, "keelson-batch: setting up %s\n", caseFile.string().c_str());
+        run = std::make_unique<CaseRun>(doc, caseFile, options);
+        logStream.open(run->logFile());
+    } catch (const CaseSetupError& e) {
+        std::fprintf(stderr, "keelson-batch: %s\n", e.what());
+        return kExitSetup;
+    } catch (const CaseError& e) {
+        std::fprintf(stderr, "keelson-batch: %s\n", e.what());
+        return e.exitCode();
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "keelson-batch: %s: cannot be set up: %s\n",
+                     caseFile.string().c_str(), e.what());
+        return kExitSetup;
+    }
+    logLine("case " + run->name() + ": " + std::to_string(run->mesh().nCells()) + " cells, end time " +
+            std::to_string(run->simulation().controls().endTime) + " s, results in " +
+            run->resultsDirectory().string());
+
+    // Figures declared in the case, drawn as the run reaches their times.
+    int figureFailures = 0;
+    std::vector<fs::path> figureFiles;
+    auto drawFigure = [&](const nlohmann::json& figure, double time, bool timeSeries) {
+        const std::string name = figure.value("name", "figure");
+        const fs::path out = results::figuresDirectory(run->resultsDirectory()) /
+                             (timeSeries ? name + ".png"
+                                         : name + "_t" + std::to_string(time).substr(0, 6) + ".png");
+        try {
+            fs::create_directories(out.parent_path());
+            render::renderFigure(run->resultsDirectory(),
+                                 render::parseFigureSpec(figureSpecText(figure, time)), out);
+            figureFiles.push_back(out);
+        } catch (const std::exception& e) {
+            ++figureFailures;
+            logLine("figure '" + name + "' failed: " + e.what());
+        }
+    };
+    const nlohmann::json caseFigures = doc.value("figures", nlohmann::json::array());
+    if (figures) {
+        for (const auto& figure : caseFigures) {
+            const std::string kind = figure.value("kind", "slice");
+            if (kind == "timeSeries" || kind == "comparison") continue;
+            const double every = figure.value("every", 0.0);
+            if (every <= 0) continue;
+            run->simulation().addCallback(
+                "figure", Schedule::everySeconds(every),
+                [&, figure](const Simulation& s, const StepReport&) { drawFigure(figure, s.time(), false); });
+        }
+    }
+
+    Progress progress;
+    run->simulation().addCallback("progress", Schedule::everyStep(),
+                                  [&](const Simulation&, const StepReport& r) { progress.update(r); });
+    const auto started = std::chrono::steady_clock::now();
+    bool completed = false;
+    try {
+        completed = run->simulation().run(&stop);
+    } catch (const SimulationDiverged& e) {
+        logLine(std::string("keelson-batch: ") + e.what());
+        logLine("the last good state is the last one written, in " + run->fieldsCollection().string());
+        return kExitDiverged;
+    }
+    progress.update(run->simulation().lastReport(), true);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (!completed) {
+        run->writeFields();
+        logLine("stopped at t = " + std::to_string(run->simulation().time()) +
+                " s; that state is written");
+    }
+    if (figures) {
+        for (const auto& figure : caseFigures) {
+            const std::string kind = figure.value("kind", "slice");
+            if (kind == "timeSeries") drawFigure(figure, run->simulation().time(), true);
+        }
+    }
+    std::ostringstream done;
+    done << (completed ? "finished" : "stopped") << ": " << run->simulation().stepCount()
+         << " steps in " << wall << " s wall time";
+    logLine(done.str());
+    std::printf("results:  %s\n", fs::absolute(run->resultsDirectory()).string().c_str());
+    std::printf("fields:   %s\n", fs::absolute(run->fieldsCollection()).string().c_str());
+    std::printf("monitors: %s\n", fs::absolute(run->monitorsFile()).string().c_str());
+    std::printf("log:      %s\n", fs::absolute(run->logFile()).string().c_str());
+    for (const fs::path& f : figureFiles) std::printf("figure:   %s\n", fs::absolute(f).string().c_str());
+    if (!completed) return kExitInterrupted;
+    return figureFailures > 0 ? kExitFigure : 0;
+}
+
+int renderCommand(const std::vector<std::string>& args)
+{
+    fs::path resultsDir, outputDir;
+    std::vector<std::string> specs;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == "--figure") specs.push_back(takeValue(args, i));
+        else if (args[i] == "--output") outputDir = takeValue(args, i);
+        else if (!args[i].empty() && args[i][0] == '-') throw UsageError("unknown option " + args[i]);
+        else if (resultsDir.empty()) resultsDir = args[i];
+        else throw UsageError("more than one results folder given");
+    }
+    if (resultsDir.empty()) throw UsageError("no results folder given");
+    if (specs.empty()) throw UsageError("no --figure given");
+    if (outputDir.empty()) outputDir = results::figuresDirectory(resultsDir);
+    int status = 0;
+    for (const std::string& text : specs) {
+        try {
+            const render::FigureSpec spec = render::parseFigureSpec(text);
+            fs::create_directories(outputDir);
+            const fs::path out = outputDir / (render::defaultFigureName(spec) + ".png");
+            std::fprintf(stderr, "keelson-batch: drawing %s\n", text.c_str());
+            render::renderFigure(resultsDir, spec, out);
+            std::printf("figure: %s\n", fs::absolute(out).string().c_str());
+        } catch (const std::invalid_argument& e) {
+            std::fprintf(stderr, "keelson-batch render: %s\n", e.what());
+            status = 1;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "keelson-batch render: %s\n", e.what());
+            status = kExitFigure;
+        }
+    }
+    return status;
+}
+
+int checkCommand(const std::vector<std::string>& args)
+{
+    if (args.size() != 1) throw UsageError("check takes one case file");
+    try {
+        const nlohmann::json doc = loadCase(args[0]);
+        CaseRunOptions options;
+        options.writeFields = false;
+        options.resultsDirectory = fs::temp_directory_path() / "keelson-check";
+        options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+        CaseRun run(doc, args[0], options);
+        std::printf("%s: valid; %d cells, %zu patches\n", args[0].c_str(), run.mesh().nCells(),
+                    run.mesh().patches().size());
+        return 0;
+    } catch (const CaseError& e) {
+        std::fprintf(stderr, "keelson-batch: %s\n", e.what());
+        return e.exitCode();
+    } catch (const CaseSetupError& e) {
+        std::fprintf(stderr, "keelson-batch: %s\n", e.what());
+        return kExitSetup;
+    }
+}
+
+}  // namespace keelson::batch

@@ -1,0 +1,340 @@
+#include "io/setup/CaseRun.h"
+
+#include <omp.h>
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/case/CaseFile.h"
+#include "io/results/ResultsLayout.h"
+#include "io/results/ResultsWriter.h"
+#include "io/setup/MeshFromCase.h"
+#include "io/setup/MonitorWriter.h"
+
+namespace keelson {
+
+namespace {
+
+using nlohmann::json;
+
+Vec3 toVec3(const json& j) { return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()); }
+
+[[noreturn]] void setupError(const std::filesystem::path& file, const std::string& pointer,
+                             const std::string& reason)
+{
+    throw CaseSetupError(file.filename().string() + ": " + pointer + ": " + reason);
+}
+
+template <class T>
+void applyCommon(VolField<T>& field, Label patch, const std::string& type, const json& spec,
+                 const std::filesystem::path& file, const std::string& pointer, T zero)
+{
+    if (type == "empty") {
+        field.setCondition(patch, std::make_unique<EmptyCondition<T>>());
+    } else if (type == "zeroGradient") {
+        field.setCondition(patch, std::make_unique<ZeroGradientCondition<T>>());
+    } else {
+        (void)spec;
+        (void)zero;
+        setupError(file, pointer, "boundary condition type '" + type + "' is not available for " +
+                                      field.name());
+    }
+}
+
+Scalar scalarValue(const json& spec, const char* key, Scalar fallback)
+{
+    return spec.contains(key) ? spec.at(key).get<double>() : fallback;
+}
+
+Vec3 vectorValue(const json& spec, const char* key, const Vec3& fallback)
+{
+    return spec.contains(key) ? toVec3(spec.at(key)) : fallback;
+}
+
+void setVelocityCondition(VolVectorField& U, Label patch, const json& spec,
+                          const std::filesystem::path& file, const std::string& pointer,
+                          PatchType patchType)
+{
+    const std::string type = spec.at("type").get<std::string>();
+    if (type == "noSlip") {
+        U.setCondition(patch, std::make_unique<FixedValueCondition<Vec3>>(Vec3::Zero()));
+    } else if (type == "fixedValue") {
+        U.setCondition(patch, std::make_unique<FixedValueCondition<Vec3>>(
+                                  vectorValue(spec, "value", Vec3::Zero())));
+    } else if (type == "slip" || type == "symmetry") {
+        U.setCondition(patch, std::make_unique<SlipCondition>(type));
+    } else if (type == "movingWallVelocity") {
+        U.setCondition(patch, std::make_unique<MovingWallVelocityCondition>());
+    } else if (type == "inletOutlet") {
+        U.setCondition(patch, std::make_unique<InletOutletCondition<Vec3>>(
+                                  vectorValue(spec, "inletValue", Vec3::Zero())));
+    } else if (type == "pressureInletOutletVelocity") {
+        U.setCondition(patch, std::make_unique<PressureInletOutletVelocityCondition>());
+    } else {
+        applyCommon(U, patch, type, spec, file, pointer, Vec3(Vec3::Zero()));
+    }
+    if ((type == "empty") != (patchType == PatchType::Empty)) {
+        setupError(file, pointer, "condition '" + type + "' does not match the patch type '" +
+                                      toString(patchType) + "'");
+    }
+}
+
+void setPressureCondition(VolScalarField& p, Label patch, const json& spec,
+                          const std::filesystem::path& file, const std::string& pointer)
+{
+    const std::string type = spec.at("type").get<std::string>();
+    if (type == "fixedFluxPressure") {
+        p.setCondition(patch, std::make_unique<FixedGradientCondition>("fixedFluxPressure"));
+    } else if (type == "totalPressure") {
+        p.setCondition(patch, std::make_unique<TotalPressureCondition>(scalarValue(spec, "p0", 0)));
+    } else if (type == "fixedValue") {
+        p.setCondition(patch, std::make_unique<FixedValueCondition<Scalar>>(scalarValue(spec, "value", 0)));
+    } else if (type == "symmetry") {
+        p.setCondition(patch, std::make_unique<ZeroGradientCondition<Scalar>>());
+    } else {
+        applyCommon(p, patch, type, spec, file, pointer, 0.0);
+    }
+}
+
+void setAlphaCondition(VolScalarField& alpha, Label patch, const json& spec,
+                       const std::filesystem::path& file, const std::string& pointer)
+{
+    const std::string type = spec.at("type").get<std::string>();
+    if (type == "fixedValue") {
+        alpha.setCondition(patch, std::make_unique<FixedValueCondition<Scalar>>(scalarValue(spec, "value", 0)));
+    } else if (type == "inletOutlet") {
+        alpha.setCondition(patch, std::make_unique<InletOutletCondition<Scalar>>(
+                                      scalarValue(spec, "inletValue", 0)));
+    } else if (type == "symmetry") {
+        alpha.setCondition(patch, std::make_unique<ZeroGradientCondition<Scalar>>());
+    } else {
+        applyCommon(alpha, patch, type, spec, file, pointer, 0.0);
+    }
+}
+
+LinearSolverSettings linearSettings(const json& j, bool final, const std::string& method)
+{
+    LinearSolverSettings s;
+    s.method = j.value("solver", method);
+    s.tolerance = final ? j.value("finalTolerance", j.value("tolerance", 1e-7))
+                        : j.value("tolerance", 1e-7);
+    s.relTol = final ? j.value("finalRelTol", 0.0) : j.value("relTol", 0.0);
+    s.maxIterations = j.value("maxIterations", 1000);
+    return s;
+}
+
+PimpleSettings pimpleSettings(const json& solver)
+{
+    PimpleSettings s;
+    s.nOuterCorrectors = solver.value("nOuterCorrectors", 1);
+    s.nCorrectors = solver.value("nCorrectors", 3);
+    s.nNonOrthogonalCorrectors = solver.value("nNonOrthogonalCorrectors", 0);
+    s.momentumPredictor = solver.value("momentumPredictor", false);
+    const json schemes = solver.value("schemes", json::object());
+    s.ddtScheme = schemes.value("ddt", "Euler");
+    s.momentumScheme = convectionSchemeFromString(schemes.value("divU", "linearUpwind"));
+    s.gradientScheme = gradientSchemeFromString(schemes.value("gradient", "linear"));
+    s.laplacianCorrected = schemes.value("laplacian", "corrected") == "corrected";
+    const json pressure = solver.value("pressure", json::object());
+    s.pressure = linearSettings(pressure, false, "PCG");
+    s.pressureFinal = linearSettings(pressure, true, "PCG");
+    const json velocity = solver.value("velocity", json::object());
+    s.velocity = linearSettings(velocity, false, "symGaussSeidel");
+    const json alpha = solver.value("alpha", json::object());
+    s.alpha.nAlphaCorr = alpha.value("nAlphaCorr", 2);
+    s.alpha.nAlphaSubCycles = alpha.value("nAlphaSubCycles", 1);
+    s.alpha.cAlpha = alpha.value("cAlpha", 1.0);
+    s.alpha.nLimiterIter = alpha.value("nLimiterIter", 3);
+    s.alpha.scheme = convectionSchemeFromString(schemes.value("divAlpha", "vanLeer"));
+    return s;
+}
+
+TimeControls timeControls(const json& solver)
+{
+    TimeControls t;
+    t.startTime = solver.value("startTime", 0.0);
+    t.endTime = solver.value("endTime", 1.0);
+    t.deltaT = solver.value("deltaT", 1e-3);
+    t.adjustTimeStep = solver.value("adjustTimeStep", true);
+    t.maxCo = solver.value("maxCo", 1.0);
+    t.maxAlphaCo = solver.value("maxAlphaCo", 1.0);
+    t.maxDeltaT = solver.value("maxDeltaT", 1.0);
+    if (solver.contains("divergence")) {
+        t.divergenceCourant = solver["divergence"].value("maxCourant", t.divergenceCourant);
+    }
+    return t;
+}
+
+void fillInitialAlpha(VolScalarField& alpha, const json& spec)
+{
+    const Scalar background = spec.value("value", 0.0);
+    for (Scalar& a : alpha.internal()) a = background;
+    if (!spec.contains("regions")) return;
+    const auto& C = alpha.mesh().cellCentres();
+    for (const json& region : spec["regions"]) {
+        const Vec3 lo = toVec3(region["box"]["min"]);
+        const Vec3 hi = toVec3(region["box"]["max"]);
+        const Scalar value = region.value("value", 1.0);
+        for (Label c = 0; c < alpha.mesh().nCells(); ++c) {
+            const Vec3& x = C[c];
+            if ((x.array() >= lo.array()).all() && (x.array() <= hi.array()).all()) {
+                alpha[c] = value;
+            }
+        }
+    }
+}
+
+}  // namespace
+
+CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFile,
+                 CaseRunOptions options)
+    : options_(std::move(options))
+{
+    auto log = [this](const std::string& line) {
+        if (options_.log) options_.log(line);
+    };
+    name_ = doc.value("name", caseFile.stem().string());
+
+    // Threads: deterministic for a given count (DESIGN.md).
+    const int threads = options_.threads > 0 ? options_.threads
+                                             : doc.value("/solver/threads"_json_pointer, 0);
+    omp_set_num_threads(threads > 0 ? threads : omp_get_num_procs());
+
+    mesh_ = std::make_unique<PolyMesh>(meshFromCase(doc.at("mesh"), caseFile));
+    std::ostringstream summary;
+    summary << "mesh: " << mesh_->nCells() << " cells, " << mesh_->nFaces() << " faces, "
+            << mesh_->patches().size() << " patches, volume " << mesh_->totalVolume() << " m^3";
+    log(summary.str());
+
+    // Fields and boundary conditions, patch by patch, with each patch named in the case.
+    const json& ic = doc.at("initialConditions");
+    VolScalarField alpha("alpha", *mesh_, 0.0);
+    VolVectorField U("U", *mesh_, toVec3(ic.value("U", json::array({0, 0, 0}))));
+    VolScalarField pRgh("p_rgh", *mesh_, ic.value("p_rgh", 0.0));
+    fillInitialAlpha(alpha, ic.value("alpha", json::object()));
+
+    const json& bcs = doc.at("boundaryConditions");
+    for (auto it = bcs.begin(); it != bcs.end(); ++it) {
+        if (mesh_->findPatch(it.key()) < 0) {
+            std::string names;
+            for (const Patch& p : mesh_->patches()) names += (names.empty() ? "" : ", ") + p.name;
+            setupError(caseFile, "/boundaryConditions/" + it.key(),
+                       "the mesh has no patch named '" + it.key() + "' (its patches: " + names + ")");
+        }
+    }
+    for (std::size_t i = 0; i < mesh_->patches().size(); ++i) {
+        const Patch& patch = mesh_->patches()[i];
+        const Label pi = static_cast<Label>(i);
+        const std::string pointer = "/boundaryConditions/" + patch.name;
+        if (!bcs.contains(patch.name)) {
+            setupError(caseFile, "/boundaryConditions",
+                       "patch '" + patch.name + "' of the mesh has no boundary conditions");
+        }
+        const json& spec = bcs.at(patch.name);
+        for (const char* field : {"U", "p_rgh", "alpha"}) {
+            if (!spec.contains(field)) {
+                setupError(caseFile, pointer, std::string("missing the condition for field '") +
+                                                  field + "'");
+            }
+        }
+        setVelocityCondition(U, pi, spec["U"], caseFile, pointer + "/U", patch.type);
+        setPressureCondition(pRgh, pi, spec["p_rgh"], caseFile, pointer + "/p_rgh");
+        setAlphaCondition(alpha, pi, spec["alpha"], caseFile, pointer + "/alpha");
+    }
+
+    const json& fluids = doc.at("fluids");
+    const FluidProperties water{fluids.at("water").value("density", 1000.0),
+                                fluids.at("water").value("kinematicViscosity", 1e-6)};
+    const FluidProperties air{fluids.at("air").value("density", 1.0),
+                              fluids.at("air").value("kinematicViscosity", 1.48e-5)};
+    const Vec3 gravity = toVec3(fluids.value("gravity", json::array({0, 0, -9.81})));
+    const json solver = doc.value("solver", json::object());
+    model_ = std::make_unique<TwoPhasePimple>(
+        *mesh_, TwoPhaseMixture(water, air, fluids.value("surfaceTension", 0.07)), gravity,
+        pimpleSettings(solver), std::move(alpha), std::move(U), std::move(pRgh));
+    simulation_ = std::make_unique<Simulation>(*model_, timeControls(solver));
+
+    // Outputs.
+    const json output = doc.value("output", json::object());
+    resultsDirectory_ = options_.resultsDirectory.empty()
+                            ? resolveCasePath(caseFile, output.value("directory", "results"))
+                            : options_.resultsDirectory;
+    std::filesystem::create_directories(resultsDirectory_);
+    saveCase(doc, resultsDirectory_ / (name_ + ".json"));
+
+    std::vector<ProbeMonitor> probes;
+    std::vector<LineMonitor> lines;
+    const json monitors = doc.value("monitors", json::object());
+    for (const json& p : monitors.value("probes", json::array())) {
+        const Label cell = nearestCell(*mesh_, toVec3(p.at("location")));
+        for (const json& f : p.value("fields", json::array({"p"}))) {
+            probes.push_back({p.at("name").get<std::string>(), f.get<std::string>(), cell});
+        }
+    }
+    auto addLines = [&](const char* key, LineMonitor::Kind kind) {
+        for (const json& l : monitors.value(key, json::array())) {
+            LineMonitor line;
+            line.name = l.at("name").get<std::string>();
+            line.kind = kind;
+            const Vec3 a = toVec3(l.at("start")), b = toVec3(l.at("end"));
+            const int n = std::max(2, l.value("points", 100));
+            line.length = (b - a).norm();
+            for (int i = 0; i < n; ++i) {
+                line.cells.push_back(nearestCell(*mesh_, a + (b - a) * (double(i) / (n - 1))));
+            }
+            lines.push_back(std::move(line));
+        }
+    };
+    addLines("gauges", LineMonitor::Kind::Height);
+    addLines("fronts", LineMonitor::Kind::Front);
+    std::vector<std::string> residuals = {"p_rgh"};
+    if (model_->settings().momentumPredictor) residuals.insert(residuals.begin(), "U");
+    monitors_ = std::make_unique<MonitorWriter>(results::monitorsFile(resultsDirectory_),
+                                                std::move(probes), std::move(lines), residuals);
+    simulation_->addCallback("monitors", Schedule::everyStep(),
+                             [this](const Simulation&, const StepReport& r) {
+                                 monitors_->write(*model_, r);
+                             });
+    if (options_.writeFields) {
+        fields_ = std::make_unique<results::ResultsWriter>(resultsDirectory_, name_, gravity);
+        simulation_->addInitialCallback("fields", [this](const Simulation&, const StepReport&) {
+            writeFields();
+        });
+        simulation_->addCallback("fields",
+                                 Schedule::everySeconds(output.value("writeInterval", 0.05)),
+                                 [this](const Simulation&, const StepReport&) { writeFields(); });
+    }
+}
+
+CaseRun::~CaseRun() = default;
+
+std::filesystem::path CaseRun::monitorsFile() const
+{
+    return results::monitorsFile(resultsDirectory_);
+}
+
+std::filesystem::path CaseRun::fieldsCollection() const
+{
+    return results::cellCollectionFile(resultsDirectory_, name_);
+}
+
+std::filesystem::path CaseRun::logFile() const { return resultsDirectory_ / "log.txt"; }
+
+void CaseRun::writeFields()
+{
+    if (!fields_) return;
+    const TwoPhasePimple& m = *model_;
+    results::FieldSet cells;
+    cells.scalars = {{"alpha", &m.alpha().internal()}, {"p_rgh", &m.pRgh().internal()},
+                     {"p", &m.p()}};
+    cells.vectors = {{"U", &m.U().internal()}};
+    results::FieldSet boundary;
+    boundary.scalars = {{"alpha", &m.alpha().boundaryValues()},
+                        {"p_rgh", &m.pRgh().boundaryValues()}};
+    boundary.vectors = {{"U", &m.U().boundaryValues()}};
+    fields_->write(simulation_->time(), *mesh_, cells, boundary);
+}
+
+}  // namespace keelson

@@ -1,0 +1,74 @@
+#pragma once
+// A case made ready to run: the mesh, fields, boundary conditions and solver settings
+// built from a validated case document, and the run's outputs (fields as VTU + PVD,
+// monitors CSV, log) registered as callbacks on the Simulation. Both keelson-batch and
+// the GUI's run controller drive a CaseRun; the GUI adds its own callbacks (snapshots
+// for live plots and the 3D view) before it calls run().
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "solver/algorithms/TwoPhasePimple.h"
+#include "solver/mesh/PolyMesh.h"
+#include "solver/simulation/Simulation.h"
+
+namespace keelson {
+
+class MonitorWriter;
+namespace results {
+class ResultsWriter;
+}
+
+// Thrown for a case that is valid JSON but cannot be set up (a boundary condition names a
+// patch the mesh lacks, a patch has no condition, a mesh file is missing ...). The message
+// names the file, the JSON path and the reason.
+class CaseSetupError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct CaseRunOptions {
+    std::filesystem::path resultsDirectory;  // empty: the case's output.directory
+    int threads = 0;                         // 0: the case's solver.threads (0 = all cores)
+    bool writeFields = true;
+    std::function<void(const std::string&)> log;  // progress and log lines (may be empty)
+};
+
+class CaseRun {
+public:
+    // Builds everything from a loaded, validated case document; `caseFile` locates
+    // relative paths. Throws CaseSetupError.
+    CaseRun(const nlohmann::json& caseDocument, const std::filesystem::path& caseFile,
+            CaseRunOptions options = {});
+    ~CaseRun();
+    CaseRun(const CaseRun&) = delete;
+    CaseRun& operator=(const CaseRun&) = delete;
+
+    const std::string& name() const { return name_; }
+    const PolyMesh& mesh() const { return *mesh_; }
+    TwoPhasePimple& model() { return *model_; }
+    Simulation& simulation() { return *simulation_; }
+    const std::filesystem::path& resultsDirectory() const { return resultsDirectory_; }
+    std::filesystem::path monitorsFile() const;
+    std::filesystem::path fieldsCollection() const;  // the .pvd
+    std::filesystem::path logFile() const;
+
+    // Writes the current fields now (also used to keep the last good state on stop).
+    void writeFields();
+
+private:
+    std::string name_;
+    std::unique_ptr<PolyMesh> mesh_;
+    std::unique_ptr<TwoPhasePimple> model_;
+    std::unique_ptr<Simulation> simulation_;
+    std::filesystem::path resultsDirectory_;
+    std::unique_ptr<MonitorWriter> monitors_;
+    std::unique_ptr<results::ResultsWriter> fields_;
+    CaseRunOptions options_;
+};
+
+}  // namespace keelson
