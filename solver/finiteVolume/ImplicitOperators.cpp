@@ -129,13 +129,23 @@ FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
         }
     }
     if (nonOrthogonalCorrection) {
-        const auto grad = gradient(field);
+        const auto grad = gradient(field, GradientScheme::LeastSquares);
         const auto gradFaces = interpolateCells(mesh, grad);
         const auto& k = mesh.nonOrthCorrectionVectors();
         for (Label f = 0; f < nInternal; ++f) {
             const T correction = gammaFace[f] * magS[f] * projectGradient(k[f], gradFaces[f]);
             m.source()[own[f]] += correction;
             m.source()[nei[f]] -= correction;
+        }
+        // On value-fixing patches d (cell centre to face centre) need not be normal
+        // either; the cell gradient carries the tangential part there.
+        for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
+            const Patch& patch = mesh.patches()[pi];
+            const auto* condition = field.condition(static_cast<Label>(pi));
+            if (patch.type == PatchType::Empty || !condition || !condition->fixesValue()) continue;
+            for (Label f = patch.start; f < patch.start + patch.size; ++f) {
+                m.source()[own[f]] += gammaFace[f] * magS[f] * projectGradient(k[f], grad[own[f]]);
+            }
         }
     }
     return m;

@@ -1,0 +1,102 @@
+// States the two-phase solver must hold exactly (issue 3, verification): a stationary
+// hydrostatic column stays at rest, and a uniform flow stays uniform.
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "solver/algorithms/TwoPhasePimple.h"
+#include "tests/support/UnitSquareMesh.h"
+
+using namespace keelson;
+
+namespace {
+
+void setEmpty(VolScalarField& a, VolVectorField& U, VolScalarField& p, Label patch)
+{
+    a.setCondition(patch, std::make_unique<EmptyCondition<Scalar>>());
+    U.setCondition(patch, std::make_unique<EmptyCondition<Vec3>>());
+    p.setCondition(patch, std::make_unique<EmptyCondition<Scalar>>());
+}
+
+double maxSpeed(const TwoPhasePimple& model)
+{
+    double m = 0;
+    for (const Vec3& u : model.U().internal()) m = std::max(m, u.norm());
+    return m;
+}
+
+}  // namespace
+
+TEST(TwoPhaseEquilibrium, HydrostaticColumnStaysAtRest)
+{
+    // Closed 1 m square box, water below y = 0.5 (on a face row), air above; the p_rgh
+    // formulation balances the buoyancy flux and the pressure flux face by face.
+    PolyMesh mesh = test::unitSquareMesh(20);
+    VolScalarField alpha("alpha", mesh, 0.0);
+    VolVectorField U("U", mesh, Vec3::Zero());
+    VolScalarField p("p_rgh", mesh, 0.0);
+    for (Label c = 0; c < mesh.nCells(); ++c) alpha[c] = mesh.cellCentres()[c].y() < 0.5 ? 1 : 0;
+    const Label sides = mesh.findPatch("sides");
+    alpha.setCondition(sides, std::make_unique<ZeroGradientCondition<Scalar>>());
+    U.setCondition(sides, std::make_unique<FixedValueCondition<Vec3>>(Vec3::Zero()));
+    p.setCondition(sides, std::make_unique<FixedGradientCondition>("fixedFluxPressure"));
+    setEmpty(alpha, U, p, mesh.findPatch("frontAndBack"));
+    PimpleSettings settings;
+    settings.pressureFinal.tolerance = 1e-12;
+    settings.pressure.tolerance = 1e-12;
+    TwoPhasePimple model(mesh, TwoPhaseMixture({1000, 1e-6}, {1, 1.48e-5}, 0.07),
+                         Vec3(0, -9.81, 0), settings, std::move(alpha), std::move(U), std::move(p));
+    const double v0 = model.waterVolume();
+    for (int step = 0; step < 100; ++step) model.advance(1e-3);
+    // Spurious velocity bound 1e-6 m/s (a displacement below 1e-7 m over the 0.1 s run).
+    // Measured 6.0e-8 m/s: the surface-tension curvature of the flat interface is not
+    // exactly zero in the wall cells; gravity alone is balanced face by face.
+    const double speed = maxSpeed(model);
+    std::printf("max spurious speed after 100 steps: %.3e m/s\n", speed);
+    EXPECT_LT(speed, 1e-6);
+    EXPECT_NEAR(model.waterVolume(), v0, 1e-12 * v0);
+}
+
+TEST(TwoPhaseEquilibrium, UniformFlowStaysUniform)
+{
+    // Water everywhere moving at 1 m/s in x through a channel with slip walls; no gravity.
+    BlockMeshDescription d;
+    d.vertices = {Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 1, 0), Vec3(0, 1, 0),
+                  Vec3(0, 0, 0.1), Vec3(2, 0, 0.1), Vec3(2, 1, 0.1), Vec3(0, 1, 0.1)};
+    d.blocks = {{{0, 1, 2, 3, 4, 5, 6, 7}, {20, 10, 1}, {2, 1, 1}}};
+    d.patches = {{"inlet", PatchType::Patch, {{0, 4, 7, 3}}},
+                 {"outlet", PatchType::Patch, {{1, 2, 6, 5}}},
+                 {"walls", PatchType::Wall, {{0, 1, 5, 4}, {3, 7, 6, 2}}}};
+    d.defaultPatchName = "frontAndBack";
+    PolyMesh mesh = generateBlockMesh(d);
+    const Vec3 u0(1, 0, 0);
+    VolScalarField alpha("alpha", mesh, 1.0);
+    VolVectorField U("U", mesh, u0);
+    VolScalarField p("p_rgh", mesh, 0.0);
+    const Label inlet = mesh.findPatch("inlet"), outlet = mesh.findPatch("outlet"),
+                walls = mesh.findPatch("walls");
+    alpha.setCondition(inlet, std::make_unique<FixedValueCondition<Scalar>>(1.0));
+    U.setCondition(inlet, std::make_unique<FixedValueCondition<Vec3>>(u0));
+    p.setCondition(inlet, std::make_unique<FixedGradientCondition>("fixedFluxPressure"));
+    alpha.setCondition(outlet, std::make_unique<ZeroGradientCondition<Scalar>>());
+    U.setCondition(outlet, std::make_unique<ZeroGradientCondition<Vec3>>());
+    p.setCondition(outlet, std::make_unique<FixedValueCondition<Scalar>>(0.0));
+    alpha.setCondition(walls, std::make_unique<ZeroGradientCondition<Scalar>>());
+    U.setCondition(walls, std::make_unique<SlipCondition>());
+    p.setCondition(walls, std::make_unique<FixedGradientCondition>("fixedFluxPressure"));
+    setEmpty(alpha, U, p, mesh.findPatch("frontAndBack"));
+    PimpleSettings settings;
+    settings.momentumPredictor = true;
+    TwoPhasePimple model(mesh, TwoPhaseMixture({1000, 1e-6}, {1, 1.48e-5}, 0.0), Vec3::Zero(),
+                         settings, std::move(alpha), std::move(U), std::move(p));
+    for (int step = 0; step < 20; ++step) model.advance(0.01);
+    double deviation = 0, pressure = 0;
+    for (Label c = 0; c < mesh.nCells(); ++c) {
+        deviation = std::max(deviation, (model.U()[c] - u0).norm());
+        pressure = std::max(pressure, std::abs(model.pRgh()[c]));
+    }
+    std::printf("uniform flow: max |U - U0| %.3e m/s, max |p_rgh| %.3e Pa\n", deviation, pressure);
+    // Exact in exact arithmetic; 1e-10 m/s allows round-off and solver tolerances.
+    EXPECT_LT(deviation, 1e-10);
+}
