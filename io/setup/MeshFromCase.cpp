@@ -54,7 +54,7 @@ PolyMesh meshFromCase(const nlohmann::json& mesh, const std::filesystem::path& c
                 throw CaseSetupError(caseFile.filename().string() + ": /mesh/path: '" +
                                      dir.string() + "' is not a folder");
             }
-            return readPolyMesh(dir);
+            return openfoam::readPolyMesh(dir);
         }
     } catch (const CaseSetupError&) {
         throw;
