@@ -284,7 +284,8 @@ const std::vector<LabelList>& PolyMesh::pointCells() const
 namespace {
 
 // (1/3)∫ x·n dA over the bilinear patch from edge (p0, p1) at the old time to (q0, q1)
-// at the new time. The integrand has degree 2 in each parameter, so 2×2 Gauss points
+// at the new time, with n = (p1 − p0) × (motion): outward from the volume a face swept
+// along its area vector when the edge runs the face's way round. The integrand has degree 2 in each parameter, so 2×2 Gauss points
 // integrate it exactly.
 Scalar bilinearPatchFlux(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1)
 {
@@ -338,8 +339,8 @@ ScalarList PolyMesh::movePoints(const VectorList& newPoints)
             const Vec3 &a0 = points_[face[0]], &b0 = points_[face[1]], &c0 = points_[face[2]];
             const Vec3 &a1 = newPoints[face[0]], &b1 = newPoints[face[1]], &c1 = newPoints[face[2]];
             v += triangleFlux(a1, b1, c1) - triangleFlux(a0, b0, c0);
-            v += bilinearPatchFlux(b0, a0, b1, a1) + bilinearPatchFlux(c0, b0, c1, b1) +
-                 bilinearPatchFlux(a0, c0, a1, c1);
+            v += bilinearPatchFlux(a0, b0, a1, b1) + bilinearPatchFlux(b0, c0, b1, c1) +
+                 bilinearPatchFlux(c0, a0, c1, a1);
         } else {
             for (std::size_t i = 0; i < n; ++i) {
                 const Vec3& a0 = points_[face[i]];
@@ -347,7 +348,7 @@ ScalarList PolyMesh::movePoints(const VectorList& newPoints)
                 const Vec3& a1 = newPoints[face[i]];
                 const Vec3& b1 = newPoints[face[(i + 1) % n]];
                 v += triangleFlux(a1, b1, newCentre) - triangleFlux(a0, b0, oldCentre);
-                v += bilinearPatchFlux(b0, a0, b1, a1);
+                v += bilinearPatchFlux(a0, b0, a1, b1);
             }
         }
         swept[f] = v;
