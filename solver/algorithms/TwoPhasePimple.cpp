@@ -39,6 +39,12 @@ TwoPhasePimple::TwoPhasePimple(const PolyMesh& mesh, TwoPhaseMixture mixture, Ve
       U_(std::move(U)),
       pRgh_(std::move(pRgh))
 {
+    // On an orthogonal mesh the correction vectors vanish and the explicit
+    // non-orthogonal parts (gradients each corrector) can be skipped.
+    nonOrthogonal_ = false;
+    for (const Vec3& k : mesh_.nonOrthCorrectionVectors()) {
+        if (k.squaredNorm() > 1e-20) nonOrthogonal_ = true;
+    }
     gh_.resize(mesh_.nCells());
     for (Label c = 0; c < mesh_.nCells(); ++c) gh_[c] = gravity_.dot(mesh_.cellCentres()[c]);
     ghf_.resize(mesh_.nFaces());
@@ -158,7 +164,7 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
     for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
         muFaces[f] = muBoundary[f - mesh_.nInternalFaces()];
     }
-    UEqn += negativeLaplacian(U_, muFaces, settings_.laplacianCorrected);
+    UEqn += negativeLaplacian(U_, muFaces, settings_.laplacianCorrected && nonOrthogonal_);
     const std::vector<Tensor3> gradU = gradient(U_, settings_.gradientScheme);
     const std::vector<Tensor3> gradUFaces = interpolateCells(mesh_, gradU);
     VectorList explicitStress(mesh_.nCells(), Vec3::Zero());
@@ -229,7 +235,7 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     }
 
     // Buoyancy and surface tension enter as the face flux φ_g.
-    const ScalarList stf = surfaceTensionFlux();
+    const ScalarList& stf = surfaceTensionFlux_;
     const ScalarList snGradRho = snGrad(mesh_, rho_, rhoBoundary_);
     ScalarList phig(mesh_.nFaces(), 0.0);
     for (Label f = 0; f < mesh_.nFaces(); ++f) {
@@ -257,7 +263,7 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
 
     const bool needsReference = !pRgh_.hasFixedValue();
     const int nNonOrth = std::max(settings_.nNonOrthogonalCorrectors, 0);
-    const bool correctNonOrth = settings_.laplacianCorrected;
+    const bool correctNonOrth = settings_.laplacianCorrected && nonOrthogonal_;
     ScalarList pressureFlux;
     for (int nonOrth = 0; nonOrth <= nNonOrth; ++nonOrth) {
         FvScalarMatrix pEqn = negativeLaplacian(pRgh_, rAUf, false);
@@ -336,12 +342,14 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
             rhoPhi_[f] = alphaPhi[f] * (rho1 - rho2) + phi_[f] * rho2;
         }
         checkFinite("alpha transport");
+        // α is fixed for the rest of the outer iteration, and so is the CSF force.
+        surfaceTensionFlux_ = surfaceTensionFlux();
 
         FvVectorMatrix UEqn = assembleMomentum(deltaT);
         if (settings_.momentumPredictor) {
             // Solve with the pressure, buoyancy and surface-tension forces of the last
             // corrector reconstructed from their face fluxes.
-            const ScalarList stf = surfaceTensionFlux();
+            const ScalarList& stf = surfaceTensionFlux_;
             const ScalarList snGradRho = snGrad(mesh_, rho_, rhoBoundary_);
             const ScalarList snGradP = snGrad(mesh_, pRgh_.internal(), pRgh_.boundaryValues());
             const std::vector<char> emptyFace = emptyFaceMask(mesh_);

@@ -104,6 +104,8 @@ private:
     ScalarList mu_;       // mixture dynamic viscosity per cell [Pa s]
     ScalarList gh_;       // g·x at cell centres [m²/s²]
     ScalarList ghf_;      // g·x at face centres
+    ScalarList surfaceTensionFlux_;  // σ κ_f snGrad(α) for the current α
+    bool nonOrthogonal_ = false;
 
     // Old-time levels.
     ScalarList alphaOld_, rhoOld_, rhoOldOld_, phiOld_;
