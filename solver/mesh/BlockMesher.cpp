@@ -533,7 +533,13 @@ void BlockMesher::createInternalFaces()
                         }
                         if (neighbour > cell) higher[nHigher++] = {neighbour, f};
                     }
-                    std::sort(higher, higher + nHigher);
+                    // Insertion sort of at most 6 entries (std::sort here also trips GCC 12's
+                    // -Warray-bounds at -O2).
+                    for (int a = 1; a < nHigher; ++a) {
+                        for (int b = a; b > 0 && higher[b] < higher[b - 1]; --b) {
+                            std::swap(higher[b], higher[b - 1]);
+                        }
+                    }
                     for (int h = 0; h < nHigher; ++h) {
                         addFace(block, c, higher[h].second, higher[h].first);
                     }

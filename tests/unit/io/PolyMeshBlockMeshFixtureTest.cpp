@@ -18,17 +18,17 @@ constexpr Scalar pointTolerance = 1e-12;
 
 TEST(PolyMeshBlockMeshFixture, DamBreakEqualsBlockMeshOutput)
 {
-    const PolyMesh openFoam = openfoam::readPolyMesh(testing::fixtureDir() / "damBreak/constant/polyMesh");
-    const PolyMesh keelson = generateBlockMesh(testing::damBreakDescription());
-    testing::expectSameMesh(keelson, openFoam, pointTolerance);
+    const PolyMesh openFoam = openfoam::readPolyMesh(meshtest::fixtureDir() / "damBreak/constant/polyMesh");
+    const PolyMesh keelson = generateBlockMesh(meshtest::damBreakDescription());
+    meshtest::expectSameMesh(keelson, openFoam, pointTolerance);
 }
 
 TEST(PolyMeshBlockMeshFixture, GradedBlocksInDifferentOrientationsEqualBlockMeshOutput)
 {
     const PolyMesh openFoam =
-        openfoam::readPolyMesh(testing::fixtureDir() / "gradedBlocks/constant/polyMesh");
-    const PolyMesh keelson = generateBlockMesh(testing::gradedBlocksDescription());
-    testing::expectSameMesh(keelson, openFoam, pointTolerance);
+        openfoam::readPolyMesh(meshtest::fixtureDir() / "gradedBlocks/constant/polyMesh");
+    const PolyMesh keelson = generateBlockMesh(meshtest::gradedBlocksDescription());
+    meshtest::expectSameMesh(keelson, openFoam, pointTolerance);
 }
 
 }  // namespace

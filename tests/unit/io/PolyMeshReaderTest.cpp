@@ -18,7 +18,7 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-fs::path fixture(const std::string& name) { return testing::fixtureDir() / name / "constant/polyMesh"; }
+fs::path fixture(const std::string& name) { return meshtest::fixtureDir() / name / "constant/polyMesh"; }
 
 std::string errorOf(const fs::path& dir)
 {
@@ -45,12 +45,12 @@ public:
         : scratch_("reader-" + file)
     {
         fs::copy(fixture("gradedBlocks"), scratch_.path());
-        content_ = testing::readText(scratch_.path() / file);
+        content_ = meshtest::readText(scratch_.path() / file);
         const std::size_t at = content_.find(from);
         if (at == std::string::npos) throw std::logic_error("'" + from + "' is not in " + file);
         line_ = lineOf(content_, from);
         content_.replace(at, from.size(), to);
-        testing::writeText(scratch_.path() / file, content_);
+        meshtest::writeText(scratch_.path() / file, content_);
     }
     const fs::path& dir() const { return scratch_.path(); }
     std::string at(const std::string& file) const
@@ -59,7 +59,7 @@ public:
     }
 
 private:
-    testing::ScratchDir scratch_;
+    meshtest::ScratchDir scratch_;
     std::string content_;
     int line_ = 0;
 };
@@ -97,8 +97,8 @@ TEST(PolyMeshReader, AsciiBinaryAndCompressedFixturesAreTheSameMesh)
 {
     const PolyMesh ascii = openfoam::readPolyMesh(fixture("gradedBlocks"));
     // The ASCII points have 17 significant digits, which identify a double exactly.
-    testing::expectSameMesh(openfoam::readPolyMesh(fixture("gradedBlocksBinary")), ascii, 0.0);
-    testing::expectSameMesh(openfoam::readPolyMesh(fixture("gradedBlocksCompressed")), ascii, 0.0);
+    meshtest::expectSameMesh(openfoam::readPolyMesh(fixture("gradedBlocksBinary")), ascii, 0.0);
+    meshtest::expectSameMesh(openfoam::readPolyMesh(fixture("gradedBlocksCompressed")), ascii, 0.0);
     EXPECT_EQ(ascii.nCells(), 60);
     ASSERT_EQ(ascii.patches().size(), 5u);
     EXPECT_EQ(ascii.patches()[2].name, "sym");
@@ -108,7 +108,7 @@ TEST(PolyMeshReader, AsciiBinaryAndCompressedFixturesAreTheSameMesh)
 TEST(PolyMeshReader, MissingFolderAndFilesAreNamed)
 {
     EXPECT_THAT(errorOf("/nonexistent/polyMesh"), HasSubstr("/nonexistent/polyMesh: no such polyMesh folder"));
-    testing::ScratchDir scratch("reader-missing");
+    meshtest::ScratchDir scratch("reader-missing");
     fs::copy(fixture("gradedBlocks"), scratch.path());
     fs::remove(scratch.path() / "owner");
     EXPECT_THAT(errorOf(scratch.path()), HasSubstr("owner: no such file (nor owner.gz)"));
@@ -157,19 +157,19 @@ TEST(PolyMeshReader, MalformedAsciiNamesFileLineAndReason)
 
 TEST(PolyMeshReader, TruncatedBinaryAndCorruptCompressedFilesAreReported)
 {
-    testing::ScratchDir scratch("reader-binary");
+    meshtest::ScratchDir scratch("reader-binary");
     fs::copy(fixture("gradedBlocksBinary"), scratch.path());
-    std::string points = testing::readText(scratch.path() / "points");
+    std::string points = meshtest::readText(scratch.path() / "points");
     points.resize(points.size() - 400);
-    testing::writeText(scratch.path() / "points", points);
+    meshtest::writeText(scratch.path() / "points", points);
     EXPECT_THAT(errorOf(scratch.path()),
                 HasSubstr("points:21: the binary list needs 3096 bytes but only"));
 
-    testing::ScratchDir gz("reader-gz");
+    meshtest::ScratchDir gz("reader-gz");
     fs::copy(fixture("gradedBlocksCompressed"), gz.path());
-    std::string faces = testing::readText(gz.path() / "faces.gz");
+    std::string faces = meshtest::readText(gz.path() / "faces.gz");
     faces.resize(faces.size() / 2);
-    testing::writeText(gz.path() / "faces.gz", faces);
+    meshtest::writeText(gz.path() / "faces.gz", faces);
     EXPECT_THAT(errorOf(gz.path()), HasSubstr("faces.gz: the compressed data is truncated or corrupt"));
 }
 
@@ -178,7 +178,10 @@ TEST(PolyMeshReader, TruncatedBinaryAndCorruptCompressedFilesAreReported)
 template <class T>
 std::string binaryList(const std::vector<T>& values, std::size_t components = 1)
 {
-    std::string s = "\n" + std::to_string(values.size() / components) + "\n(";
+    // Appended piece by piece: "literal" + std::string trips GCC 12's -Wrestrict.
+    std::string s(1, '\n');
+    s += std::to_string(values.size() / components);
+    s += "\n(";
     s.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
     return s + ")\n";
 }
@@ -192,20 +195,20 @@ std::string binaryHeader(const std::string& cls, const std::string& object, cons
 TEST(PolyMeshReader, HonoursArchLabelAndScalarSizes)
 {
     // One tetrahedron, written with 64-bit labels and 32-bit scalars.
-    testing::ScratchDir scratch("reader-arch");
+    meshtest::ScratchDir scratch("reader-arch");
     const fs::path& dir = scratch.path();
     const std::string arch = "LSB;label=64;scalar=32";
     const std::vector<float> xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
-    testing::writeText(dir / "points", binaryHeader("vectorField", "points", arch) + binaryList(xyz, 3));
+    meshtest::writeText(dir / "points", binaryHeader("vectorField", "points", arch) + binaryList(xyz, 3));
     std::vector<std::int64_t> offsets = {0, 3, 6, 9, 12};
     std::vector<std::int64_t> labels = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
-    testing::writeText(dir / "faces", binaryHeader("faceCompactList", "faces", arch) +
+    meshtest::writeText(dir / "faces", binaryHeader("faceCompactList", "faces", arch) +
                                           binaryList(offsets) + binaryList(labels));
-    testing::writeText(dir / "owner", binaryHeader("labelList", "owner", arch) +
+    meshtest::writeText(dir / "owner", binaryHeader("labelList", "owner", arch) +
                                           binaryList(std::vector<std::int64_t>{0, 0, 0, 0}));
     // An empty binary list is its size alone.
-    testing::writeText(dir / "neighbour", binaryHeader("labelList", "neighbour", arch) + "\n0\n");
-    testing::writeText(dir / "boundary",
+    meshtest::writeText(dir / "neighbour", binaryHeader("labelList", "neighbour", arch) + "\n0\n");
+    meshtest::writeText(dir / "boundary",
                        "FoamFile { format ascii; class polyBoundaryMesh; object boundary; }\n"
                        "1 ( walls { type wall; inGroups List<word> 1(wall); nFaces 4; "
                        "startFace 0; } )\n");
@@ -218,23 +221,23 @@ TEST(PolyMeshReader, HonoursArchLabelAndScalarSizes)
     // Volume of the unit corner tetrahedron, 1/6, to round-off.
     EXPECT_NEAR(mesh.totalVolume(), 1.0 / 6.0, 1e-15);
 
-    testing::writeText(dir / "owner", binaryHeader("labelList", "owner", arch) +
+    meshtest::writeText(dir / "owner", binaryHeader("labelList", "owner", arch) +
                                           binaryList(std::vector<std::int64_t>{0, 0, 0, 1LL << 40}));
     EXPECT_THAT(errorOf(dir), HasSubstr("the 64-bit label 1099511627776 does not fit 32 bits"));
 }
 
 TEST(PolyMeshReader, AcceptsNeighbourPaddedWithMinusOne)
 {
-    testing::ScratchDir scratch("reader-padded");
+    meshtest::ScratchDir scratch("reader-padded");
     fs::copy(fixture("gradedBlocks"), scratch.path());
-    std::string neighbour = testing::readText(scratch.path() / "neighbour");
+    std::string neighbour = meshtest::readText(scratch.path() / "neighbour");
     const std::size_t close = neighbour.rfind(')');
     std::string padding;
     for (int f = 126; f < 234; ++f) padding += "-1\n";
     neighbour.insert(close, padding);
     neighbour.replace(neighbour.find("\n126\n"), 5, "\n234\n");
-    testing::writeText(scratch.path() / "neighbour", neighbour);
-    testing::expectSameMesh(openfoam::readPolyMesh(scratch.path()),
+    meshtest::writeText(scratch.path() / "neighbour", neighbour);
+    meshtest::expectSameMesh(openfoam::readPolyMesh(scratch.path()),
                             openfoam::readPolyMesh(fixture("gradedBlocks")), 0.0);
 }
 

@@ -10,7 +10,7 @@
 
 #include "solver/mesh/PolyMesh.h"
 
-namespace keelson::testing {
+namespace keelson::meshtest {
 
 // Same topology and patches; points within `pointTolerance` (0: bitwise equal values).
 inline void expectSameMesh(const PolyMesh& a, const PolyMesh& b, Scalar pointTolerance)
@@ -78,4 +78,4 @@ inline const std::filesystem::path& fixtureDir()
     return dir;
 }
 
-}  // namespace keelson::testing
+}  // namespace keelson::meshtest

@@ -34,15 +34,15 @@ TEST(PolyMeshWriter, RoundTripIsExactInEveryFormat)
     // The graded blocks have points with all 53 bits of mantissa in use; the damBreak
     // mesh has an empty patch and 5 patches.
     for (const BlockMeshDescription& d :
-         {testing::gradedBlocksDescription(), testing::damBreakDescription()}) {
+         {meshtest::gradedBlocksDescription(), meshtest::damBreakDescription()}) {
         const PolyMesh mesh = generateBlockMesh(d);
         for (const Variant& v : variants) {
             SCOPED_TRACE(v.name);
-            testing::ScratchDir scratch(std::string("writer-") + v.name);
+            meshtest::ScratchDir scratch(std::string("writer-") + v.name);
             const fs::path dir = scratch.path() / "constant/polyMesh";
             openfoam::writePolyMesh(mesh, dir, {v.format, v.compress});
             // ASCII numbers are written in their shortest exact form: a bitwise round trip.
-            testing::expectSameMesh(openfoam::readPolyMesh(dir), mesh, 0.0);
+            meshtest::expectSameMesh(openfoam::readPolyMesh(dir), mesh, 0.0);
             EXPECT_EQ(fs::exists(dir / "points.gz"), v.compress);
             EXPECT_EQ(fs::exists(dir / "points"), !v.compress);
             EXPECT_TRUE(fs::exists(dir / "boundary"));  // never compressed, as in OpenFOAM
@@ -52,20 +52,20 @@ TEST(PolyMeshWriter, RoundTripIsExactInEveryFormat)
 
 TEST(PolyMeshWriter, WritesOpenFoamHeadersAndLayout)
 {
-    const PolyMesh mesh = generateBlockMesh(testing::damBreakDescription());
-    testing::ScratchDir scratch("writer-layout");
+    const PolyMesh mesh = generateBlockMesh(meshtest::damBreakDescription());
+    meshtest::ScratchDir scratch("writer-layout");
     openfoam::writePolyMesh(mesh, scratch.path(), {FoamFormat::Binary, false});
-    const std::string faces = testing::readText(scratch.path() / "faces");
+    const std::string faces = meshtest::readText(scratch.path() / "faces");
     EXPECT_THAT(faces, HasSubstr("format      binary;"));
     EXPECT_THAT(faces, HasSubstr("class       faceCompactList;"));
     EXPECT_THAT(faces, HasSubstr("arch        \"LSB;label=32;scalar=64\";"));
     // faceCompactList: 9177 offsets, then 4 x 9176 point labels, each as N\n(raw).
     EXPECT_THAT(faces, HasSubstr("\n9177\n("));
     EXPECT_THAT(faces, HasSubstr(")\n\n36704\n("));
-    const std::string owner = testing::readText(scratch.path() / "owner");
+    const std::string owner = meshtest::readText(scratch.path() / "owner");
     EXPECT_THAT(owner, HasSubstr("note        \"nPoints:4746  nCells:2268  nFaces:9176  "
                                  "nInternalFaces:4432\";"));
-    const std::string boundary = testing::readText(scratch.path() / "boundary");
+    const std::string boundary = meshtest::readText(scratch.path() / "boundary");
     EXPECT_THAT(boundary, HasSubstr("    defaultFaces\n    {\n        type            empty;\n"
                                     "        nFaces          4536;\n"
                                     "        startFace       4640;\n    }\n"));
@@ -73,31 +73,31 @@ TEST(PolyMeshWriter, WritesOpenFoamHeadersAndLayout)
     // The ASCII faces, owner and neighbour are those blockMesh wrote, line for line.
     openfoam::writePolyMesh(mesh, scratch.path(), {FoamFormat::Ascii, false});
     const auto body = [](const std::string& text) { return text.substr(text.find("\n\n9176\n(")); };
-    const fs::path reference = testing::fixtureDir() / "damBreak/constant/polyMesh";
-    const std::string ours = testing::readText(scratch.path() / "faces");
-    const std::string theirs = testing::readText(reference / "faces");
+    const fs::path reference = meshtest::fixtureDir() / "damBreak/constant/polyMesh";
+    const std::string ours = meshtest::readText(scratch.path() / "faces");
+    const std::string theirs = meshtest::readText(reference / "faces");
     EXPECT_EQ(body(ours).substr(0, body(ours).rfind(')')),
               body(theirs).substr(0, body(theirs).rfind(')')));
 }
 
 TEST(PolyMeshWriter, CompressedWriteReplacesAnUncompressedCopy)
 {
-    const PolyMesh mesh = generateBlockMesh(testing::gradedBlocksDescription());
-    testing::ScratchDir scratch("writer-replace");
+    const PolyMesh mesh = generateBlockMesh(meshtest::gradedBlocksDescription());
+    meshtest::ScratchDir scratch("writer-replace");
     openfoam::writePolyMesh(mesh, scratch.path(), {FoamFormat::Ascii, false});
     openfoam::writePolyMesh(mesh, scratch.path(), {FoamFormat::Binary, true});
     for (const char* name : {"points", "faces", "owner", "neighbour"}) {
         EXPECT_FALSE(fs::exists(scratch.path() / name)) << name;
         EXPECT_TRUE(fs::exists(scratch.path() / (std::string(name) + ".gz"))) << name;
     }
-    testing::expectSameMesh(openfoam::readPolyMesh(scratch.path()), mesh, 0.0);
+    meshtest::expectSameMesh(openfoam::readPolyMesh(scratch.path()), mesh, 0.0);
 }
 
 TEST(PolyMeshWriter, UnwritableFolderIsNamed)
 {
-    const PolyMesh mesh = generateBlockMesh(testing::gradedBlocksDescription());
-    testing::ScratchDir scratch("writer-unwritable");
-    testing::writeText(scratch.path() / "file", "not a folder");
+    const PolyMesh mesh = generateBlockMesh(meshtest::gradedBlocksDescription());
+    meshtest::ScratchDir scratch("writer-unwritable");
+    meshtest::writeText(scratch.path() / "file", "not a folder");
     try {
         openfoam::writePolyMesh(mesh, scratch.path() / "file" / "polyMesh");
         FAIL() << "no error";

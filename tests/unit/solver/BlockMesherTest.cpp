@@ -16,8 +16,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-using testing::boxVertices;
-using testing::damBreakDescription;
+using meshtest::boxVertices;
+using meshtest::damBreakDescription;
 
 // Sum of each cell's outward area vectors; zero for a closed cell.
 VectorList cellAreaSums(const PolyMesh& mesh)

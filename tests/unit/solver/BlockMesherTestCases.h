@@ -3,7 +3,7 @@
 // by the solver tests and the io tests that compare against OpenFOAM's blockMesh output.
 #include "solver/mesh/BlockMesher.h"
 
-namespace keelson::testing {
+namespace keelson::meshtest {
 
 // The eight vertices of an axis-aligned box, in blockMesh's order.
 inline VectorList boxVertices(const Vec3& lo, const Vec3& hi)
@@ -61,4 +61,4 @@ inline BlockMeshDescription gradedBlocksDescription()
     return d;
 }
 
-}  // namespace keelson::testing
+}  // namespace keelson::meshtest

@@ -19,7 +19,7 @@ using ::testing::HasSubstr;
 PolyMesh boxMesh(Label n)
 {
     BlockMeshDescription d;
-    d.vertices = testing::boxVertices({0, 0, 0}, {1, 1, 1});
+    d.vertices = meshtest::boxVertices({0, 0, 0}, {1, 1, 1});
     d.blocks = {{{0, 1, 2, 3, 4, 5, 6, 7}, {n, n, n}, {1, 1, 1}}};
     d.defaultPatchType = PatchType::Wall;
     return generateBlockMesh(d);
@@ -45,7 +45,7 @@ std::string errorOf(const PolyMesh& mesh)
 
 TEST(MeshCheck, DamBreakIsValidAndOrthogonal)
 {
-    const PolyMesh mesh = generateBlockMesh(testing::damBreakDescription());
+    const PolyMesh mesh = generateBlockMesh(meshtest::damBreakDescription());
     const MeshCheckReport r = checkMesh(mesh);
     EXPECT_TRUE(r.ok()) << r.summary();
     EXPECT_FALSE(r.hasWarnings());
@@ -84,7 +84,7 @@ TEST(MeshCheck, PlanarFacedGradedBlockMatchesOpenFoamCheckMesh)
 
 TEST(MeshCheck, WarpedGradedBlocksAreCloseToOpenFoamCheckMesh)
 {
-    const MeshCheckReport r = checkMesh(generateBlockMesh(testing::gradedBlocksDescription()));
+    const MeshCheckReport r = checkMesh(generateBlockMesh(meshtest::gradedBlocksDescription()));
     EXPECT_TRUE(r.ok()) << r.summary();
     EXPECT_FALSE(r.hasWarnings());
     // checkMesh (v1912) on the same mesh (tests/data/openfoam/README.md). Block 1 has
@@ -104,7 +104,7 @@ TEST(MeshCheck, ShearedMeshWarnsAboutNonOrthogonality)
     // z normal, and so does the line between neighbours in x with the x-face normal
     // (1, 0, -3)/sqrt(10).
     BlockMeshDescription d;
-    d.vertices = testing::boxVertices({0, 0, 0}, {1, 1, 1});
+    d.vertices = meshtest::boxVertices({0, 0, 0}, {1, 1, 1});
     for (int m = 4; m < 8; ++m) d.vertices[m].x() += 3.0;
     d.blocks = {{{0, 1, 2, 3, 4, 5, 6, 7}, {2, 2, 2}, {1, 1, 1}}};
     const PolyMesh mesh = generateBlockMesh(d);
