@@ -161,6 +161,19 @@ nlohmann::json loadCase(const std::filesystem::path& file)
     return loadValidated(parseCase(std::get<std::string>(text), file.string()), file.string());
 }
 
+nlohmann::json readCase(const std::filesystem::path& file)
+{
+    auto text = readFile(file);
+    if (auto* problem = std::get_if<CaseProblem>(&text)) {
+        throw CaseError(*problem);
+    }
+    auto parsed = parseCase(std::get<std::string>(text), file.string());
+    if (auto* problem = std::get_if<CaseProblem>(&parsed)) {
+        throw CaseError(*problem);
+    }
+    return std::get<nlohmann::json>(std::move(parsed));
+}
+
 nlohmann::json loadCaseFromText(std::string_view text, const std::string& fileName)
 {
     return loadValidated(parseCase(text, fileName), fileName);

@@ -38,6 +38,10 @@ inline constexpr int kCaseFormatVersion = 1;
 // case can rely on them. Throws CaseError with the first problem.
 nlohmann::json loadCase(const std::filesystem::path& file);
 
+// Reads and parses `file` without validating it or filling defaults, for an editor that
+// opens a case in order to fix it. Throws CaseError (FileAccess or Malformed).
+nlohmann::json readCase(const std::filesystem::path& file);
+
 // As loadCase, from text already in memory; `fileName` names it in messages.
 nlohmann::json loadCaseFromText(std::string_view text, const std::string& fileName);
 

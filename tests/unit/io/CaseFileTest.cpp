@@ -151,6 +151,39 @@ TEST(CaseFile, MissingFileIsAFileAccessError)
     EXPECT_EQ(error.kind, CaseErrorKind::FileAccess);
 }
 
+TEST(CaseFile, ReadCaseParsesWithoutValidating)
+{
+    // An editor opens a case with schema problems in order to fix them.
+    const nlohmann::json document = readCase(kCases / "unknownKey.json");
+    EXPECT_EQ(document["solver"]["maxCourant"], 0.5);
+    EXPECT_FALSE(document["solver"].contains("maxAlphaCo"));  // no defaults filled
+    EXPECT_EQ(validateCase(document, "unknownKey.json").size(), 1u);
+
+    EXPECT_EQ(loadError(kCases / "truncated.json").kind, CaseErrorKind::Malformed);
+    try {
+        readCase(kCases / "truncated.json");
+        FAIL() << "a truncated file parsed";
+    } catch (const CaseError& error) {
+        EXPECT_EQ(error.kind, CaseErrorKind::Malformed);
+        EXPECT_EQ(error.line, 36);
+    }
+}
+
+TEST(CaseFile, LoadCaseFromTextNamesTheGivenFile)
+{
+    try {
+        loadCaseFromText("{\"keelson\": 1,}", "typed in the editor");
+        FAIL() << "a trailing comma parsed";
+    } catch (const CaseError& error) {
+        EXPECT_EQ(
+            std::string(error.what()),
+            "typed in the editor:1:15: malformed JSON: unexpected '}'; expected string literal");
+    }
+    const nlohmann::json cavity = loadCaseFromText(
+        nlohmann::json::parse(readText(kCases / "cavity.json")).dump(), "cavity (memory)");
+    EXPECT_EQ(cavity, loadCase(kCases / "cavity.json"));
+}
+
 TEST(CaseFile, ValidateCaseListsEveryProblemInDocumentOrder)
 {
     nlohmann::json document = loadCase(kCases / "cavity.json");
