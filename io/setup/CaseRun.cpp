@@ -12,6 +12,7 @@
 #include "io/results/ResultsWriter.h"
 #include "io/setup/MeshFromCase.h"
 #include "io/setup/MonitorWriter.h"
+#include "solver/mesh/MeshCheck.h"
 
 namespace keelson {
 
@@ -147,6 +148,8 @@ PimpleSettings pimpleSettings(const json& solver)
     s.alpha.nAlphaSubCycles = alpha.value("nAlphaSubCycles", 1);
     s.alpha.cAlpha = alpha.value("cAlpha", 1.0);
     s.alpha.nLimiterIter = alpha.value("nLimiterIter", 3);
+    s.alpha.semiImplicit = alpha.value("mulesCorrector", false);
+    s.alpha.predictorSolver.tolerance = alpha.value("tolerance", 1e-10);
     s.alpha.scheme = convectionSchemeFromString(schemes.value("divAlpha", "vanLeer"));
     return s;
 }
@@ -207,6 +210,14 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
     summary << "mesh: " << mesh_->nCells() << " cells, " << mesh_->nFaces() << " faces, "
             << mesh_->patches().size() << " patches, volume " << mesh_->totalVolume() << " m^3";
     log(summary.str());
+    // A broken mesh (open or inverted cells, wrong orientation) is refused before any
+    // field is built; warnings (high non-orthogonality, skewness) are logged.
+    const MeshCheckReport check = checkMesh(*mesh_);
+    if (!check.ok()) {
+        throw CaseSetupError(caseFile.filename().string() + ": /mesh: the mesh is broken:\n" +
+                             check.summary());
+    }
+    if (check.hasWarnings()) log(check.summary());
 
     // Fields and boundary conditions, patch by patch, with each patch named in the case.
     const json& ic = doc.at("initialConditions");

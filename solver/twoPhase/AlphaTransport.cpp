@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "solver/finiteVolume/Gradient.h"
+#include "solver/finiteVolume/ImplicitOperators.h"
 #include "solver/twoPhase/MulesLimiter.h"
 
 namespace keelson {
@@ -33,7 +34,32 @@ void updateBoundary(VolScalarField& alpha, const ScalarList& phi)
     alpha.correctBoundaryConditions(context);
 }
 
-// One explicit MULES step of length dt from alphaStart; returns the limited flux of α.
+// The implicit upwind solution of the α equation over dt (an M-matrix, so bounded for any
+// step) and its face flux, which is the low-order flux of the corrections.
+ScalarList implicitUpwindPredictor(VolScalarField& alpha, const ScalarList& alphaStart,
+                                   const ScalarList& phi, Scalar dt, const AlphaSettings& settings)
+{
+    const PolyMesh& mesh = alpha.mesh();
+    updateBoundary(alpha, phi);
+    const ScalarList ones(mesh.nCells(), 1.0);
+    FvScalarMatrix eqn = ddtEuler(alpha, alphaStart, ones, ones, dt);
+    eqn += convection(alpha, phi, ConvectionScheme::Upwind);
+    eqn.solve(settings.predictorSolver);
+    updateBoundary(alpha, phi);
+    const auto& own = mesh.owner();
+    const auto& nei = mesh.neighbour();
+    const auto& a = alpha.internal();
+    ScalarList flux(mesh.nFaces(), 0.0);
+    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
+        flux[f] = phi[f] * (phi[f] >= 0 ? a[own[f]] : a[nei[f]]);
+    }
+    for (Label f = mesh.nInternalFaces(); f < mesh.nFaces(); ++f) {
+        flux[f] = phi[f] * alpha.boundaryValue(f);
+    }
+    return flux;
+}
+
+// One MULES step of length dt from alphaStart; returns the limited flux of α.
 ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const ScalarList& phi,
                      Scalar dt, const AlphaSettings& settings)
 {
@@ -44,6 +70,8 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
     const auto& magS = mesh.faceAreaMagnitudes();
 
     ScalarList alphaFlux(mesh.nFaces(), 0.0);
+    ScalarList implicitFlux;
+    if (settings.semiImplicit) implicitFlux = implicitUpwindPredictor(alpha, alphaStart, phi, dt, settings);
     for (int corr = 0; corr < settings.nAlphaCorr; ++corr) {
         updateBoundary(alpha, phi);
         const VectorList grad = gradient(alpha);
@@ -76,6 +104,14 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
                     coeffs.internal[i] * alphaStart[own[f]] + coeffs.boundary[i];
                 lowFlux[f] = phi[f] * alphaBoundaryStart;
                 antidiffusive[f] = phi[f] * alpha.boundaryValue(f) - lowFlux[f];
+            }
+        }
+        if (settings.semiImplicit) {
+            // The low-order flux is the implicit predictor's; its update from alphaStart is
+            // the (bounded) predictor itself.
+            for (Label f = 0; f < mesh.nFaces(); ++f) {
+                antidiffusive[f] += lowFlux[f] - implicitFlux[f];
+                lowFlux[f] = implicitFlux[f];
             }
         }
         const ScalarList lambda = mulesLimiter(mesh, alphaStart, lowFlux, antidiffusive, dt,

@@ -8,6 +8,7 @@
 
 #include "solver/fields/VolField.h"
 #include "solver/finiteVolume/FaceInterpolation.h"
+#include "solver/linearSolvers/LinearSolver.h"
 
 namespace keelson {
 
@@ -16,6 +17,10 @@ struct AlphaSettings {
     int nAlphaSubCycles = 1;   // sub-steps per time step
     Scalar cAlpha = 1.0;       // compression coefficient
     int nLimiterIter = 3;      // MULES limiter iterations
+    // Semi-implicit MULES: an implicit upwind predictor (bounded at any Courant number)
+    // followed by limited explicit high-order corrections.
+    bool semiImplicit = false;
+    LinearSolverSettings predictorSolver{"symGaussSeidel", 1e-10, 0.0, 200, 0};
     ConvectionScheme scheme = ConvectionScheme::VanLeer;
 };
 

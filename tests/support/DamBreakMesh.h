@@ -12,7 +12,7 @@ inline BlockMeshDescription damBreakBlocks(int refinement = 1)
     d.convertToMeters = 0.146;
     const double x[4] = {0, 2, 2.16438, 4};
     const double y[3] = {0, 0.32876, 4};
-    for (double z : {0.0, 0.146}) {
+    for (double z : {0.0, 0.1}) {
         for (double yy : y) {
             for (double xx : x) d.vertices.push_back(Vec3(xx, yy, z));
         }
