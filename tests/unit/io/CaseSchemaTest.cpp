@@ -234,6 +234,14 @@ TEST_P(CaseSchemaMutation, CheckerAgreesWithValijson)
             disagreements.push_back(
                 what + (walkerValid ? ": only valijson objects" : ": only the walker objects"));
         }
+        // The consistency rules read any schema-valid case without tripping over it.
+        if (walkerValid && valijsonValid) {
+            try {
+                validateCase(document, "mutated.json");
+            } catch (const std::exception& error) {
+                disagreements.push_back(what + ": the consistency check threw " + error.what());
+            }
+        }
     };
     const auto placeOf = [](const std::string& pointer) {
         return std::regex_replace(pointer, std::regex("/[0-9]+"), "/#");
