@@ -27,6 +27,12 @@ BlockMeshDescription blockDescription(const nlohmann::json& mesh)
         }
         d.blocks.push_back(block);
     }
+    if (mesh.contains("defaultPatch")) {
+        const auto& dp = mesh["defaultPatch"];
+        d.defaultPatchName = dp.value("name", d.defaultPatchName);
+        d.defaultPatchType =
+            patchTypeFromString(dp.value("type", "empty")).value_or(PatchType::Empty);
+    }
     for (const auto& p : mesh.value("patches", nlohmann::json::array())) {
         BlockPatchDescription patch;
         patch.name = p.at("name").get<std::string>();
