@@ -1,0 +1,83 @@
+#pragma once
+// The one 3D scene of Keelson: it turns a result (cells with cell fields, and boundary
+// patches) into VTK actors in a renderer. The GUI's 3D view and the headless figures both
+// draw through it, so a figure looks the same on screen and in a batch run.
+//
+// Layers:
+//  - free surface: the alpha = 0.5 iso-surface, coloured (viridis) by elevation against
+//    gravity; on a 2D mesh also its trace on the mid-plane as a line;
+//  - slice: a plane through the cells (the mid-plane of a 2D mesh) coloured cell by cell
+//    by alpha, |U|, p or p_rgh, with the alpha = 0.5 line on it and optional velocity
+//    arrows on a regular grid;
+//  - context: walls of the domain translucent grey, other walls (hull) opaque grey, the
+//    domain's outline; on a 2D mesh the patches' traces as lines;
+//  - annotations: a title, a colour bar with the field's name and unit.
+// The scene never creates a render window and includes no OpenGL context code.
+//
+// Example:
+//   Scene scene(renderer);
+//   scene.setData(cells, boundary);
+//   scene.setOptions({.freeSurface = false, .sliceField = "U", .vectors = true,
+//                     .title = "damBreak \u2014 t = 0.35 s"});
+//   scene.build();
+//   scene.setCamera(CameraPreset::Side);
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "io/render/SceneCamera.h"
+
+class vtkPolyData;
+class vtkRenderer;
+class vtkUnstructuredGrid;
+
+namespace keelson::render {
+
+struct SceneOptions {
+    bool freeSurface = true;
+    std::string sliceField;  // "" for no slice, or "alpha", "U", "p", "p_rgh"
+    bool vectors = false;
+    bool patches = true;
+    std::optional<Vec3> sliceOrigin;  // default: the centre of the domain
+    std::optional<Vec3> sliceNormal;  // default: a 2D mesh's thickness direction, else transverse
+    std::optional<Vec3> gravity;      // default: the results' "gravity", else (0, 0, -9.81)
+    std::string title;
+};
+
+class Scene {
+public:
+    // The scene adds its actors to `renderer` and removes them again on the next build()
+    // and on destruction; other actors in the renderer are left alone.
+    explicit Scene(vtkRenderer* renderer);
+    ~Scene();
+    Scene(const Scene&) = delete;
+    Scene& operator=(const Scene&) = delete;
+
+    // `boundary` may be null (no patches, no 2D detection).
+    void setData(vtkUnstructuredGrid* cells, vtkPolyData* boundary);
+    void setOptions(SceneOptions options);
+    // Font sizes follow the image height (Annotation.h); default 1000 px.
+    void setImageHeight(int pixels);
+    // (Re)creates the actors. Throws std::invalid_argument when there are no cells, or a
+    // field the options ask for is not in the results (the message lists those that are).
+    void build();
+    // Points the renderer's camera (after build()); uses the renderer's pixel aspect when
+    // it has a window, else 16:10.
+    void setCamera(CameraPreset preset);
+
+    // What build() made, for the GUI and for tests.
+    bool isTwoDimensional() const;
+    const CameraFrame& frame() const;
+    vtkPolyData* freeSurface() const;  // null when not drawn
+    vtkPolyData* slice() const;        // null when not drawn
+    const std::string& colourBarTitle() const;
+    std::pair<double, double> colourRange() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace keelson::render

@@ -1,0 +1,71 @@
+#pragma once
+// The building blocks of Scene (internal to io/render): each function makes the VTK data
+// of one layer from the result, eagerly (the pipeline runs once per build).
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <vtkSmartPointer.h>
+
+#include "io/render/FieldAppearance.h"
+#include "solver/core/Types.h"
+
+class vtkDataArray;
+class vtkDataSet;
+class vtkPolyData;
+class vtkUnstructuredGrid;
+
+namespace keelson::render::layers {
+
+// The cell array of `field` in `data` (first of its arrayNames present). Throws
+// std::invalid_argument naming the arrays there are when none is.
+vtkDataArray* requireCellArray(vtkDataSet* data, const FieldAppearance& field);
+
+// The "gravity" field data of the results, if there is a non-zero one.
+std::optional<Vec3> storedGravity(vtkDataSet* data);
+
+// The unit normal of the faces of "empty" patches, when the boundary has any (a 2D mesh).
+std::optional<Vec3> thicknessDirection(vtkPolyData* boundary);
+
+// `cells` with point data interpolated from the cell array `arrayName` (cell data kept).
+vtkSmartPointer<vtkDataSet> withPointData(vtkUnstructuredGrid* cells, const std::string& arrayName);
+
+// The iso-surface `arrayName` = value of point data, with smooth normals and an
+// "elevation" point array (x . up).
+vtkSmartPointer<vtkPolyData> isoSurface(vtkDataSet* pointData, const std::string& arrayName,
+                                        double value, const Vec3& up);
+
+// The cut of `data` by a plane; carries cell and point data.
+vtkSmartPointer<vtkPolyData> planeCut(vtkDataSet* data, const Vec3& origin, const Vec3& normal);
+
+// The contour lines `arrayName` = value of a slice's point data, with "elevation".
+vtkSmartPointer<vtkPolyData> isoLines(vtkPolyData* slice, const std::string& arrayName,
+                                      double value, const Vec3& up);
+
+// Velocity arrows on a regular grid of about `arrowsAlongLongestSide` points across the
+// slice's extent in its plane, the vectors projected onto the plane and scaled so the
+// longest is 0.9 grid spacings.
+vtkSmartPointer<vtkPolyData> velocityArrows(vtkUnstructuredGrid* cells, const std::string& arrayName,
+                                            const Vec3& origin, const Vec3& normal,
+                                            int arrowsAlongLongestSide);
+
+// The patches of a boundary written by results::boundaryToVtk.
+struct PatchInfo {
+    int index = 0;
+    std::string name;
+    std::string type;  // "wall", "patch", "symmetry", "empty", "wedge"
+};
+std::vector<PatchInfo> patchInfo(vtkPolyData* boundary);
+
+// Which faces of the chosen patches selectPatches keeps: all, only those lying in a plane
+// of the domain's bounding box (tank walls), or only the others (a hull).
+enum class FacePlacement { Any, OnDomainBox, InsideDomain };
+
+// The faces of `patches` (indices) with the given placement, sharing the boundary's points.
+vtkSmartPointer<vtkPolyData> selectPatches(vtkPolyData* boundary, const std::vector<int>& patches,
+                                           FacePlacement placement = FacePlacement::Any,
+                                           const std::array<double, 6>& domain = {});
+
+}  // namespace keelson::render::layers

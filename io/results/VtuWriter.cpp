@@ -1,0 +1,116 @@
+#include "io/results/VtuWriter.h"
+
+#include <stdexcept>
+
+#include <vtkCellData.h>
+#include <vtkDataSet.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include "io/results/MeshToVtk.h"
+
+namespace keelson::results {
+
+namespace {
+
+void checkField(const std::string& name, std::size_t size, std::size_t expected,
+                const char* where, const std::filesystem::path& file)
+{
+    if (name.empty()) {
+        throw std::invalid_argument("writing " + file.string() + ": a " + where +
+                                    " field has no name");
+    }
+    if (size != expected) {
+        throw std::invalid_argument("writing " + file.string() + ": " + where + " field '" +
+                                    name + "' has " + std::to_string(size) +
+                                    " values but there are " + std::to_string(expected));
+    }
+}
+
+void addFields(vtkDataSet* data, const FieldSet& fields, std::size_t expected,
+               const char* where, const std::filesystem::path& file)
+{
+    for (const auto& [name, values] : fields.scalars) {
+        checkField(name, values ? values->size() : 0, expected, where, file);
+        vtkNew<vtkDoubleArray> array;
+        array->SetName(name.c_str());
+        array->SetNumberOfValues(static_cast<vtkIdType>(expected));
+        for (std::size_t i = 0; i < expected; ++i) {
+            array->SetValue(static_cast<vtkIdType>(i), (*values)[i]);
+        }
+        data->GetCellData()->AddArray(array);
+    }
+    for (const auto& [name, values] : fields.vectors) {
+        checkField(name, values ? values->size() : 0, expected, where, file);
+        vtkNew<vtkDoubleArray> array;
+        array->SetName(name.c_str());
+        array->SetNumberOfComponents(3);
+        array->SetNumberOfTuples(static_cast<vtkIdType>(expected));
+        for (std::size_t i = 0; i < expected; ++i) {
+            const Vec3& v = (*values)[i];
+            array->SetTuple3(static_cast<vtkIdType>(i), v.x(), v.y(), v.z());
+        }
+        data->GetCellData()->AddArray(array);
+    }
+}
+
+void addSnapshotInfo(vtkDataSet* data, const SnapshotInfo& info)
+{
+    vtkNew<vtkDoubleArray> time;
+    time->SetName("TimeValue");
+    time->InsertNextValue(info.time);
+    data->GetFieldData()->AddArray(time);
+    vtkNew<vtkDoubleArray> gravity;
+    gravity->SetName("gravity");
+    gravity->SetNumberOfComponents(3);
+    gravity->InsertNextTuple3(info.gravity.x(), info.gravity.y(), info.gravity.z());
+    data->GetFieldData()->AddArray(gravity);
+}
+
+template <class Writer>
+void writeCompressed(Writer* writer, const std::filesystem::path& file)
+{
+    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+    writer->SetFileName(file.string().c_str());
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();  // raw binary, not base64
+    writer->SetCompressorTypeToZLib();
+    writer->SetHeaderTypeToUInt64();  // blocks above 4 GiB stay addressable
+    if (writer->Write() != 1) {
+        throw std::runtime_error("cannot write " + file.string() +
+                                 " (is the folder writable and the disk not full?)");
+    }
+}
+
+}  // namespace
+
+void writeVtu(const PolyMesh& mesh, const FieldSet& cellFields, const SnapshotInfo& info,
+              const std::filesystem::path& file)
+{
+    vtkSmartPointer<vtkUnstructuredGrid> grid = cellsToVtk(mesh);
+    addFields(grid, cellFields, static_cast<std::size_t>(mesh.nCells()), "cell", file);
+    addSnapshotInfo(grid, info);
+    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    writer->SetInputData(grid);
+    writeCompressed(writer.Get(), file);
+}
+
+void writeBoundaryVtp(const PolyMesh& mesh, const FieldSet& boundaryFaceFields,
+                      const SnapshotInfo& info, const std::filesystem::path& file)
+{
+    vtkSmartPointer<vtkPolyData> boundary = boundaryToVtk(mesh);
+    addFields(boundary, boundaryFaceFields,
+              static_cast<std::size_t>(mesh.nFaces() - mesh.nInternalFaces()), "boundary face",
+              file);
+    addSnapshotInfo(boundary, info);
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(boundary);
+    writeCompressed(writer.Get(), file);
+}
+
+}  // namespace keelson::results

@@ -1,0 +1,74 @@
+// Parsing of figure specifications (io/render/FigureSpec.h).
+#include <gtest/gtest.h>
+
+#include "io/render/FigureSpec.h"
+
+namespace keelson::render {
+namespace {
+
+std::string errorOf(const std::string& text)
+{
+    try {
+        parseFigureSpec(text);
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(RenderFigureSpec, DefaultsAreAFreeSurfaceAtTheLatestTime)
+{
+    const FigureSpec spec = parseFigureSpec("");
+    EXPECT_EQ(spec.kind, FigureKind::Surface);
+    EXPECT_FALSE(spec.time.has_value());
+    EXPECT_FALSE(spec.camera.has_value());
+    EXPECT_EQ(spec.width, 1600);
+    EXPECT_EQ(spec.height, 1000);
+}
+
+TEST(RenderFigureSpec, ReadsEveryKey)
+{
+    const FigureSpec spec = parseFigureSpec(
+        " kind=slice, field=p_rgh,vectors=on,camera=top,time=0.35,size=800x500,"
+        "origin=0;0.5;-1e-3,normal=y,title=Dam break");
+    EXPECT_EQ(spec.kind, FigureKind::Slice);
+    EXPECT_EQ(spec.field, "p_rgh");
+    EXPECT_TRUE(spec.vectors);
+    EXPECT_EQ(spec.camera, CameraPreset::Top);
+    EXPECT_EQ(spec.time, 0.35);
+    EXPECT_EQ(spec.width, 800);
+    EXPECT_EQ(spec.height, 500);
+    EXPECT_EQ(*spec.sliceOrigin, Vec3(0, 0.5, -1e-3));
+    EXPECT_EQ(*spec.sliceNormal, Vec3::UnitY());
+    EXPECT_EQ(spec.title, "Dam break");
+    EXPECT_EQ(parseFigureSpec("kind=slice,field=|U|").field, "U");
+    EXPECT_EQ(defaultFigureName(spec), "slice_p_rgh_t0.35");
+}
+
+TEST(RenderFigureSpec, ComparisonNeedsItsColumnsAndDefaultsTheReferenceOnes)
+{
+    const FigureSpec spec = parseFigureSpec(
+        "kind=comparison,computed=front.csv,x=T,y=Z,reference=/data/mm.csv,where=a_inch=2.25");
+    EXPECT_EQ(spec.comparison.referenceX, "T");
+    EXPECT_EQ(spec.comparison.referenceY, "Z");
+    EXPECT_TRUE(spec.comparison.hasWhere);
+    EXPECT_EQ(spec.comparison.whereColumn, "a_inch");
+    EXPECT_EQ(spec.comparison.whereValue, 2.25);
+    EXPECT_NE(errorOf("kind=comparison,computed=front.csv,x=T").find("y=COLUMN"), std::string::npos);
+}
+
+TEST(RenderFigureSpec, ErrorsNameTheItemAndTheReason)
+{
+    EXPECT_NE(errorOf("kind=slice,size=800").find("figure 'size=800'"), std::string::npos);
+    EXPECT_NE(errorOf("kind=slices").find("unknown kind"), std::string::npos);
+    EXPECT_NE(errorOf("field=T").find("unknown field 'T'"), std::string::npos);
+    EXPECT_NE(errorOf("camera=front").find("unknown camera"), std::string::npos);
+    EXPECT_NE(errorOf("time=soon").find("'soon' is not a number"), std::string::npos);
+    EXPECT_NE(errorOf("colour=red").find("unknown key 'colour'"), std::string::npos);
+    EXPECT_NE(errorOf("normal=0;0;0").find("zero"), std::string::npos);
+    EXPECT_NE(errorOf("size=8x5").find("between 16 and 16384"), std::string::npos);
+    EXPECT_NE(errorOf("kind=monitors").find("columns="), std::string::npos);
+}
+
+}  // namespace
+}  // namespace keelson::render

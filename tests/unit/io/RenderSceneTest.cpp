@@ -1,0 +1,227 @@
+// The 3D scene (io/render/Scene.h) built from a synthetic result, without drawing: what
+// it extracts (free surface, slice, interface) and where the camera presets look.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <vtkCamera.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <vtkUnstructuredGrid.h>
+
+#include "io/render/Scene.h"
+#include "io/render/SceneLayers.h"
+#include "io/results/ResultsReader.h"
+#include "tests/image/SyntheticResults.h"
+
+namespace keelson::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+    vtkSmartPointer<vtkUnstructuredGrid> cells;
+    vtkSmartPointer<vtkPolyData> boundary;
+};
+
+// The synthetic dam break at t = 0.1 s on 40 x 40 cells, written and read back.
+Result damBreak()
+{
+    const fs::path dir = fs::path(KEELSON_BINARY_DIR) / "tests" / "scratch" / "RenderSceneTest";
+    fs::remove_all(dir);
+    testing::writeDamBreak2D(dir, 40, 40, {0.1});
+    const results::ResultsReader reader(dir);
+    return {reader.readCells(0), reader.readBoundary(0)};
+}
+
+TEST(RenderScene, TwoDimensionalMeshIsSeenAlongItsThicknessWithUpAgainstGravity)
+{
+    const Result r = damBreak();
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    scene.setData(r.cells, r.boundary);
+    scene.build();
+    EXPECT_TRUE(scene.isTwoDimensional());
+    // Gravity is -y in the results, the empty patches face along z.
+    EXPECT_NEAR((scene.frame().up - Vec3::UnitY()).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(std::abs(scene.frame().transverse.z()), 1.0, 1e-12);
+    EXPECT_NEAR((scene.frame().longitudinal - Vec3::UnitX()).norm(), 0.0, 1e-12);
+
+    scene.setCamera(CameraPreset::Side);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    EXPECT_TRUE(camera->GetParallelProjection());
+    EXPECT_NEAR(std::abs(camera->GetDirectionOfProjection()[2]), 1.0, 1e-12);
+    EXPECT_NEAR(camera->GetViewUp()[1], 1.0, 1e-12);
+}
+
+TEST(RenderScene, FreeSurfaceLiesOnTheInterfaceOfTheAlphaField)
+{
+    const Result r = damBreak();
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    scene.setData(r.cells, r.boundary);
+    scene.build();
+    vtkPolyData* surface = scene.freeSurface();
+    ASSERT_NE(surface, nullptr);
+    ASSERT_GT(surface->GetNumberOfPoints(), 40);
+    // The synthetic interface is y = h(x). The cell-averaged alpha, interpolated to the
+    // points, crosses 0.5 within one cell (0.584 / 40 m) of it; away from the front, where
+    // the surface is steep and its trace on a cell row is ambiguous, check the height.
+    testing::DamBreakShape shape;
+    shape.front = shape.a * (1.0 + 4.0 * 0.1);
+    const double cell = 0.584 / 40;
+    int checked = 0;
+    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i) {
+        const Vec3 x(surface->GetPoint(i));
+        if (x.x() > 0.8 * shape.front) continue;
+        EXPECT_NEAR(x.y(), shape.height(x.x()), 1.5 * cell) << "at x = " << x.x();
+        ++checked;
+    }
+    EXPECT_GT(checked, 20);
+    // Coloured by elevation along up (+y): the colour range is the surface's height range.
+    const auto [low, high] = scene.colourRange();
+    double range[2];
+    surface->GetPointData()->GetArray("elevation")->GetRange(range);
+    EXPECT_DOUBLE_EQ(low, range[0]);
+    EXPECT_DOUBLE_EQ(high, range[1]);
+    EXPECT_EQ(scene.colourBarTitle(), "elevation [m]");
+}
+
+TEST(RenderScene, SliceCarriesTheCellValuesAndItsColourRange)
+{
+    const Result r = damBreak();
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    scene.setData(r.cells, r.boundary);
+    SceneOptions options;
+    options.freeSurface = false;
+    options.sliceField = "U";
+    options.vectors = true;
+    scene.setOptions(options);
+    scene.build();
+    vtkPolyData* slice = scene.slice();
+    ASSERT_NE(slice, nullptr);
+    // The mid-plane of a one-cell-thick mesh cuts every cell once.
+    EXPECT_EQ(slice->GetNumberOfCells(), r.cells->GetNumberOfCells());
+    vtkDataArray* U = slice->GetCellData()->GetArray("U");
+    ASSERT_NE(U, nullptr);
+    double magnitude[2];
+    U->GetRange(magnitude, -1);
+    const auto [low, high] = scene.colourRange();
+    EXPECT_DOUBLE_EQ(low, magnitude[0]);
+    EXPECT_DOUBLE_EQ(high, magnitude[1]);
+    EXPECT_EQ(scene.colourBarTitle(), "|U| [m/s]");
+    // The slice also carries alpha at its points, whose 0.5 contour is the interface line
+    // drawn on it.
+    vtkSmartPointer<vtkPolyData> interface = layers::isoLines(slice, "alpha", 0.5, Vec3::UnitY());
+    EXPECT_GT(interface->GetNumberOfCells(), 20);
+}
+
+TEST(RenderScene, AFieldTheResultsLackIsNamedWithThoseTheyHave)
+{
+    const Result r = damBreak();
+    r.cells->GetCellData()->RemoveArray("p_rgh");
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    scene.setData(r.cells, r.boundary);
+    SceneOptions options;
+    options.sliceField = "p_rgh";
+    scene.setOptions(options);
+    try {
+        scene.build();
+        FAIL() << "a slice of a missing field was built";
+    } catch (const std::invalid_argument& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("'p_rgh'"), std::string::npos) << what;
+        EXPECT_NE(what.find("alpha, p, U"), std::string::npos) << what;
+    }
+}
+
+// Every corner of the domain's bounding box projects into the data region of the view, and
+// the box fills the region in one direction up to the 4 % margin placeCamera leaves.
+void expectBoxInsideRegion(vtkCamera* camera, const double* bounds, double aspect,
+                           const ViewRegion& region)
+{
+    vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+    const double uMiddle = 0.5 * (region.xMin + region.xMax);
+    const double vMiddle = 0.5 * (region.yMin + region.yMax);
+    double fill = 0;
+    for (int i = 0; i < 8; ++i) {
+        const double x[4] = {bounds[(i & 1) ? 1 : 0], bounds[(i & 2) ? 3 : 2],
+                             bounds[(i & 4) ? 5 : 4], 1.0};
+        double p[4];
+        m->MultiplyPoint(x, p);
+        // Normalised device coordinates [-1, 1] to viewport fractions [0, 1].
+        const double u = 0.5 * (p[0] / p[3] + 1), v = 0.5 * (p[1] / p[3] + 1);
+        EXPECT_GE(u, region.xMin - 1e-9) << "corner " << i;
+        EXPECT_LE(u, region.xMax + 1e-9) << "corner " << i;
+        EXPECT_GE(v, region.yMin - 1e-9) << "corner " << i;
+        EXPECT_LE(v, region.yMax + 1e-9) << "corner " << i;
+        fill = std::max({fill, std::abs(u - uMiddle) / (0.5 * (region.xMax - region.xMin)),
+                         std::abs(v - vMiddle) / (0.5 * (region.yMax - region.yMin))});
+    }
+    EXPECT_NEAR(fill, 1.0 / 1.04, 1e-6);
+}
+
+TEST(RenderScene, EveryCameraPresetFitsTheDomainIntoTheRegionLeftForData)
+{
+    const Vec3 gravity(0, 0, -9.81);
+    const CameraFrame frame = cameraFrame(gravity, std::nullopt);
+    const std::array<double, 6> bounds{-1.0, 3.0, -0.5, 0.5, -0.6, 0.2};
+    const ViewRegion region{0.03, 0.8, 0.04, 0.88};
+    for (CameraPreset preset : {CameraPreset::Side, CameraPreset::Top, CameraPreset::Bow,
+                                CameraPreset::Stern, CameraPreset::Iso, CameraPreset::Fit}) {
+        vtkNew<vtkCamera> camera;
+        for (double aspect : {1.6, 0.5}) {
+            placeCamera(camera, preset, frame, bounds, aspect, region);
+            SCOPED_TRACE(std::string(toString(preset)) + " at aspect " + std::to_string(aspect));
+            expectBoxInsideRegion(camera, bounds.data(), aspect, region);
+        }
+    }
+    // The axis views look along the frame's axes, bow (+x) to the right in side and top.
+    vtkNew<vtkCamera> side;
+    placeCamera(side, CameraPreset::Side, frame, bounds, 1.6, region);
+    EXPECT_NEAR(side->GetDirectionOfProjection()[1], 1.0, 1e-12);  // from starboard to port
+    vtkNew<vtkCamera> top;
+    placeCamera(top, CameraPreset::Top, frame, bounds, 1.6, region);
+    EXPECT_NEAR(top->GetDirectionOfProjection()[2], -1.0, 1e-12);
+    const Vec3 topRight = Vec3(top->GetDirectionOfProjection()).cross(Vec3(top->GetViewUp()));
+    EXPECT_NEAR(topRight.x(), 1.0, 1e-12);
+    vtkNew<vtkCamera> bow;
+    placeCamera(bow, CameraPreset::Bow, frame, bounds, 1.6, region);
+    EXPECT_NEAR(bow->GetDirectionOfProjection()[0], -1.0, 1e-12);
+}
+
+TEST(RenderScene, TankWallsAreToldApartFromWallsInsideTheDomain)
+{
+    const fs::path dir = fs::path(KEELSON_BINARY_DIR) / "tests" / "scratch" / "RenderSceneTankTest";
+    fs::remove_all(dir);
+    testing::writeTank3D(dir, 5, 4, 3);
+    const results::ResultsReader reader(dir);
+    vtkSmartPointer<vtkPolyData> boundary = reader.readBoundary(0);
+    const std::array<double, 6> box{-1.0, 1.0, -0.5, 0.5, -0.6, 0.2};
+    std::vector<int> all;
+    for (const layers::PatchInfo& p : layers::patchInfo(boundary)) all.push_back(p.index);
+    EXPECT_EQ(layers::selectPatches(boundary, all, layers::FacePlacement::OnDomainBox, box)
+                  ->GetNumberOfCells(),
+              boundary->GetNumberOfCells());
+    EXPECT_EQ(layers::selectPatches(boundary, all, layers::FacePlacement::InsideDomain, box)
+                  ->GetNumberOfCells(),
+              0);
+    // In a box 10 % larger the same faces are all inside (a hull in a tank).
+    const std::array<double, 6> larger{-1.1, 1.1, -0.55, 0.55, -0.66, 0.22};
+    EXPECT_EQ(layers::selectPatches(boundary, all, layers::FacePlacement::InsideDomain, larger)
+                  ->GetNumberOfCells(),
+              boundary->GetNumberOfCells());
+}
+
+}  // namespace
+}  // namespace keelson::render
