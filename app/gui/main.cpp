@@ -1,2 +1,31 @@
-#include <cstdio>
-int main() { std::puts("keelson " KEELSON_VERSION); return 0; }
+// keelson: the desktop workbench. `keelson [CASE.json]` opens the case, or a new case from
+// the dam-break example when none is given.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QSurfaceFormat>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include "gui/MainWindow.h"
+
+int main(int argc, char** argv)
+{
+    // VTK's widget needs its OpenGL format before the application exists (DESIGN.md).
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("keelson"));
+    QApplication::setOrganizationName(QStringLiteral("Keelson"));
+    QApplication::setApplicationVersion(QStringLiteral(KEELSON_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Keelson, a workbench for ship hydrodynamics"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("case"), QStringLiteral("A Keelson case file (.json) to open"));
+    parser.process(app);
+
+    keelson::gui::MainWindow window;
+    const QStringList files = parser.positionalArguments();
+    if (files.isEmpty() || !window.openCase(files.front(), false)) window.newCase(false);
+    window.show();
+    return QApplication::exec();
+}

@@ -1,0 +1,333 @@
+#include "gui/MainWindow.h"
+
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QSettings>
+#include <QStackedWidget>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTimer>
+
+#include "gui/document/JsonPointerEdit.h"
+#include "gui/document/SchemaProperty.h"
+#include "gui/editors/BoundaryConditionEditor.h"
+#include "gui/editors/PropertyEditor.h"
+#include "gui/plots/LivePlots.h"
+#include "gui/run/LiveSettings.h"
+#include "gui/run/RunProgress.h"
+#include "gui/view/SceneView.h"
+#include "io/case/CaseFile.h"
+#include "io/results/ResultsLayout.h"
+
+namespace keelson::gui {
+
+using nlohmann::json;
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
+{
+    setAcceptDrops(true);
+    view_ = new SceneView(this);
+    setCentralWidget(view_);
+    createDocks();
+    createActions();
+    createMenus();
+    progress_ = new RunProgress(this);
+    latencyLabel_ = new QLabel(this);
+    latencyLabel_->setToolTip(tr("How late the window's event loop answers during a run (target below 100 ms)"));
+    statusBar()->addPermanentWidget(latencyLabel_);
+    statusBar()->addPermanentWidget(progress_);
+    connectDocument();
+    connectRun();
+
+    QSettings settings;
+    resize(1500, 940);
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+    updateRecentMenu();
+    updateActions();
+    updateTitle();
+}
+
+MainWindow::~MainWindow()
+{
+    document_.setEditGuard({});
+    run_.stopAndWait();
+}
+
+void MainWindow::createDocks()
+{
+    tree_ = new CaseTree(document_, this);
+    auto* treeDock = new QDockWidget(tr("Case"), this);
+    treeDock->setObjectName("caseDock");
+    treeDock->setWidget(tree_);
+    addDockWidget(Qt::LeftDockWidgetArea, treeDock);
+
+    properties_ = new PropertyEditor(document_, this);
+    conditions_ = new BoundaryConditionEditor(document_, this);
+    editors_ = new QStackedWidget(this);
+    editors_->addWidget(properties_);
+    editors_->addWidget(conditions_);
+    auto* editorDock = new QDockWidget(tr("Properties"), this);
+    editorDock->setObjectName("propertiesDock");
+    editorDock->setWidget(editors_);
+    editorDock->setMinimumWidth(380);
+    addDockWidget(Qt::RightDockWidgetArea, editorDock);
+
+    plots_ = new LivePlots(this);
+    log_ = new QPlainTextEdit(this);
+    log_->setReadOnly(true);
+    log_->setMaximumBlockCount(20000);
+    log_->setFont(QFont(QStringLiteral("monospace"), 9));
+    auto* bottom = new QTabWidget(this);
+    bottom->addTab(plots_, tr("Plots"));
+    bottom->addTab(log_, tr("Log"));
+    auto* bottomDock = new QDockWidget(tr("Run"), this);
+    bottomDock->setObjectName("runDock");
+    bottomDock->setWidget(bottom);
+    addDockWidget(Qt::BottomDockWidgetArea, bottomDock);
+    resizeDocks({bottomDock}, {300}, Qt::Vertical);
+}
+
+void MainWindow::connectDocument()
+{
+    connect(tree_, &CaseTree::selected, this, &MainWindow::showSelection);
+    connect(properties_, &PropertyEditor::editRefused, this, [this](const QString& reason) {
+        statusBar()->showMessage(tr("Not changed: %1").arg(reason), 8000);
+    });
+    connect(conditions_, &BoundaryConditionEditor::editRefused, this, [this](const QString& reason) {
+        statusBar()->showMessage(tr("Not changed: %1").arg(reason), 8000);
+    });
+    connect(&document_, &CaseDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(&document_, &CaseDocument::filePathChanged, this, &MainWindow::updateTitle);
+    connect(&document_, &CaseDocument::documentReset, this, [this] {
+        updateTitle();
+        requestPreview();
+        QTimer::singleShot(0, this, [this] {
+            if (tree_->currentItem() == nullptr) tree_->selectPointer("/solver");
+        });
+    });
+    connect(&document_, &CaseDocument::changed, this, [this](const QString& pointer) {
+        updateTitle();
+        if (run_.isActive() && classifyLiveEdit(pointer.toStdString()) == LiveEdit::NextStep) {
+            // The running case takes the new value (or the default, when it was removed).
+            const std::string p = pointer.toStdString();
+            std::optional<json> value = valueAt(document_.caseJson(), p);
+            if (!value) value = describeProperty(document_.caseJson(), p).defaultValue;
+            if (value) run_.applyLiveSetting(p, *value);
+        }
+        for (const char* part : {"/mesh", "/name", "/initialConditions", "/fluids", "/boundaryConditions"}) {
+            if (pointer.startsWith(part) || pointer.isEmpty()) {
+                requestPreview();
+                break;
+            }
+        }
+    });
+    connect(&preview_, &MeshPreview::ready, this,
+            [this](const MeshSnapshotPtr& mesh, const FieldSnapshotPtr& initial, const std::vector<Patch>& patches) {
+                if (run_.isActive()) return;
+                view_->showMesh(mesh);
+                if (initial) view_->showFields(initial);
+                conditions_->setMeshPatches(patches);
+            });
+    connect(&preview_, &MeshPreview::failed, this, [this](const QString& reason) {
+        if (reason == lastPreviewProblem_) return;  // said once, not at every edit
+        lastPreviewProblem_ = reason;
+        log(tr("The case cannot be set up yet: %1").arg(reason));
+    });
+    connect(view_, &SceneView::patchPicked, this, [this](const QString& name) {
+        tree_->selectPatch(name.toStdString());
+    });
+    document_.setEditGuard([this](const std::string& pointer, const json*) {
+        if (!run_.isActive()) return QString();
+        return QString::fromStdString(liveEditRefusal(pointer));
+    });
+}
+
+void MainWindow::connectRun()
+{
+    connect(&run_, &RunController::stateChanged, this, [this] { updateActions(); });
+    connect(&run_, &RunController::logLine, this, &MainWindow::log);
+    connect(&run_, &RunController::meshReady, this, [this](const MeshSnapshotPtr& mesh) {
+        resultsDirectory_ = QString::fromStdString(mesh->resultsDirectory);
+        view_->useRunMesh(mesh);
+        plots_->followMonitors(QString::fromStdString(results::monitorsFile(mesh->resultsDirectory).string()));
+    });
+    connect(&run_, &RunController::stepsTaken, this, [this](const StepBatch& steps) {
+        plots_->addSteps(steps);
+        progress_->addSteps(steps);
+    });
+    connect(&run_, &RunController::fieldsReady, view_, &SceneView::showFields);
+    connect(&run_, &RunController::runFinished, this, [this](RunOutcome outcome, const QString& message) {
+        latency_.stop();
+        plots_->finishMonitors();
+        view_->setLive(false);
+        const QString latency = tr("event-loop latency during the run: max %1 ms, 99%% %2 ms")
+                                    .arg(latency_.maximumMilliseconds(), 0, 'f', 1)
+                                    .arg(latency_.quantileMilliseconds(0.99), 0, 'f', 1);
+        log(message);
+        log(latency);
+        progress_->end(message);
+        if (outcome == RunOutcome::Failed) {
+            QMessageBox::critical(this, tr("Run failed"), message);
+            return;
+        }
+        if (!resultsDirectory_.isEmpty()) view_->showResults(resultsDirectory_);
+        statusBar()->showMessage(message, 10000);
+    });
+    // The progress and latency displays change with the plots, in the same repaint.
+    connect(plots_, &LivePlots::ticked, this, [this] {
+        progress_->refresh();
+        if (!latency_.isRunning() || latency_.sampleCount() == 0) return;
+        const QString text = tr("UI latency %1 ms").arg(latency_.quantileMilliseconds(0.99), 0, 'f', 0);
+        if (latencyLabel_->text() != text) latencyLabel_->setText(text);
+    });
+}
+
+void MainWindow::showSelection(const CaseTreeSelection& selection)
+{
+    if (selection.section == CaseSection::BoundaryConditions) {
+        editors_->setCurrentWidget(conditions_);
+        if (!selection.patch.empty()) conditions_->selectCondition(selection.patch, "U");
+        return;
+    }
+    editors_->setCurrentWidget(properties_);
+    properties_->showPointer(selection.pointer, selection.title);
+    if (selection.section == CaseSection::Results && !run_.isActive()) {
+        const QString dir = resultsDirectory_.isEmpty() ? runResultsDirectory() : resultsDirectory_;
+        if (!dir.isEmpty() && view_->showResults(dir)) resultsDirectory_ = dir;
+    }
+}
+
+void MainWindow::updateTitle()
+{
+    const QString file = document_.hasFile() ? QFileInfo(document_.filePath()).fileName() : tr("untitled");
+    setWindowTitle(tr("%1 (%2)[*] \u2014 Keelson").arg(document_.caseName(), file));
+    setWindowModified(document_.isModified());
+}
+
+void MainWindow::log(const QString& line)
+{
+    log_->appendPlainText(QDateTime::currentDateTime().toString("hh:mm:ss  ") + line);
+}
+
+void MainWindow::showProblems(const QString& title)
+{
+    const auto problems = document_.problems();
+    if (problems.empty()) return;
+    QStringList lines;
+    for (const CaseProblem& p : problems) lines << QString::fromStdString(p.message());
+    for (const QString& line : lines) log(line);
+    QMessageBox::warning(this, title, tr("The case has %n problem(s):\n\n", nullptr, int(lines.size())) +
+                                          lines.mid(0, 10).join('\n'));
+}
+
+QString MainWindow::runResultsDirectory() const
+{
+    if (document_.hasFile()) {
+        const std::string dir = document_.caseJson().value("/output/directory"_json_pointer, std::string("results"));
+        return QString::fromStdString(resolveCasePath(document_.filePath().toStdString(), dir).string());
+    }
+    // An untitled case runs into the user's data folder, never next to the example it came from.
+    const QString base = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation);
+    return QDir(base).filePath(QStringLiteral("runs/") + document_.caseName());
+}
+
+void MainWindow::startRun()
+{
+    if (run_.state() == RunController::State::Paused) {
+        run_.resume();
+        return;
+    }
+    if (run_.isActive()) return;
+    if (!document_.problems().empty()) {
+        showProblems(tr("The case cannot run"));
+        return;
+    }
+    const json runnable = document_.runnableCase();
+    RunOptions options;
+    options.resultsDirectory = runResultsDirectory().toStdString();
+    options.threads = runnable.value("/solver/threads"_json_pointer, 0);
+    resultsDirectory_ = runResultsDirectory();
+    plots_->clear();
+    view_->setLive(true);
+    progress_->begin(runnable["solver"].value("startTime", 0.0), runnable["solver"]["endTime"].get<double>());
+    log(tr("Running %1 into %2").arg(document_.caseName(), resultsDirectory_));
+    latency_.start();
+    run_.start(runnable, caseFileForRun(), options);
+}
+
+QString MainWindow::caseFileForRun() const
+{
+    // An untitled case came from the example and finds its relative paths beside it.
+    return document_.hasFile() ? document_.filePath() : CaseDocument::templateCasePath();
+}
+
+void MainWindow::requestPreview()
+{
+    if (run_.isActive()) return;
+    if (document_.problems().empty()) {
+        const json runnable = document_.runnableCase();
+        preview_.request(document_.caseJson(), &runnable, caseFileForRun());
+    } else {
+        preview_.request(document_.caseJson(), nullptr, caseFileForRun());
+    }
+}
+
+void MainWindow::pauseRun() { run_.pause(); }
+void MainWindow::stopRun() { run_.stop(); }
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (run_.isActive()) {
+        const auto answer = QMessageBox::question(
+            this, tr("A run is going"),
+            tr("%1 is running. Stop it (the fields are written) and close?").arg(document_.caseName()),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+        if (answer != QMessageBox::Yes) {
+            event->ignore();
+            return;
+        }
+        run_.stopAndWait();
+    }
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    for (const QUrl& url : event->mimeData()->urls()) {
+        if (url.isLocalFile() && url.toLocalFile().endsWith(".json", Qt::CaseInsensitive)) {
+            event->acceptProposedAction();
+            return;
+        }
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    for (const QUrl& url : event->mimeData()->urls()) {
+        if (url.isLocalFile() && url.toLocalFile().endsWith(".json", Qt::CaseInsensitive)) {
+            event->acceptProposedAction();
+            // After the drop returns: a modal question inside a drop handler upsets some desktops.
+            const QString file = url.toLocalFile();
+            QTimer::singleShot(0, this, [this, file] { openCase(file); });
+            return;
+        }
+    }
+}
+
+}  // namespace keelson::gui

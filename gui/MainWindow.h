@@ -1,0 +1,116 @@
+#pragma once
+// The Keelson workbench window: the case tree (left), the property and boundary-condition
+// editors (right), the 3D view (centre), the live plots and the log (bottom), a progress
+// bar and the event-loop latency in the status bar. It owns the case document and the run
+// controller and connects them; the menus and toolbar carry the usual desktop actions
+// (MainWindowActions.cpp). Layout and recent files persist in QSettings.
+
+#include <QMainWindow>
+#include <QStringList>
+
+#include "gui/document/CaseDocument.h"
+#include "gui/run/EventLoopLatency.h"
+#include "gui/run/RunController.h"
+#include "gui/view/MeshPreview.h"
+#include "gui/window/CaseTree.h"
+
+class QAction;
+class QLabel;
+class QMenu;
+class QPlainTextEdit;
+class QStackedWidget;
+
+namespace keelson::gui {
+
+class BoundaryConditionEditor;
+class LivePlots;
+class PropertyEditor;
+class RunProgress;
+class SceneView;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // Opens a case file; on failure shows why and keeps the current case. Asks first when
+    // the current case has unsaved changes (unless `ask` is false).
+    bool openCase(const QString& path, bool ask = true);
+    void newCase(bool ask = true);
+
+    CaseDocument& document() { return document_; }
+    RunController& runController() { return run_; }
+    LivePlots* plots() const { return plots_; }
+    SceneView* sceneView() const { return view_; }
+    CaseTree* caseTree() const { return tree_; }
+    PropertyEditor* propertyEditor() const { return properties_; }
+    BoundaryConditionEditor* boundaryConditionEditor() const { return conditions_; }
+    const EventLoopLatency& latency() const { return latency_; }
+    QString resultsDirectory() const { return resultsDirectory_; }
+
+public slots:
+    void startRun();
+    void pauseRun();
+    void stopRun();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    // MainWindowActions.cpp
+    void createActions();
+    void createMenus();
+    void updateActions();
+    void updateRecentMenu();
+    void addRecentFile(const QString& path);
+    bool save();
+    bool saveAs();
+    bool maybeSave();
+    void guardedUndo(bool redo);
+
+    void createDocks();
+    void connectDocument();
+    void connectRun();
+    void showSelection(const CaseTreeSelection& selection);
+    void updateTitle();
+    void log(const QString& line);
+    void showProblems(const QString& title);
+    QString runResultsDirectory() const;
+    QString caseFileForRun() const;
+    void requestPreview();
+
+    CaseDocument document_;
+    RunController run_;
+    MeshPreview preview_;
+    EventLoopLatency latency_;
+
+    CaseTree* tree_ = nullptr;
+    QStackedWidget* editors_ = nullptr;
+    PropertyEditor* properties_ = nullptr;
+    BoundaryConditionEditor* conditions_ = nullptr;
+    SceneView* view_ = nullptr;
+    LivePlots* plots_ = nullptr;
+    QPlainTextEdit* log_ = nullptr;
+    RunProgress* progress_ = nullptr;
+    QLabel* latencyLabel_ = nullptr;
+    QString resultsDirectory_;
+    QString lastPreviewProblem_;
+
+    QAction* newAction_ = nullptr;
+    QAction* openAction_ = nullptr;
+    QAction* saveAction_ = nullptr;
+    QAction* saveAsAction_ = nullptr;
+    QAction* undoAction_ = nullptr;
+    QAction* redoAction_ = nullptr;
+    QAction* runAction_ = nullptr;
+    QAction* pauseAction_ = nullptr;
+    QAction* stopAction_ = nullptr;
+    QAction* quitAction_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
+};
+
+}  // namespace keelson::gui

@@ -1,0 +1,311 @@
+#include "gui/view/SceneView.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QSlider>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCellData.h>
+#include <vtkCellPicker.h>
+#include <vtkDataArray.h>
+#include <vtkDataSet.h>
+#include <vtkFieldData.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkIntArray.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+
+#include "gui/view/SnapshotGrid.h"
+#include "io/render/Scene.h"
+#include "io/results/ResultsReader.h"
+
+namespace keelson::gui {
+
+namespace {
+
+struct PresetButton {
+    render::CameraPreset preset;
+    const char* label;
+    const char* tip;
+};
+
+constexpr PresetButton presetButtons[] = {
+    {render::CameraPreset::Side, "Side", "From starboard, bow to the right"},
+    {render::CameraPreset::Top, "Top", "From above, bow to the right"},
+    {render::CameraPreset::Bow, "Bow", "From ahead, looking aft"},
+    {render::CameraPreset::Stern, "Stern", "From astern, looking forward"},
+    {render::CameraPreset::Iso, "Iso", "From ahead, starboard and above, in perspective"},
+    {render::CameraPreset::Fit, "Fit", "Fit everything into the view"},
+};
+
+}  // namespace
+
+SceneView::SceneView(QWidget* parent)
+    : QWidget(parent), widget_(new QVTKOpenGLNativeWidget(this)),
+      window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
+      renderer_(vtkSmartPointer<vtkRenderer>::New()), scene_(std::make_unique<render::Scene>(renderer_)),
+      field_(new QComboBox(this)), freeSurface_(new QCheckBox(tr("Free surface"), this)),
+      time_(new QSlider(Qt::Horizontal, this)), timeLabel_(new QLabel(this)), info_(new QLabel(this))
+{
+    widget_->setRenderWindow(window_);
+    renderer_->SetBackground(1.0, 1.0, 1.0);  // as the headless figures
+    window_->AddRenderer(renderer_);
+    widget_->installEventFilter(this);
+
+    auto* bar = new QHBoxLayout();
+    bar->setContentsMargins(4, 2, 4, 2);
+    bar->addWidget(new QLabel(tr("Slice:"), this));
+    field_->addItem(tr("none"), QString());
+    field_->addItem(tr("alpha (water fraction)"), QStringLiteral("alpha"));
+    field_->addItem(tr("|U| (velocity)"), QStringLiteral("U"));
+    field_->addItem(tr("p (pressure)"), QStringLiteral("p"));
+    field_->addItem(tr("p_rgh"), QStringLiteral("p_rgh"));
+    field_->setCurrentIndex(1);
+    field_->setToolTip(tr("The field the slice through the domain is coloured by"));
+    bar->addWidget(field_);
+    freeSurface_->setChecked(true);
+    freeSurface_->setToolTip(tr("The alpha = 0.5 iso-surface, coloured by elevation"));
+    bar->addWidget(freeSurface_);
+    bar->addSpacing(12);
+    for (const PresetButton& b : presetButtons) {
+        auto* button = new QToolButton(this);
+        button->setText(tr(b.label));
+        button->setToolTip(tr(b.tip));
+        const render::CameraPreset preset = b.preset;
+        connect(button, &QToolButton::clicked, this, [this, preset] { setCamera(preset); });
+        bar->addWidget(button);
+    }
+    bar->addSpacing(12);
+    time_->setEnabled(false);
+    time_->setToolTip(tr("Written times of the results folder"));
+    bar->addWidget(time_, 1);
+    timeLabel_->setMinimumWidth(90);
+    bar->addWidget(timeLabel_);
+
+    info_->setStyleSheet(QStringLiteral("color: #555;"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addLayout(bar);
+    layout->addWidget(widget_, 1);
+    layout->addWidget(info_);
+
+    connect(field_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { rebuild(); });
+    connect(freeSurface_, &QCheckBox::toggled, this, [this] { rebuild(); });
+    connect(time_, &QSlider::valueChanged, this, &SceneView::showWrittenTime);
+    refreshTimer_.setSingleShot(true);
+    connect(&refreshTimer_, &QTimer::timeout, this, &SceneView::showPendingFields);
+}
+
+SceneView::~SceneView() = default;
+
+void SceneView::showMesh(const MeshSnapshotPtr& mesh)
+{
+    mesh_ = mesh;
+    if (!mesh_) return;
+    if (caseName_ != QString::fromStdString(mesh_->caseName)) cameraPlaced_ = false;
+    caseName_ = QString::fromStdString(mesh_->caseName);
+    cells_ = mesh_->cells;
+    boundary_ = mesh_->boundary;
+    hasFields_ = false;
+    shownTime_ = 0;
+    rebuild();
+}
+
+void SceneView::useRunMesh(const MeshSnapshotPtr& mesh)
+{
+    if (mesh_ && mesh && mesh_->caseName == mesh->caseName &&
+        mesh_->cells->GetNumberOfCells() == mesh->cells->GetNumberOfCells() &&
+        mesh_->cells->GetNumberOfPoints() == mesh->cells->GetNumberOfPoints()) {
+        mesh_ = mesh;
+        return;
+    }
+    showMesh(mesh);
+}
+
+void SceneView::showFields(const FieldSnapshotPtr& fields)
+{
+    if (!mesh_ || !fields) return;
+    pending_ = fields;
+    if (refreshTimer_.isActive()) return;  // the newest snapshot is drawn when it is due
+    const qint64 interval = std::max<qint64>(1000, 4 * lastCostMilliseconds_);
+    const qint64 since = sinceRefresh_.isValid() ? sinceRefresh_.elapsed() : interval;
+    refreshTimer_.start(static_cast<int>(std::max<qint64>(0, interval - since)));
+}
+
+void SceneView::showPendingFields()
+{
+    if (!mesh_ || !pending_) return;
+    const FieldSnapshotPtr fields = std::move(pending_);
+    pending_.reset();
+    try {
+        cells_ = gridWithFields(*mesh_, *fields);
+    } catch (const std::exception& e) {
+        lastError_ = QString::fromStdString(e.what());
+        return;
+    }
+    boundary_ = mesh_->boundary;
+    hasFields_ = true;
+    shownTime_ = fields->time;
+    timeLabel_->setText(tr("t = %1 s").arg(fields->time, 0, 'g', 4));
+    rebuild();
+}
+
+bool SceneView::showResults(const QString& resultsDirectory)
+{
+    std::unique_ptr<results::ResultsReader> reader;
+    try {
+        reader = std::make_unique<results::ResultsReader>(resultsDirectory.toStdString());
+    } catch (const std::exception& e) {
+        lastError_ = QString::fromStdString(e.what());
+        return false;
+    }
+    reader_ = std::move(reader);
+    caseName_ = QString::fromStdString(reader_->caseName());
+    const QSignalBlocker block(time_);
+    time_->setRange(0, static_cast<int>(reader_->latestTimeIndex()));
+    time_->setValue(static_cast<int>(reader_->latestTimeIndex()));
+    time_->setEnabled(true);
+    showWrittenTime(time_->value());
+    return true;
+}
+
+void SceneView::setLive(bool live)
+{
+    if (live) reader_.reset();
+    time_->setEnabled(!live && reader_ != nullptr);
+    if (!live && pending_) {  // the last snapshot of the run, at once
+        refreshTimer_.stop();
+        showPendingFields();
+    }
+}
+
+void SceneView::showWrittenTime(int index)
+{
+    if (!reader_) return;
+    try {
+        const auto i = static_cast<std::size_t>(index);
+        cells_ = reader_->readCells(i);
+        boundary_ = reader_->readBoundary(i);
+        shownTime_ = reader_->time(i);
+        hasFields_ = true;
+        timeLabel_->setText(tr("t = %1 s").arg(shownTime_, 0, 'g', 4));
+        rebuild();
+    } catch (const std::exception& e) {
+        lastError_ = QString::fromStdString(e.what());
+        info_->setText(lastError_);
+    }
+}
+
+void SceneView::setSliceField(const QString& field)
+{
+    const int index = field_->findData(field);
+    if (index >= 0) field_->setCurrentIndex(index);
+}
+
+void SceneView::rebuild()
+{
+    if (!cells_) return;
+    QElapsedTimer clock;
+    clock.start();
+
+    render::SceneOptions options;
+    options.freeSurface = hasFields_ && freeSurface_->isChecked();
+    options.sliceField = hasFields_ ? field_->currentData().toString().toStdString() : std::string();
+    options.patches = true;
+    if (mesh_) options.gravity = mesh_->gravity;
+    options.title = hasFields_ ? tr("%1 \u2014 t = %2 s").arg(caseName_).arg(shownTime_, 0, 'f', 3).toStdString()
+                               : caseName_.toStdString();
+    try {
+        scene_->setImageHeight(std::max(200, widget_->height()));
+        scene_->setData(cells_, boundary_);
+        scene_->setOptions(options);
+        scene_->build();
+        if (!cameraPlaced_) {
+            scene_->setCamera(lastPreset_);
+            cameraPlaced_ = true;
+        }
+        ++builds_;
+        lastError_.clear();
+        info_->setText(tr("%1 cells%2").arg(cells_->GetNumberOfCells())
+                           .arg(scene_->isTwoDimensional() ? tr(", 2D (one cell thick)") : QString()));
+    } catch (const std::exception& e) {
+        lastError_ = QString::fromStdString(e.what());
+        info_->setText(lastError_);
+    }
+    lastCostMilliseconds_ = clock.elapsed();
+    sinceRefresh_.start();
+    requestRender();
+}
+
+void SceneView::requestRender()
+{
+    if (renderPending_) return;
+    renderPending_ = true;
+    QTimer::singleShot(0, this, [this] {
+        renderPending_ = false;
+        QElapsedTimer clock;
+        clock.start();
+        window_->Render();
+        lastCostMilliseconds_ += clock.elapsed();
+    });
+}
+
+void SceneView::setCamera(render::CameraPreset preset)
+{
+    if (preset != render::CameraPreset::Fit) lastPreset_ = preset;
+    if (!cells_) return;
+    scene_->setCamera(preset);
+    cameraPlaced_ = true;
+    requestRender();
+}
+
+bool SceneView::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == widget_) {
+        if (event->type() == QEvent::MouseButtonPress) {
+            pressAt_ = static_cast<QMouseEvent*>(event)->pos();
+        } else if (event->type() == QEvent::MouseButtonRelease) {
+            const auto* mouse = static_cast<QMouseEvent*>(event);
+            // A click, not the end of a drag that turned the camera.
+            if (mouse->button() == Qt::LeftButton && (mouse->pos() - pressAt_).manhattanLength() < 4) {
+                pick(mouse->pos().x(), mouse->pos().y());
+            }
+        } else if (event->type() == QEvent::Resize && cells_) {
+            scene_->setImageHeight(std::max(200, widget_->height()));
+        }
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void SceneView::pick(int x, int y)
+{
+    if (!boundary_) return;
+    const double ratio = widget_->devicePixelRatioF();
+    vtkNew<vtkCellPicker> picker;
+    picker->SetTolerance(0.01);
+    const int* size = window_->GetSize();
+    if (picker->Pick(x * ratio, size[1] - 1 - y * ratio, 0, renderer_) == 0) return;
+    vtkDataSet* data = picker->GetDataSet();
+    if (data == nullptr || picker->GetCellId() < 0) return;
+    vtkDataArray* patch = data->GetCellData()->GetArray("patch");
+    auto* names = vtkStringArray::SafeDownCast(boundary_->GetFieldData()->GetAbstractArray("patchNames"));
+    auto* types = vtkStringArray::SafeDownCast(boundary_->GetFieldData()->GetAbstractArray("patchTypes"));
+    if (patch == nullptr || names == nullptr) return;
+    const auto index = static_cast<vtkIdType>(patch->GetTuple1(picker->GetCellId()));
+    if (index < 0 || index >= names->GetNumberOfValues()) return;
+    const QString name = QString::fromStdString(names->GetValue(index));
+    const QString type = types != nullptr && index < types->GetNumberOfValues()
+                             ? QString::fromStdString(types->GetValue(index)) : QString();
+    info_->setText(tr("patch %1 (%2)").arg(name, type));
+    emit patchPicked(name, type);
+}
+
+}  // namespace keelson::gui

@@ -1,0 +1,118 @@
+#pragma once
+// The central 3D view: VTK's Qt widget drawing the one Keelson scene (io/render/Scene.h,
+// shared with the headless figures) of the mesh and its patches, the free surface
+// (alpha = 0.5, coloured by elevation) and a slice coloured by a chosen field with its
+// colour bar. It shows, in turn, the mesh of the case being edited (MeshPreview), the
+// snapshots of a run as they arrive, and afterwards any written time of the results
+// folder (the time slider). Camera presets (side, top, bow, stern, iso) and fit; clicking
+// a patch names it (patchPicked).
+
+#include <memory>
+#include <vector>
+
+#include <QElapsedTimer>
+#include <QString>
+#include <QTimer>
+#include <QWidget>
+
+#include <vtkSmartPointer.h>
+
+#include "gui/run/RunSnapshot.h"
+#include "io/render/SceneCamera.h"
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QSlider;
+class QVTKOpenGLNativeWidget;
+class vtkGenericOpenGLRenderWindow;
+class vtkPolyData;
+class vtkRenderer;
+class vtkUnstructuredGrid;
+
+namespace keelson::render {
+class Scene;
+}
+namespace keelson::results {
+class ResultsReader;
+}
+
+namespace keelson::gui {
+
+class SceneView : public QWidget {
+    Q_OBJECT
+public:
+    explicit SceneView(QWidget* parent = nullptr);
+    ~SceneView() override;
+
+    // The mesh alone (the case before a run, or a run's mesh before its first snapshot).
+    void showMesh(const MeshSnapshotPtr& mesh);
+    // The mesh of a run that is starting: drawn anew only when it differs from the one on
+    // show (the preview of the same case has the same cells).
+    void useRunMesh(const MeshSnapshotPtr& mesh);
+    // A run's fields on its mesh (the last mesh given to showMesh).
+    void showFields(const FieldSnapshotPtr& fields);
+    // The written times of a results folder, on the time slider; shows the latest.
+    // Returns false (and leaves the view) when the folder holds no results.
+    bool showResults(const QString& resultsDirectory);
+    // While a run is live the slider is off (its snapshots are shown as they come).
+    void setLive(bool live);
+
+    void setCamera(render::CameraPreset preset);
+    void setSliceField(const QString& field);  // "alpha", "U", "p", "p_rgh" or "" for none
+
+    // For tests: how many scenes were drawn, and the time shown.
+    long buildCount() const { return builds_; }
+    double shownTime() const { return shownTime_; }
+    bool showsFields() const { return hasFields_; }
+    QString lastError() const { return lastError_; }
+
+signals:
+    void patchPicked(const QString& name, const QString& type);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void rebuild();
+    // Renders in a later turn of the event loop: the scene's build and its rendering are
+    // two shorter pauses of the window instead of one long one.
+    void requestRender();
+    void showPendingFields();
+    void showWrittenTime(int index);
+    void pick(int x, int y);
+
+    QVTKOpenGLNativeWidget* widget_;
+    vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+    vtkSmartPointer<vtkRenderer> renderer_;
+    std::unique_ptr<render::Scene> scene_;
+    std::unique_ptr<results::ResultsReader> reader_;
+
+    QComboBox* field_;
+    QCheckBox* freeSurface_;
+    QSlider* time_;
+    QLabel* timeLabel_;
+    QLabel* info_;
+
+    MeshSnapshotPtr mesh_;
+    vtkSmartPointer<vtkUnstructuredGrid> cells_;  // what is drawn (with fields, or bare)
+    vtkSmartPointer<vtkPolyData> boundary_;
+    bool hasFields_ = false;
+    bool cameraPlaced_ = false;
+    render::CameraPreset lastPreset_ = render::CameraPreset::Side;
+    QString caseName_;
+    double shownTime_ = 0;
+    long builds_ = 0;
+    QString lastError_;
+    QPoint pressAt_;
+
+    // Run snapshots are drawn at most every max(1 s, 4 x the cost of the last one), so the
+    // view takes at most a fifth of the window's time however slow the rendering.
+    FieldSnapshotPtr pending_;
+    QTimer refreshTimer_;
+    QElapsedTimer sinceRefresh_;
+    qint64 lastCostMilliseconds_ = 0;
+    bool renderPending_ = false;
+};
+
+}  // namespace keelson::gui
