@@ -1,0 +1,15 @@
+# Comparisons with the peer, OpenFOAM v1912 (DESIGN.md, "Peers on this machine"). The
+# benchmark damBreakVsInterFoam.sh is run by hand (README.md here); the agreement check is
+# a validation test: not in CI, skipped (77) where OpenFOAM is not installed.
+if(NOT TARGET keelson-batch)
+  return()
+endif()
+
+add_test(NAME validation.benchmarks.damBreakAgainstInterFoam
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/damBreakAgainstInterFoam.sh
+          $<TARGET_FILE:keelson-batch> ${CMAKE_CURRENT_BINARY_DIR}/damBreakAgainstInterFoam)
+set_tests_properties(validation.benchmarks.damBreakAgainstInterFoam PROPERTIES
+  LABELS validation
+  SKIP_RETURN_CODE 77
+  TIMEOUT 3600
+  ENVIRONMENT "OMP_NUM_THREADS=1")

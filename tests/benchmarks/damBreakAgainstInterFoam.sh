@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Validation (issue 3, "Against interFoam on the identical mesh"): the laminar damBreak
+# tutorial of OpenFOAM v1912 as shipped (2,268 cells), meshed by OpenFOAM's blockMesh and
+# initialised by setFields, run to t = 0.4 s by interFoam and by Keelson on that very
+# polyMesh with the settings read from the tutorial's dictionaries. At every 0.01 s the
+# surge front along y = 0.005 m and the water height at the gauge lines x = 0.1 m and
+# x = 0.45 m, measured by one script from both codes' cell fields, must agree within
+# 2 cell widths (the issue's tolerance; widths of the cell holding interFoam's value,
+# along the measuring line). Exit 77 (CTest skip) when OpenFOAM is not installed.
+#
+#   damBreakAgainstInterFoam.sh KEELSON_BATCH WORKDIR
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/damBreakCommon.sh"
+
+[[ $# -eq 2 ]] || die "usage: $0 KEELSON_BATCH WORKDIR"
+batch=$1
+work=$2
+end=0.4
+tolerance_cells=2
+if ! peer_installed; then
+    say "skipped: OpenFOAM v1912 is not installed ($FOAM_BASHRC, $DAMBREAK_TUTORIAL);"
+    say "         apt-get install -y openfoam openfoam-examples"
+    exit 77
+fi
+[[ -x "$batch" ]] || die "$batch is not an executable keelson-batch"
+mkdir -p "$work"
+work=$(cd "$work" && pwd)
+
+source_foam
+make_foam_case "$work/interFoam" 1 "$end" 0.01
+mkdir -p "$work/keelson"
+python3 "$DAMBREAK_TOOL" keelson-case "$work/interFoam" "$work/keelson/damBreak.json" >&2
+timed interFoam "$work/interFoam" interFoam
+timed keelson "$work/keelson" env OMP_NUM_THREADS=1 "$batch" run damBreak.json --threads 1 \
+    --results "$work/keelson/results"
+python3 "$DAMBREAK_TOOL" compare "$work/interFoam" "$work/keelson/results" --until "$end" \
+    --tolerance-cells "$tolerance_cells" --csv "$work/comparison.csv"
