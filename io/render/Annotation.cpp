@@ -29,9 +29,15 @@ int fontSize(TextRole role, int imageHeight)
 {
     double atReference = 0;
     switch (role) {
-    case TextRole::Title: atReference = 34; break;
-    case TextRole::Label: atReference = 26; break;
-    case TextRole::TickLabel: atReference = 22; break;
+        case TextRole::Title:
+            atReference = 34;
+            break;
+        case TextRole::Label:
+            atReference = 26;
+            break;
+        case TextRole::TickLabel:
+            atReference = 22;
+            break;
     }
     return std::max(10, static_cast<int>(std::lround(atReference * imageHeight / 1000.0)));
 }
@@ -53,6 +59,11 @@ void styleText(vtkTextProperty* text, TextRole role, int imageHeight)
     text->SetBold(role == TextRole::Title);
     text->SetItalic(false);
     text->SetShadow(false);
+}
+
+bool figureFontInstalled()
+{
+    return std::filesystem::exists(dejaVuSans) && std::filesystem::exists(dejaVuSansBold);
 }
 
 ViewRegion dataRegion(bool withColourBar)

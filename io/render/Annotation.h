@@ -22,8 +22,11 @@ enum class TextRole { Title, Label, TickLabel };
 // Pixel size of text of `role` in an image `imageHeight` pixels high.
 int fontSize(TextRole role, int imageHeight);
 
-// Dark grey text in VTK's built-in sans-serif font.
+// Dark grey text in DejaVu Sans (Debian package fonts-dejavu-core), or VTK's built-in
+// sans-serif font when DejaVu is not installed (then '[' looks like '(' and Greek is
+// missing).
 void styleText(vtkTextProperty* text, TextRole role, int imageHeight);
+bool figureFontInstalled();
 
 // Where the scene leaves room for the title (top) and a colour bar (right).
 ViewRegion dataRegion(bool withColourBar);

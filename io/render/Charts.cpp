@@ -89,9 +89,9 @@ PreparedPanel prepare(const ChartPanel& panel)
         prepared.yMax -= offset;
         const std::size_t bracket = panel.yLabel.rfind(" [");
         const std::string shift = " \u2212 " + formatNumber(offset);
-        prepared.yLabel = bracket == std::string::npos
-                              ? panel.yLabel + shift
-                              : panel.yLabel.substr(0, bracket) + shift + panel.yLabel.substr(bracket);
+        prepared.yLabel = bracket == std::string::npos ? panel.yLabel + shift
+                                                       : panel.yLabel.substr(0, bracket) + shift +
+                                                             panel.yLabel.substr(bracket);
     }
     return prepared;
 }

@@ -12,7 +12,10 @@ FieldAppearance fieldAppearance(const std::string& key)
     // Built by construction rather than assignment: GCC 12 at -O3 reports a spurious
     // -Wrestrict for std::string = "literal" (GCC bug 105329).
     if (key == "alpha" || key == names::alphaOpenFoam) {
-        return {"alpha", {names::alpha, names::alphaOpenFoam}, "\u03b1 (water) [-]", false,
+        return {"alpha",
+                {names::alpha, names::alphaOpenFoam},
+                "\u03b1 (water) [-]",
+                false,
                 std::make_pair(0.0, 1.0)};
     }
     if (key == "U" || key == "|U|" || key == "magU") {
@@ -26,6 +29,9 @@ FieldAppearance fieldAppearance(const std::string& key)
                                 "'; the fields that can be drawn are alpha, U, p, p_rgh");
 }
 
-std::string elevationLabel() { return "elevation [m]"; }
+std::string elevationLabel()
+{
+    return "elevation [m]";
+}
 
 }  // namespace keelson::render

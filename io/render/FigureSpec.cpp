@@ -43,7 +43,8 @@ double parseDouble(const std::string& item, const std::string& text)
     const char* end = text.data() + text.size();
     if (begin != end && *begin == '+') ++begin;
     const auto result = std::from_chars(begin, end, value);
-    if (text.empty() || result.ec != std::errc() || result.ptr != end) fail(item, "'" + text + "' is not a number");
+    if (text.empty() || result.ec != std::errc() || result.ptr != end)
+        fail(item, "'" + text + "' is not a number");
     return value;
 }
 
@@ -62,7 +63,8 @@ Vec3 parseVector(const std::string& item, const std::string& text)
 {
     const std::vector<std::string> parts = split(text, ';');
     if (parts.size() != 3) fail(item, "expected three numbers separated by ';'");
-    return Vec3(parseDouble(item, parts[0]), parseDouble(item, parts[1]), parseDouble(item, parts[2]));
+    return Vec3(parseDouble(item, parts[0]), parseDouble(item, parts[1]),
+                parseDouble(item, parts[2]));
 }
 
 bool parseSwitch(const std::string& item, const std::string& text)
@@ -87,14 +89,22 @@ std::optional<FigureKind> figureKindFromString(const std::string& name)
 const char* toString(FigureKind kind)
 {
     switch (kind) {
-    case FigureKind::Surface: return "surface";
-    case FigureKind::Slice: return "slice";
-    case FigureKind::Residuals: return "residuals";
-    case FigureKind::Forces: return "forces";
-    case FigureKind::Motions: return "motions";
-    case FigureKind::WaterVolume: return "waterVolume";
-    case FigureKind::Monitors: return "monitors";
-    case FigureKind::Comparison: return "comparison";
+        case FigureKind::Surface:
+            return "surface";
+        case FigureKind::Slice:
+            return "slice";
+        case FigureKind::Residuals:
+            return "residuals";
+        case FigureKind::Forces:
+            return "forces";
+        case FigureKind::Motions:
+            return "motions";
+        case FigureKind::WaterVolume:
+            return "waterVolume";
+        case FigureKind::Monitors:
+            return "monitors";
+        case FigureKind::Comparison:
+            return "comparison";
     }
     return "surface";
 }
@@ -113,8 +123,9 @@ FigureSpec parseFigureSpec(const std::string& text)
         if (key == "kind") {
             const auto kind = figureKindFromString(value);
             if (!kind) {
-                fail(item, "unknown kind; expected surface, slice, residuals, forces, motions, "
-                           "waterVolume, monitors or comparison");
+                fail(item,
+                     "unknown kind; expected surface, slice, residuals, forces, motions, "
+                     "waterVolume, monitors or comparison");
             }
             spec.kind = *kind;
         } else if (key == "field") {
@@ -123,7 +134,8 @@ FigureSpec parseFigureSpec(const std::string& text)
             spec.vectors = parseSwitch(item, value);
         } else if (key == "camera") {
             spec.camera = cameraPresetFromString(value);
-            if (!spec.camera) fail(item, "unknown camera; expected side, top, bow, stern, iso or fit");
+            if (!spec.camera)
+                fail(item, "unknown camera; expected side, top, bow, stern, iso or fit");
         } else if (key == "time") {
             spec.time = parseDouble(item, value);
         } else if (key == "size") {
@@ -134,10 +146,14 @@ FigureSpec parseFigureSpec(const std::string& text)
         } else if (key == "origin") {
             spec.sliceOrigin = parseVector(item, value);
         } else if (key == "normal") {
-            if (value == "x") spec.sliceNormal = Vec3::UnitX();
-            else if (value == "y") spec.sliceNormal = Vec3::UnitY();
-            else if (value == "z") spec.sliceNormal = Vec3::UnitZ();
-            else spec.sliceNormal = parseVector(item, value);
+            if (value == "x")
+                spec.sliceNormal = Vec3::UnitX();
+            else if (value == "y")
+                spec.sliceNormal = Vec3::UnitY();
+            else if (value == "z")
+                spec.sliceNormal = Vec3::UnitZ();
+            else
+                spec.sliceNormal = parseVector(item, value);
             if (!(spec.sliceNormal->norm() > 0)) fail(item, "the normal is zero");
         } else if (key == "columns") {
             spec.columns.clear();

@@ -33,7 +33,16 @@
 
 namespace keelson::render {
 
-enum class FigureKind { Surface, Slice, Residuals, Forces, Motions, WaterVolume, Monitors, Comparison };
+enum class FigureKind {
+    Surface,
+    Slice,
+    Residuals,
+    Forces,
+    Motions,
+    WaterVolume,
+    Monitors,
+    Comparison
+};
 
 std::optional<FigureKind> figureKindFromString(const std::string& name);
 const char* toString(FigureKind kind);

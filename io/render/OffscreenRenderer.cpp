@@ -1,5 +1,7 @@
 #include "io/render/OffscreenRenderer.h"
 
+#include <dlfcn.h>
+
 #include <stdexcept>
 #include <string>
 
@@ -8,8 +10,8 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPointData.h>
 #include <vtkPNGWriter.h>
+#include <vtkPointData.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
@@ -43,8 +45,8 @@ void checkSize(int width, int height)
 {
     // 16384 is Mesa's OSMESA_MAX_WIDTH/HEIGHT.
     if (width < 1 || height < 1 || width > 16384 || height > 16384) {
-        throw std::invalid_argument("off-screen rendering: image size " +
-                                    std::to_string(width) + "x" + std::to_string(height) +
+        throw std::invalid_argument("off-screen rendering: image size " + std::to_string(width) +
+                                    "x" + std::to_string(height) +
                                     " is outside 1x1 ... 16384x16384");
     }
 }
@@ -61,6 +63,31 @@ vtkSmartPointer<vtkImageData> grabImage(vtkRenderWindow* window)
     auto image = vtkSmartPointer<vtkImageData>::New();
     image->DeepCopy(grab->GetOutput());
     return image;
+}
+
+// The link-time arrangement DESIGN.md describes, checked before VTK touches OpenGL: without
+// it GLEW fails, VTK goes on to call null function pointers and the process crashes.
+void checkLinkage()
+{
+    using DisplayFunction = void* (*)();
+    auto display = reinterpret_cast<DisplayFunction>(dlsym(RTLD_DEFAULT, "glXGetCurrentDisplay"));
+    if (display == nullptr || display() == nullptr) {
+        throw std::runtime_error(
+            "off-screen rendering: this executable lacks the GLX stand-ins GLEW needs "
+            "(app/batch/GlxStandIns.cpp); link it with keelson_link_osmesa() "
+            "(cmake/KeelsonOsmesa.cmake)");
+    }
+    // The library glGetString binds to must be the one OSMesaCreateContextAttribs is in.
+    Dl_info gl{}, osmesa{};
+    void* getString = dlsym(RTLD_DEFAULT, "glGetString");
+    if (getString == nullptr || dladdr(getString, &gl) == 0 ||
+        dladdr(reinterpret_cast<void*>(&OSMesaCreateContextAttribs), &osmesa) == 0 ||
+        gl.dli_fbase != osmesa.dli_fbase) {
+        throw std::runtime_error(
+            "off-screen rendering: OpenGL functions bind to another library than libOSMesa; "
+            "libOSMesa must be the executable's first library, as keelson_link_osmesa() "
+            "(cmake/KeelsonOsmesa.cmake) links it");
+    }
 }
 
 }  // namespace
@@ -98,6 +125,7 @@ OffscreenRenderer::OffscreenRenderer(int width, int height, OffscreenContextOpti
     : impl_(std::make_unique<Impl>())
 {
     checkSize(width, height);
+    checkLinkage();
     const int attributes[] = {OSMESA_FORMAT,
                               OSMESA_RGBA,
                               OSMESA_DEPTH_BITS,
@@ -115,8 +143,7 @@ OffscreenRenderer::OffscreenRenderer(int width, int height, OffscreenContextOpti
     if (impl_->context == nullptr) {
         throw std::runtime_error(
             "off-screen rendering: OSMesa could not create an OpenGL " +
-            std::to_string(options.glMajorVersion) + "." +
-            std::to_string(options.glMinorVersion) +
+            std::to_string(options.glMajorVersion) + "." + std::to_string(options.glMinorVersion) +
             " core-profile context (is libOSMesa from Debian's libosmesa6 installed and "
             "linked first? see cmake/KeelsonOsmesa.cmake)");
     }
@@ -137,9 +164,10 @@ OffscreenRenderer::OffscreenRenderer(int width, int height, OffscreenContextOpti
         impl_->window->SetOwnContext(false);
         // Start() would try to create a window of its own and crashes (DESIGN.md).
         impl_->window->InitializeFromCurrentContext();
-        impl_->throwIfVtkFailed("to initialise OpenGL in the OSMesa context (GLEW needs the "
-                                "GLX stand-ins of app/batch/GlxStandIns.cpp in this "
-                                "executable)");
+        impl_->throwIfVtkFailed(
+            "to initialise OpenGL in the OSMesa context (GLEW needs the "
+            "GLX stand-ins of app/batch/GlxStandIns.cpp in this "
+            "executable)");
     } catch (...) {
         impl_->window = nullptr;
         OSMesaDestroyContext(impl_->context);
@@ -159,8 +187,14 @@ OffscreenRenderer::~OffscreenRenderer()
     OSMesaDestroyContext(impl_->context);
 }
 
-int OffscreenRenderer::width() const { return impl_->width; }
-int OffscreenRenderer::height() const { return impl_->height; }
+int OffscreenRenderer::width() const
+{
+    return impl_->width;
+}
+int OffscreenRenderer::height() const
+{
+    return impl_->height;
+}
 
 void OffscreenRenderer::resize(int width, int height)
 {
@@ -173,7 +207,10 @@ void OffscreenRenderer::resize(int width, int height)
     impl_->window->SetSize(width, height);
 }
 
-vtkRenderWindow* OffscreenRenderer::window() { return impl_->window; }
+vtkRenderWindow* OffscreenRenderer::window()
+{
+    return impl_->window;
+}
 
 vtkRenderer* OffscreenRenderer::addRenderer()
 {

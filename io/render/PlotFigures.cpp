@@ -54,27 +54,28 @@ ChartFigure monitorFigure(const CsvTable& monitors, const FigureSpec& spec,
         }
     };
     switch (spec.kind) {
-    case FigureKind::Residuals:
-        choosePrefixed({"residual"});
-        what = "residuals";
-        break;
-    case FigureKind::Forces:
-        choosePrefixed({"force", "moment"});
-        what = "forces";
-        break;
-    case FigureKind::Motions:
-        choosePrefixed({"motion"});
-        what = "motions";
-        break;
-    case FigureKind::WaterVolume:
-        if (const CsvColumn* c = monitors.find("waterVolume")) chosen.push_back(c);
-        what = "water volume";
-        break;
-    case FigureKind::Monitors:
-        for (const std::string& name : spec.columns) chosen.push_back(&monitors.column(name));
-        what = "monitors";
-        break;
-    default: throw std::invalid_argument("monitorFigure: not a monitors figure kind");
+        case FigureKind::Residuals:
+            choosePrefixed({"residual"});
+            what = "residuals";
+            break;
+        case FigureKind::Forces:
+            choosePrefixed({"force", "moment"});
+            what = "forces";
+            break;
+        case FigureKind::Motions:
+            choosePrefixed({"motion"});
+            what = "motions";
+            break;
+        case FigureKind::WaterVolume:
+            if (const CsvColumn* c = monitors.find("waterVolume")) chosen.push_back(c);
+            what = "water volume";
+            break;
+        case FigureKind::Monitors:
+            for (const std::string& name : spec.columns) chosen.push_back(&monitors.column(name));
+            what = "monitors";
+            break;
+        default:
+            throw std::invalid_argument("monitorFigure: not a monitors figure kind");
     }
     if (chosen.empty()) {
         throw std::invalid_argument(monitors.source.string() + " has no " + what +
@@ -126,8 +127,9 @@ ChartFigure comparisonFigure(const ComparisonSpec& spec, const std::filesystem::
     ChartPanel panel;
     panel.xLabel = spec.xLabel.empty() ? x.header : spec.xLabel;
     panel.yLabel = spec.yLabel.empty() ? y.header : spec.yLabel;
-    panel.lines.push_back({spec.label.empty() ? resolve(spec.computedFile).stem().string() : spec.label,
-                           x.values, y.values});
+    panel.lines.push_back(
+        {spec.label.empty() ? resolve(spec.computedFile).stem().string() : spec.label, x.values,
+         y.values});
     if (!spec.referenceFile.empty()) {
         const CsvTable reference = results::readCsv(resolve(spec.referenceFile));
         const CsvColumn& rx = reference.column(spec.referenceX);

@@ -25,7 +25,8 @@ std::unique_ptr<Scene> drawScene(vtkRenderer* renderer, const std::filesystem::p
                                  const FigureSpec& spec)
 {
     const results::ResultsReader reader(resultsDir);
-    const std::size_t index = spec.time ? reader.nearestTimeIndex(*spec.time) : reader.latestTimeIndex();
+    const std::size_t index =
+        spec.time ? reader.nearestTimeIndex(*spec.time) : reader.latestTimeIndex();
     vtkSmartPointer<vtkUnstructuredGrid> cells = reader.readCells(index);
     vtkSmartPointer<vtkPolyData> boundary = reader.readBoundary(index);
 
@@ -44,8 +45,10 @@ std::unique_ptr<Scene> drawScene(vtkRenderer* renderer, const std::filesystem::p
     scene->setOptions(options);
     scene->build();
     CameraPreset camera = CameraPreset::Side;
-    if (spec.camera) camera = *spec.camera;
-    else if (spec.kind == FigureKind::Surface && !scene->isTwoDimensional()) camera = CameraPreset::Iso;
+    if (spec.camera)
+        camera = *spec.camera;
+    else if (spec.kind == FigureKind::Surface && !scene->isTwoDimensional())
+        camera = CameraPreset::Iso;
     scene->setCamera(camera);
     return scene;
 }
@@ -60,14 +63,16 @@ std::string caseNameOrFolder(const std::filesystem::path& resultsDir)
     }
 }
 
-void drawPlot(vtkRenderer* renderer, const std::filesystem::path& resultsDir, const FigureSpec& spec)
+void drawPlot(vtkRenderer* renderer, const std::filesystem::path& resultsDir,
+              const FigureSpec& spec)
 {
     const std::string caseName = caseNameOrFolder(resultsDir);
     ChartFigure figure;
     if (spec.kind == FigureKind::Comparison) {
         const ComparisonSpec& c = spec.comparison;
-        const std::string title =
-            spec.title.empty() ? caseName + " \u2014 " + c.yColumn + " against " + c.xColumn : spec.title;
+        const std::string title = spec.title.empty()
+                                      ? caseName + " \u2014 " + c.yColumn + " against " + c.xColumn
+                                      : spec.title;
         figure = comparisonFigure(c, resultsDir, title);
     } else {
         figure = monitorFigure(results::readCsv(results::monitorsFile(resultsDir)), spec, caseName);

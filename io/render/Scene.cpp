@@ -55,8 +55,7 @@ vtkSmartPointer<vtkActor> surfaceActor(vtkPolyData* data)
 }
 
 vtkSmartPointer<vtkActor> colouredActor(vtkPolyData* data, vtkLookupTable* colours,
-                                        const std::string& arrayName, bool cellData,
-                                        bool magnitude)
+                                        const std::string& arrayName, bool cellData, bool magnitude)
 {
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputData(data);
@@ -130,8 +129,8 @@ struct Scene::Impl {
 
     void buildSlice(const Vec3& origin, const Vec3& normal, const FieldAppearance& field,
                     vtkDataSet* pointAlpha, const std::string& alphaName);
-    void buildFreeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
-                          const Vec3& origin, const Vec3& normal);
+    void buildFreeSurface(vtkDataSet* pointAlpha, const std::string& alphaName, const Vec3& origin,
+                          const Vec3& normal);
     void buildContext(const Vec3& origin, const Vec3& normal);
 };
 
@@ -162,8 +161,8 @@ void Scene::Impl::buildSlice(const Vec3& origin, const Vec3& normal, const Field
         // White stands out on all but the lightest end of viridis; the arrows' size says
         // the speed, the colour under them says it too.
         vtkSmartPointer<vtkPolyData> arrows = layers::velocityArrows(
-            cells, layers::requireCellArray(cells, fieldAppearance("U"))->GetName(), origin,
-            normal, std::clamp(imageHeight / 30, 8, 40));  // an arrow per ~30 pixels
+            cells, layers::requireCellArray(cells, fieldAppearance("U"))->GetName(), origin, normal,
+            std::clamp(imageHeight / 30, 8, 40));  // an arrow per ~30 pixels
         vtkSmartPointer<vtkActor> arrowActor = surfaceActor(arrows);
         arrowActor->GetProperty()->SetColor(1.0, 1.0, 1.0);
         arrowActor->GetProperty()->SetLighting(false);
@@ -190,7 +189,8 @@ void Scene::Impl::buildFreeSurface(vtkDataSet* pointAlpha, const std::string& al
         if (range.first > range.second) std::swap(range.first, range.second);
     }
     vtkSmartPointer<vtkLookupTable> colours = makeViridisLookupTable(range.first, range.second);
-    vtkSmartPointer<vtkActor> actor = colouredActor(freeSurface, colours, "elevation", false, false);
+    vtkSmartPointer<vtkActor> actor =
+        colouredActor(freeSurface, colours, "elevation", false, false);
     // Mostly ambient, so shading shows the shape without darkening the colours (which
     // carry the elevation) far from the map's.
     actor->GetProperty()->SetAmbient(0.45);
@@ -211,8 +211,10 @@ void Scene::Impl::buildContext(const Vec3& origin, const Vec3& normal)
 {
     std::vector<int> walls, others;
     for (const layers::PatchInfo& patch : layers::patchInfo(boundary)) {
-        if (patch.type == "wall") walls.push_back(patch.index);
-        else if (patch.type != "empty" && patch.type != "wedge") others.push_back(patch.index);
+        if (patch.type == "wall")
+            walls.push_back(patch.index);
+        else if (patch.type != "empty" && patch.type != "wedge")
+            others.push_back(patch.index);
     }
     if (twoDimensional) {
         // The patches' traces on the mid-plane: walls dark and thick, open boundaries thin.
@@ -262,7 +264,10 @@ Scene::Scene(vtkRenderer* renderer) : impl_(std::make_unique<Impl>())
     vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
 }
 
-Scene::~Scene() { impl_->clear(); }
+Scene::~Scene()
+{
+    impl_->clear();
+}
 
 void Scene::setData(vtkUnstructuredGrid* cells, vtkPolyData* boundary)
 {
@@ -270,9 +275,15 @@ void Scene::setData(vtkUnstructuredGrid* cells, vtkPolyData* boundary)
     impl_->boundary = boundary;
 }
 
-void Scene::setOptions(SceneOptions options) { impl_->options = std::move(options); }
+void Scene::setOptions(SceneOptions options)
+{
+    impl_->options = std::move(options);
+}
 
-void Scene::setImageHeight(int pixels) { impl_->imageHeight = std::max(1, pixels); }
+void Scene::setImageHeight(int pixels)
+{
+    impl_->imageHeight = std::max(1, pixels);
+}
 
 void Scene::build()
 {
@@ -284,14 +295,15 @@ void Scene::build()
     s.cells->GetBounds(s.bounds.data());
     const std::optional<Vec3> thickness = layers::thicknessDirection(s.boundary);
     s.twoDimensional = thickness.has_value();
-    const Vec3 gravity = s.options.gravity ? *s.options.gravity
-                                           : layers::storedGravity(s.cells).value_or(Vec3(0, 0, -9.81));
+    const Vec3 gravity = s.options.gravity
+                             ? *s.options.gravity
+                             : layers::storedGravity(s.cells).value_or(Vec3(0, 0, -9.81));
     s.frame = cameraFrame(gravity, thickness);
 
-    const Vec3 origin = s.options.sliceOrigin
-                            ? *s.options.sliceOrigin
-                            : Vec3(0.5 * (s.bounds[0] + s.bounds[1]), 0.5 * (s.bounds[2] + s.bounds[3]),
-                                   0.5 * (s.bounds[4] + s.bounds[5]));
+    const Vec3 origin = s.options.sliceOrigin ? *s.options.sliceOrigin
+                                              : Vec3(0.5 * (s.bounds[0] + s.bounds[1]),
+                                                     0.5 * (s.bounds[2] + s.bounds[3]),
+                                                     0.5 * (s.bounds[4] + s.bounds[5]));
     Vec3 normal = s.options.sliceNormal ? *s.options.sliceNormal : s.frame.transverse;
     if (!(normal.norm() > 0)) throw std::invalid_argument("Scene: the slice normal is zero");
     normal.normalize();
@@ -323,11 +335,29 @@ void Scene::setCamera(CameraPreset preset)
                 dataRegion(s.hasColourBar));
 }
 
-bool Scene::isTwoDimensional() const { return impl_->twoDimensional; }
-const CameraFrame& Scene::frame() const { return impl_->frame; }
-vtkPolyData* Scene::freeSurface() const { return impl_->freeSurface; }
-vtkPolyData* Scene::slice() const { return impl_->slice; }
-const std::string& Scene::colourBarTitle() const { return impl_->barTitle; }
-std::pair<double, double> Scene::colourRange() const { return impl_->barRange; }
+bool Scene::isTwoDimensional() const
+{
+    return impl_->twoDimensional;
+}
+const CameraFrame& Scene::frame() const
+{
+    return impl_->frame;
+}
+vtkPolyData* Scene::freeSurface() const
+{
+    return impl_->freeSurface;
+}
+vtkPolyData* Scene::slice() const
+{
+    return impl_->slice;
+}
+const std::string& Scene::colourBarTitle() const
+{
+    return impl_->barTitle;
+}
+std::pair<double, double> Scene::colourRange() const
+{
+    return impl_->barRange;
+}
 
 }  // namespace keelson::render

@@ -14,7 +14,10 @@ namespace {
 // Fraction of the region left empty around the data, so outlines are not cut.
 constexpr double margin = 1.04;
 
-Vec3 toVec3(const double* v) { return Vec3(v[0], v[1], v[2]); }
+Vec3 toVec3(const double* v)
+{
+    return Vec3(v[0], v[1], v[2]);
+}
 
 std::array<Vec3, 8> corners(const std::array<double, 6>& b)
 {
@@ -41,12 +44,18 @@ std::optional<CameraPreset> cameraPresetFromString(const std::string& name)
 const char* toString(CameraPreset preset)
 {
     switch (preset) {
-    case CameraPreset::Side: return "side";
-    case CameraPreset::Top: return "top";
-    case CameraPreset::Bow: return "bow";
-    case CameraPreset::Stern: return "stern";
-    case CameraPreset::Iso: return "iso";
-    case CameraPreset::Fit: return "fit";
+        case CameraPreset::Side:
+            return "side";
+        case CameraPreset::Top:
+            return "top";
+        case CameraPreset::Bow:
+            return "bow";
+        case CameraPreset::Stern:
+            return "stern";
+        case CameraPreset::Iso:
+            return "iso";
+        case CameraPreset::Fit:
+            return "fit";
     }
     return "fit";
 }
@@ -56,7 +65,8 @@ CameraFrame cameraFrame(const Vec3& gravity, const std::optional<Vec3>& thicknes
     CameraFrame frame;
     frame.up = gravity.norm() > 0 ? Vec3(-gravity.normalized()) : Vec3::UnitZ();
     Vec3 longitudinal = Vec3::UnitX() - frame.up.dot(Vec3::UnitX()) * frame.up;
-    if (longitudinal.norm() < 1e-6) longitudinal = Vec3::UnitY() - frame.up.dot(Vec3::UnitY()) * frame.up;
+    if (longitudinal.norm() < 1e-6)
+        longitudinal = Vec3::UnitY() - frame.up.dot(Vec3::UnitY()) * frame.up;
     frame.longitudinal = longitudinal.normalized();
     frame.transverse = frame.up.cross(frame.longitudinal);
     if (thicknessDirection && thicknessDirection->norm() > 0) {
@@ -78,22 +88,28 @@ void placeCamera(vtkCamera* camera, CameraPreset preset, const CameraFrame& fram
     Vec3 viewUp = frame.up;
     bool perspective = false;
     switch (preset) {
-    case CameraPreset::Side: direction = frame.transverse; break;
-    case CameraPreset::Top:
-        direction = -frame.up;
-        viewUp = frame.transverse;
-        break;
-    case CameraPreset::Bow: direction = -frame.longitudinal; break;
-    case CameraPreset::Stern: direction = frame.longitudinal; break;
-    case CameraPreset::Iso:
-        direction = -(0.8 * frame.longitudinal - 1.0 * frame.transverse + 0.7 * frame.up);
-        perspective = true;
-        break;
-    case CameraPreset::Fit:
-        direction = toVec3(camera->GetDirectionOfProjection());
-        viewUp = toVec3(camera->GetViewUp());
-        perspective = camera->GetParallelProjection() == 0;
-        break;
+        case CameraPreset::Side:
+            direction = frame.transverse;
+            break;
+        case CameraPreset::Top:
+            direction = -frame.up;
+            viewUp = frame.transverse;
+            break;
+        case CameraPreset::Bow:
+            direction = -frame.longitudinal;
+            break;
+        case CameraPreset::Stern:
+            direction = frame.longitudinal;
+            break;
+        case CameraPreset::Iso:
+            direction = -(0.8 * frame.longitudinal - 1.0 * frame.transverse + 0.7 * frame.up);
+            perspective = true;
+            break;
+        case CameraPreset::Fit:
+            direction = toVec3(camera->GetDirectionOfProjection());
+            viewUp = toVec3(camera->GetViewUp());
+            perspective = camera->GetParallelProjection() == 0;
+            break;
     }
     direction.normalize();
     const Vec3 right = direction.cross(viewUp).normalized();
@@ -141,10 +157,10 @@ void placeCamera(vtkCamera* camera, CameraPreset preset, const CameraFrame& fram
         for (const Vec3& c : box) {
             const Vec3 d = c - centre;
             const double depth = d.dot(direction);
-            distance = std::max(distance, std::abs(d.dot(right)) * margin /
-                                                  (tanHalf * aspect * width) - depth);
-            distance = std::max(distance,
-                                std::abs(d.dot(viewUp)) * margin / (tanHalf * height) - depth);
+            distance = std::max(
+                distance, std::abs(d.dot(right)) * margin / (tanHalf * aspect * width) - depth);
+            distance =
+                std::max(distance, std::abs(d.dot(viewUp)) * margin / (tanHalf * height) - depth);
         }
         distance = std::max(distance, 0.6 * diagonal);
         camera->ParallelProjectionOff();

@@ -67,10 +67,10 @@ vtkDataArray* requireCellArray(vtkDataSet* data, const FieldAppearance& field)
         const char* name = data->GetCellData()->GetArrayName(i);
         present += std::string(present.empty() ? "" : ", ") + (name ? name : "?");
     }
-    throw std::invalid_argument("figure: the results have no field '" + field.key +
-                                "' (looked for '" + field.arrayNames.front() +
-                                "'); the cell fields written are: " +
-                                (present.empty() ? std::string("none") : present));
+    throw std::invalid_argument(
+        "figure: the results have no field '" + field.key + "' (looked for '" +
+        field.arrayNames.front() +
+        "'); the cell fields written are: " + (present.empty() ? std::string("none") : present));
 }
 
 std::optional<Vec3> storedGravity(vtkDataSet* data)
@@ -172,9 +172,9 @@ vtkSmartPointer<vtkPolyData> isoLines(vtkPolyData* slice, const std::string& arr
     return lines;
 }
 
-vtkSmartPointer<vtkPolyData> velocityArrows(vtkUnstructuredGrid* cells, const std::string& arrayName,
-                                            const Vec3& origin, const Vec3& normal,
-                                            int arrowsAlongLongestSide)
+vtkSmartPointer<vtkPolyData> velocityArrows(vtkUnstructuredGrid* cells,
+                                            const std::string& arrayName, const Vec3& origin,
+                                            const Vec3& normal, int arrowsAlongLongestSide)
 {
     const Vec3 n = normal.normalized();
     const auto [a, b] = planeAxes(n);
@@ -256,8 +256,10 @@ std::vector<PatchInfo> patchInfo(vtkPolyData* boundary)
 {
     std::vector<PatchInfo> patches;
     if (boundary == nullptr) return patches;
-    auto* names = vtkStringArray::SafeDownCast(boundary->GetFieldData()->GetAbstractArray("patchNames"));
-    auto* types = vtkStringArray::SafeDownCast(boundary->GetFieldData()->GetAbstractArray("patchTypes"));
+    auto* names =
+        vtkStringArray::SafeDownCast(boundary->GetFieldData()->GetAbstractArray("patchNames"));
+    auto* types =
+        vtkStringArray::SafeDownCast(boundary->GetFieldData()->GetAbstractArray("patchTypes"));
     if (names == nullptr || types == nullptr) return patches;
     for (vtkIdType p = 0; p < names->GetNumberOfValues(); ++p) {
         PatchInfo info;

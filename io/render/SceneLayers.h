@@ -47,9 +47,9 @@ vtkSmartPointer<vtkPolyData> isoLines(vtkPolyData* slice, const std::string& arr
 // Velocity arrows on a regular grid of about `arrowsAlongLongestSide` points across the
 // slice's extent in its plane, the vectors projected onto the plane and scaled so the
 // longest is 0.9 grid spacings.
-vtkSmartPointer<vtkPolyData> velocityArrows(vtkUnstructuredGrid* cells, const std::string& arrayName,
-                                            const Vec3& origin, const Vec3& normal,
-                                            int arrowsAlongLongestSide);
+vtkSmartPointer<vtkPolyData> velocityArrows(vtkUnstructuredGrid* cells,
+                                            const std::string& arrayName, const Vec3& origin,
+                                            const Vec3& normal, int arrowsAlongLongestSide);
 
 // The patches of a boundary written by results::boundaryToVtk.
 struct PatchInfo {

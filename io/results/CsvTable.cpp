@@ -106,9 +106,9 @@ CsvTable readCsv(const std::filesystem::path& file)
         for (std::size_t i = 0; i < cells.size(); ++i) {
             double value = 0;
             if (!parseNumber(cells[i], value)) {
-                throw std::runtime_error(file.string() + ":" + std::to_string(lineNumber) +
-                                         ": '" + cells[i] + "' in column '" +
-                                         table.columns[i].header + "' is not a number");
+                throw std::runtime_error(file.string() + ":" + std::to_string(lineNumber) + ": '" +
+                                         cells[i] + "' in column '" + table.columns[i].header +
+                                         "' is not a number");
             }
             table.columns[i].values.push_back(value);
         }

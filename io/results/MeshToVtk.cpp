@@ -52,7 +52,9 @@ std::optional<std::array<Label, 8>> hexahedronPoints(const PolyMesh& mesh, Label
     // the point above it.
     std::array<Label, 8> hex{};
     std::copy(base.begin(), base.end(), hex.begin());
-    const auto inBase = [&](Label p) { return std::find(base.begin(), base.end(), p) != base.end(); };
+    const auto inBase = [&](Label p) {
+        return std::find(base.begin(), base.end(), p) != base.end();
+    };
     for (int i = 0; i < 4; ++i) {
         Label above = -1;
         for (Label f : faces) {

@@ -1,5 +1,6 @@
 #include "io/results/PvdCollection.h"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -7,7 +8,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
-#include <unistd.h>
 
 namespace keelson::results {
 
@@ -18,11 +18,20 @@ std::string escapeXml(const std::string& text)
     std::string out;
     for (char c : text) {
         switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c;
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                out += c;
         }
     }
     return out;
@@ -56,7 +65,8 @@ bool attribute(const std::string& element, const std::string& name, std::string&
 {
     std::size_t at = 0;
     while ((at = element.find(name, at)) != std::string::npos) {
-        const bool startsWord = at == 0 || std::isspace(static_cast<unsigned char>(element[at - 1]));
+        const bool startsWord =
+            at == 0 || std::isspace(static_cast<unsigned char>(element[at - 1]));
         std::size_t i = at + name.size();
         while (i < element.size() && std::isspace(static_cast<unsigned char>(element[i]))) ++i;
         if (!startsWord || i >= element.size() || element[i] != '=') {

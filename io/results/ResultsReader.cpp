@@ -51,8 +51,7 @@ ResultsReader::ResultsReader(std::filesystem::path resultsDir)
 {
     cells_ = sortedByTime(readPvd(cellCollectionFile(resultsDir_, caseName_)));
     if (cells_.empty()) {
-        throw std::runtime_error("results folder " + resultsDir_.string() +
-                                 ": the collection " +
+        throw std::runtime_error("results folder " + resultsDir_.string() + ": the collection " +
                                  cellCollectionFile(resultsDir_, caseName_).string() +
                                  " lists no written time yet");
     }
@@ -86,7 +85,8 @@ vtkSmartPointer<vtkPolyData> ResultsReader::readBoundary(std::size_t index) cons
 {
     const double t = cells_.at(index).time;
     for (const PvdEntry& e : boundary_) {
-        if (e.time == t) return readXml<vtkXMLPolyDataReader>(fieldsDirectory(resultsDir_) / e.file);
+        if (e.time == t)
+            return readXml<vtkXMLPolyDataReader>(fieldsDirectory(resultsDir_) / e.file);
     }
     return nullptr;
 }

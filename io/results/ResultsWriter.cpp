@@ -35,8 +35,8 @@ int nextWriteIndex(const PvdCollection& collection)
 
 }  // namespace
 
-ResultsWriter::ResultsWriter(std::filesystem::path resultsDir, std::string caseName,
-                             Vec3 gravity, Mode mode)
+ResultsWriter::ResultsWriter(std::filesystem::path resultsDir, std::string caseName, Vec3 gravity,
+                             Mode mode)
     : resultsDir_(std::move(resultsDir)),
       caseName_(std::move(caseName)),
       gravity_(std::move(gravity)),

@@ -18,22 +18,22 @@ namespace keelson::results {
 
 namespace {
 
-void checkField(const std::string& name, std::size_t size, std::size_t expected,
-                const char* where, const std::filesystem::path& file)
+void checkField(const std::string& name, std::size_t size, std::size_t expected, const char* where,
+                const std::filesystem::path& file)
 {
     if (name.empty()) {
         throw std::invalid_argument("writing " + file.string() + ": a " + where +
                                     " field has no name");
     }
     if (size != expected) {
-        throw std::invalid_argument("writing " + file.string() + ": " + where + " field '" +
-                                    name + "' has " + std::to_string(size) +
-                                    " values but there are " + std::to_string(expected));
+        throw std::invalid_argument("writing " + file.string() + ": " + where + " field '" + name +
+                                    "' has " + std::to_string(size) + " values but there are " +
+                                    std::to_string(expected));
     }
 }
 
-void addFields(vtkDataSet* data, const FieldSet& fields, std::size_t expected,
-               const char* where, const std::filesystem::path& file)
+void addFields(vtkDataSet* data, const FieldSet& fields, std::size_t expected, const char* where,
+               const std::filesystem::path& file)
 {
     for (const auto& [name, values] : fields.scalars) {
         checkField(name, values ? values->size() : 0, expected, where, file);

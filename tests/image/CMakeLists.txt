@@ -62,8 +62,15 @@ add_test(NAME image.compare.samePicturePasses
 # No usable OpenGL context must end in an error at once, never a hang.
 add_test(NAME image.offscreen.noContextIsAnError
   COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:keelson-render-test> no-context)
+# An executable linked without keelson_link_osmesa() must get an explanation, not a crash.
+add_executable(keelson-render-unlinked-test WithoutStandInsMain.cpp)
+target_link_libraries(keelson-render-unlinked-test PRIVATE keelson_io keelson_warnings
+  "${OSMESA_LIBRARY}")
+add_test(NAME image.offscreen.wrongLinkIsAnError
+  COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:keelson-render-unlinked-test>)
 set_tests_properties(image.compare.differentPicturesFail image.compare.samePicturePasses
-  image.offscreen.noContextIsAnError PROPERTIES LABELS image TIMEOUT 20)
+  image.offscreen.noContextIsAnError image.offscreen.wrongLinkIsAnError
+  PROPERTIES LABELS image TIMEOUT 20)
 
 # The speed target of issue 5 (a 1600x1000 free-surface figure of a 100k-cell result in
 # under 2 s, pipeline included). Timing depends on the machine's load, so it is a

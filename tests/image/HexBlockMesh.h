@@ -44,16 +44,16 @@ inline PolyMesh buildHexBlock(const HexBlock& block)
     // Faces normal to +x, +y, +z at the far side of cell (i, j, k), ordered so the
     // right-hand normal points along +x, +y, +z.
     const auto xFace = [&](Label i, Label j, Label k) {
-        return PolyMesh::Face{point(i + 1, j, k), point(i + 1, j + 1, k), point(i + 1, j + 1, k + 1),
-                              point(i + 1, j, k + 1)};
+        return PolyMesh::Face{point(i + 1, j, k), point(i + 1, j + 1, k),
+                              point(i + 1, j + 1, k + 1), point(i + 1, j, k + 1)};
     };
     const auto yFace = [&](Label i, Label j, Label k) {
-        return PolyMesh::Face{point(i, j + 1, k), point(i, j + 1, k + 1), point(i + 1, j + 1, k + 1),
-                              point(i + 1, j + 1, k)};
+        return PolyMesh::Face{point(i, j + 1, k), point(i, j + 1, k + 1),
+                              point(i + 1, j + 1, k + 1), point(i + 1, j + 1, k)};
     };
     const auto zFace = [&](Label i, Label j, Label k) {
-        return PolyMesh::Face{point(i, j, k + 1), point(i + 1, j, k + 1), point(i + 1, j + 1, k + 1),
-                              point(i, j + 1, k + 1)};
+        return PolyMesh::Face{point(i, j, k + 1), point(i + 1, j, k + 1),
+                              point(i + 1, j + 1, k + 1), point(i, j + 1, k + 1)};
     };
     const auto reversed = [](PolyMesh::Face f) {
         std::reverse(f.begin(), f.end());
@@ -95,12 +95,24 @@ inline PolyMesh buildHexBlock(const HexBlock& block)
                     if (!take) continue;
                     PolyMesh::Face f;
                     switch (side) {
-                    case 0: f = reversed(xFace(i - 1, j, k)); break;
-                    case 1: f = xFace(i, j, k); break;
-                    case 2: f = reversed(yFace(i, j - 1, k)); break;
-                    case 3: f = yFace(i, j, k); break;
-                    case 4: f = reversed(zFace(i, j, k - 1)); break;
-                    default: f = zFace(i, j, k); break;
+                        case 0:
+                            f = reversed(xFace(i - 1, j, k));
+                            break;
+                        case 1:
+                            f = xFace(i, j, k);
+                            break;
+                        case 2:
+                            f = reversed(yFace(i, j - 1, k));
+                            break;
+                        case 3:
+                            f = yFace(i, j, k);
+                            break;
+                        case 4:
+                            f = reversed(zFace(i, j, k - 1));
+                            break;
+                        default:
+                            f = zFace(i, j, k);
+                            break;
                     }
                     out.push_back(std::move(f));
                     owners.push_back(cell(i, j, k));

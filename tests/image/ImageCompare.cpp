@@ -19,7 +19,8 @@ std::vector<double> luminance(const RgbImage& image)
 {
     std::vector<double> y(static_cast<std::size_t>(image.width) * image.height);
     for (std::size_t i = 0; i < y.size(); ++i) {
-        y[i] = 0.299 * image.rgb[3 * i] + 0.587 * image.rgb[3 * i + 1] + 0.114 * image.rgb[3 * i + 2];
+        y[i] =
+            0.299 * image.rgb[3 * i] + 0.587 * image.rgb[3 * i + 1] + 0.114 * image.rgb[3 * i + 2];
     }
     return y;
 }
@@ -49,7 +50,8 @@ RgbImage readPng(const std::filesystem::path& file)
     // VTK's rows run bottom to top.
     for (int row = 0; row < image.height; ++row) {
         for (int col = 0; col < image.width; ++col) {
-            const vtkIdType source = static_cast<vtkIdType>(image.height - 1 - row) * image.width + col;
+            const vtkIdType source =
+                static_cast<vtkIdType>(image.height - 1 - row) * image.width + col;
             const std::size_t target = (static_cast<std::size_t>(row) * image.width + col) * 3;
             for (int c = 0; c < 3; ++c) {
                 image.rgb[target + c] = pixels->GetValue(source * components + c);
@@ -123,8 +125,8 @@ double dissimilarity(const RgbImage& a, const RgbImage& b)
             vb /= n - 1;
             cov /= n - 1;
             // SSIM, eq. (13).
-            sum += ((2 * ma * mb + c1) * (2 * cov + c2)) /
-                   ((ma * ma + mb * mb + c1) * (va + vb + c2));
+            sum +=
+                ((2 * ma * mb + c1) * (2 * cov + c2)) / ((ma * ma + mb * mb + c1) * (va + vb + c2));
             ++windows;
         }
     }
@@ -138,10 +140,12 @@ RgbImage differenceImage(const RgbImage& actual, const RgbImage& baseline)
     for (std::size_t i = 0; i < diff.rgb.size(); i += 3) {
         int largest = 0;
         for (int c = 0; c < 3; ++c) {
-            largest = std::max(largest, std::abs(int(actual.rgb[i + c]) - int(baseline.rgb[i + c])));
+            largest =
+                std::max(largest, std::abs(int(actual.rgb[i + c]) - int(baseline.rgb[i + c])));
         }
         const auto grey = static_cast<unsigned char>(
-            (0.299 * baseline.rgb[i] + 0.587 * baseline.rgb[i + 1] + 0.114 * baseline.rgb[i + 2]) * 0.35 +
+            (0.299 * baseline.rgb[i] + 0.587 * baseline.rgb[i + 1] + 0.114 * baseline.rgb[i + 2]) *
+                0.35 +
             160);
         if (largest > 8) {
             diff.rgb[i] = static_cast<unsigned char>(std::min(255, 128 + largest));

@@ -24,6 +24,7 @@
 #include <iostream>
 #include <string>
 
+#include "io/render/Annotation.h"
 #include "io/render/FigureSpec.h"
 #include "io/render/OffscreenRenderer.h"
 #include "io/render/RenderFigure.h"
@@ -87,6 +88,10 @@ int compare(const fs::path& actualFile, const fs::path& baselineFile, double thr
     const double d = testing::dissimilarity(actual, baseline);
     std::cout << "1 - SSIM = " << d << " (threshold " << threshold << ")\n";
     if (d <= threshold) return 0;
+    if (!render::figureFontInstalled()) {
+        std::cerr << "image test: DejaVu Sans is not installed, so text is drawn in another font "
+                     "than the baselines'; install the Debian package fonts-dejavu-core\n";
+    }
     const fs::path diffFile = outputDir / "difference.png";
     testing::writePng(testing::differenceImage(actual, baseline), diffFile);
     std::cerr << "image test: " << actualFile << " differs from the baseline " << baselineFile
@@ -120,7 +125,8 @@ int run(int argc, char** argv)
         return compare(actual, argv[4], std::stod(argv[6]), outputDir);
     }
     if ((command == "compare" || command == "differ") && argc == 5) {
-        const double d = testing::dissimilarity(testing::readPng(argv[2]), testing::readPng(argv[3]));
+        const double d =
+            testing::dissimilarity(testing::readPng(argv[2]), testing::readPng(argv[3]));
         const bool similar = d <= std::stod(argv[4]);
         std::cout << "1 - SSIM = " << d << (similar ? " (similar)" : " (different)") << "\n";
         return similar == (command == "compare") ? 0 : 1;

@@ -40,7 +40,7 @@ double fractionBelow(double x0, double x1, double y0, double y1, Height h)
 }
 
 struct DamBreakShape {
-    double a = 0.146;         // initial column width (damBreak: 0.1461 m); height 2a
+    double a = 0.146;            // initial column width (damBreak: 0.1461 m); height 2a
     double front = 2.5 * 0.146;  // surge front x_f at the drawn time
     // h_b from the column's area: integral of h_b (1 - x/x_f)^0.8 over [0, x_f] = 2 a^2.
     double backHeight() const { return 1.8 * 2.0 * a * a / front; }
@@ -56,9 +56,10 @@ inline PolyMesh damBreakMesh(Label nx, Label ny)
     block.min = Vec3(0, 0, -0.0073);
     block.max = Vec3(0.584, 0.584, 0.0073);
     block.cells = {nx, ny, 1};
-    block.sides = {std::pair{"leftWall", PatchType::Wall}, std::pair{"rightWall", PatchType::Wall},
-                   std::pair{"lowerWall", PatchType::Wall}, std::pair{"atmosphere", PatchType::Patch},
-                   std::pair{"frontAndBack", PatchType::Empty}, std::pair{"frontAndBack", PatchType::Empty}};
+    block.sides = {
+        std::pair{"leftWall", PatchType::Wall},      std::pair{"rightWall", PatchType::Wall},
+        std::pair{"lowerWall", PatchType::Wall},     std::pair{"atmosphere", PatchType::Patch},
+        std::pair{"frontAndBack", PatchType::Empty}, std::pair{"frontAndBack", PatchType::Empty}};
     return buildHexBlock(block);
 }
 
@@ -104,8 +105,8 @@ inline void writeTank3D(const std::filesystem::path& dir, Label nx, Label ny, La
     block.min = Vec3(-1.0, -0.5, -0.6);
     block.max = Vec3(1.0, 0.5, 0.2);
     block.cells = {nx, ny, nz};
-    block.sides = {std::pair{"walls", PatchType::Wall}, std::pair{"walls", PatchType::Wall},
-                   std::pair{"walls", PatchType::Wall}, std::pair{"walls", PatchType::Wall},
+    block.sides = {std::pair{"walls", PatchType::Wall},  std::pair{"walls", PatchType::Wall},
+                   std::pair{"walls", PatchType::Wall},  std::pair{"walls", PatchType::Wall},
                    std::pair{"bottom", PatchType::Wall}, std::pair{"atmosphere", PatchType::Patch}};
     const PolyMesh mesh = buildHexBlock(block);
     const double pi = 3.14159265358979323846;
@@ -122,7 +123,8 @@ inline void writeTank3D(const std::filesystem::path& dir, Label nx, Label ny, La
         alpha[c] = std::clamp((zs - (x.z() - dz / 2)) / dz, 0.0, 1.0);
         p[c] = 1000.0 * 9.81 * std::max(zs - x.z(), 0.0);
         pRgh[c] = p[c] + 1000.0 * 9.81 * x.z() * alpha[c];
-        U[c] = Vec3(0.2 * std::sin(pi * x.x() / 2.0), 0.0, -0.1 * std::cos(pi * x.x() / 2.0)) * alpha[c];
+        U[c] = Vec3(0.2 * std::sin(pi * x.x() / 2.0), 0.0, -0.1 * std::cos(pi * x.x() / 2.0)) *
+               alpha[c];
     }
     results::ResultsWriter writer(dir, "tank", Vec3(0, 0, -9.81));
     writer.write(1.25, mesh, {{{"alpha", &alpha}, {"p", &p}, {"p_rgh", &pRgh}}, {{"U", &U}}});
@@ -140,17 +142,16 @@ inline void writeMonitorsCsv(const std::filesystem::path& file)
         const double t = 0.005 * i;
         const double decay = std::exp(-4.0 * t);
         char line[512];
-        std::snprintf(line, sizeof line,
-                      "%.4f,%.3e,%.4f,%.4e,%.4e,%.4e,%.4e,%.8f,%.4f,%.4f,%.4f,%.6f,%.5f\n", t,
-                      1e-3 * (1 + 0.5 * t), 0.4 + 0.3 * (1 - decay),
-                      2e-2 * decay * (1.2 + 0.2 * std::sin(60 * t)),
-                      1e-2 * decay * (1.1 + 0.3 * std::cos(45 * t)),
-                      5e-2 * std::exp(-6.0 * t) * (1.3 + 0.2 * std::sin(80 * t)),
-                      1e-4 * decay * (1.0 + 0.5 * std::sin(30 * t)),
-                      0.0426 + 1e-7 * t, -35.0 + 10.0 * decay * std::cos(12 * t),
-                      950.0 + 40.0 * decay * std::sin(9 * t), 12.0 * decay * std::sin(7 * t),
-                      -0.012 * (1 - decay) + 0.003 * decay * std::sin(8 * t),
-                      0.35 * (1 - decay) + 0.1 * decay * std::cos(8 * t));
+        std::snprintf(
+            line, sizeof line, "%.4f,%.3e,%.4f,%.4e,%.4e,%.4e,%.4e,%.8f,%.4f,%.4f,%.4f,%.6f,%.5f\n",
+            t, 1e-3 * (1 + 0.5 * t), 0.4 + 0.3 * (1 - decay),
+            2e-2 * decay * (1.2 + 0.2 * std::sin(60 * t)),
+            1e-2 * decay * (1.1 + 0.3 * std::cos(45 * t)),
+            5e-2 * std::exp(-6.0 * t) * (1.3 + 0.2 * std::sin(80 * t)),
+            1e-4 * decay * (1.0 + 0.5 * std::sin(30 * t)), 0.0426 + 1e-7 * t,
+            -35.0 + 10.0 * decay * std::cos(12 * t), 950.0 + 40.0 * decay * std::sin(9 * t),
+            12.0 * decay * std::sin(7 * t), -0.012 * (1 - decay) + 0.003 * decay * std::sin(8 * t),
+            0.35 * (1 - decay) + 0.1 * decay * std::cos(8 * t));
         out << line;
     }
     if (!out) throw std::runtime_error("cannot write " + file.string());
@@ -169,7 +170,7 @@ inline void writeComparisonCsvs(const std::filesystem::path& dir)
     std::ofstream reference(dir / "reference.csv");
     reference << "# synthetic reference points\nseries,T,Z\n";
     const double points[][2] = {{0.4, 1.1}, {0.8, 1.33}, {1.2, 1.6}, {1.6, 2.05},
-                                {2.0, 2.6}, {2.4, 3.2}, {2.8, 3.95}};
+                                {2.0, 2.6}, {2.4, 3.2},  {2.8, 3.95}};
     for (const auto& pt : points) reference << "1," << pt[0] << "," << pt[1] << "\n";
     reference << "2,1.0,9.0\n";  // another series, left out by where=series=1
     if (!computed || !reference) throw std::runtime_error("cannot write the comparison CSVs");

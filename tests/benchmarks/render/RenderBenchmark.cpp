@@ -31,10 +31,14 @@ int main(int argc, char** argv)
     fs::path dir = fs::temp_directory_path() / "keelson-render-benchmark";
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string option = argv[i];
-        if (option == "--cells") cells = std::atol(argv[i + 1]);
-        else if (option == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
-        else if (option == "--max-seconds") maxSeconds = std::atof(argv[i + 1]);
-        else if (option == "--keep") dir = argv[i + 1];
+        if (option == "--cells")
+            cells = std::atol(argv[i + 1]);
+        else if (option == "--repeat")
+            repeat = std::max(1, std::atoi(argv[i + 1]));
+        else if (option == "--max-seconds")
+            maxSeconds = std::atof(argv[i + 1]);
+        else if (option == "--keep")
+            dir = argv[i + 1];
         else {
             std::fprintf(stderr, "unknown option %s\n", option.c_str());
             return 2;

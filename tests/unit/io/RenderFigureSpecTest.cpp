@@ -54,7 +54,8 @@ TEST(RenderFigureSpec, ComparisonNeedsItsColumnsAndDefaultsTheReferenceOnes)
     EXPECT_TRUE(spec.comparison.hasWhere);
     EXPECT_EQ(spec.comparison.whereColumn, "a_inch");
     EXPECT_EQ(spec.comparison.whereValue, 2.25);
-    EXPECT_NE(errorOf("kind=comparison,computed=front.csv,x=T").find("y=COLUMN"), std::string::npos);
+    EXPECT_NE(errorOf("kind=comparison,computed=front.csv,x=T").find("y=COLUMN"),
+              std::string::npos);
 }
 
 TEST(RenderFigureSpec, ErrorsNameTheItemAndTheReason)

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <vtkCamera.h>
 #include <vtkCellData.h>

@@ -3,8 +3,8 @@
 #include <fstream>
 #include <sstream>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <vtkCell.h>
 #include <vtkCellData.h>
@@ -89,8 +89,8 @@ TEST(VtuWriter, OtherCellsBecomePolyhedraWithOutwardFaces)
     // A hexahedron whose top is split into two triangles: seven faces, so no VTK_HEXAHEDRON.
     const VectorList points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
                                {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-    const std::vector<PolyMesh::Face> faces = {{0, 3, 2, 1}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5, 4},
-                                               {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+    const std::vector<PolyMesh::Face> faces = {
+        {0, 3, 2, 1}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
     const PolyMesh mesh(points, faces, LabelList(7, 0), {}, {{"walls", PatchType::Wall, 0, 7}});
     ASSERT_FALSE(results::hexahedronPoints(mesh, 0).has_value());
     vtkSmartPointer<vtkUnstructuredGrid> grid = results::cellsToVtk(mesh);
@@ -147,10 +147,10 @@ TEST(VtuWriter, BoundaryFacesKeepTheirPatchesAndValues)
 {
     testing::HexBlock block;
     block.cells = {4, 3, 2};
-    block.sides = {std::pair{"inlet", PatchType::Patch}, std::pair{"outlet", PatchType::Patch},
-                   std::pair{"walls", PatchType::Wall}, std::pair{"walls", PatchType::Wall},
-                   std::pair{"frontAndBack", PatchType::Empty},
-                   std::pair{"frontAndBack", PatchType::Empty}};
+    block.sides = {
+        std::pair{"inlet", PatchType::Patch},        std::pair{"outlet", PatchType::Patch},
+        std::pair{"walls", PatchType::Wall},         std::pair{"walls", PatchType::Wall},
+        std::pair{"frontAndBack", PatchType::Empty}, std::pair{"frontAndBack", PatchType::Empty}};
     const PolyMesh mesh = testing::buildHexBlock(block);
     const Label nBoundary = mesh.nFaces() - mesh.nInternalFaces();
     ScalarList pressure(nBoundary);
@@ -163,8 +163,10 @@ TEST(VtuWriter, BoundaryFacesKeepTheirPatchesAndValues)
     reader->Update();
     vtkPolyData* read = reader->GetOutput();
     ASSERT_EQ(read->GetNumberOfCells(), nBoundary);
-    auto* names = vtkStringArray::SafeDownCast(read->GetFieldData()->GetAbstractArray("patchNames"));
-    auto* types = vtkStringArray::SafeDownCast(read->GetFieldData()->GetAbstractArray("patchTypes"));
+    auto* names =
+        vtkStringArray::SafeDownCast(read->GetFieldData()->GetAbstractArray("patchNames"));
+    auto* types =
+        vtkStringArray::SafeDownCast(read->GetFieldData()->GetAbstractArray("patchTypes"));
     ASSERT_NE(names, nullptr);
     ASSERT_NE(types, nullptr);
     ASSERT_EQ(names->GetNumberOfValues(), 4);
@@ -182,7 +184,8 @@ TEST(VtuWriter, BoundaryFacesKeepTheirPatchesAndValues)
         vtkCell* face = read->GetCell(f);
         ASSERT_EQ(face->GetNumberOfPoints(), static_cast<vtkIdType>(loop.size()));
         for (std::size_t i = 0; i < loop.size(); ++i) {
-            EXPECT_EQ(Vec3(face->GetPoints()->GetPoint(static_cast<vtkIdType>(i))), mesh.points()[loop[i]]);
+            EXPECT_EQ(Vec3(face->GetPoints()->GetPoint(static_cast<vtkIdType>(i))),
+                      mesh.points()[loop[i]]);
         }
     }
     // Only the points on the boundary are stored: all but the (4-1)(3-1)(2-1) inside.
