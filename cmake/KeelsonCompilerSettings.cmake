@@ -1,9 +1,14 @@
 # Warnings, ccache and sanitizer settings shared by every Keelson target.
 
 find_program(KEELSON_CCACHE ccache)
-if(KEELSON_CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${KEELSON_CCACHE}")
-  set(CMAKE_C_COMPILER_LAUNCHER "${KEELSON_CCACHE}")
+find_program(KEELSON_ENV env)
+if(KEELSON_CCACHE AND KEELSON_ENV)
+  # Paths relative to the source tree in the cache keys, so that another clone of the
+  # repository (CI's fresh clone) reuses the objects of this one.
+  set(_keelson_launcher "${KEELSON_ENV}" "CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}"
+      "CCACHE_NOHASHDIR=true" "${KEELSON_CCACHE}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${_keelson_launcher})
+  set(CMAKE_C_COMPILER_LAUNCHER ${_keelson_launcher})
 endif()
 
 add_library(keelson_warnings INTERFACE)
