@@ -158,6 +158,8 @@ OffscreenRenderer::OffscreenRenderer(int width, int height, OffscreenContextOpti
         impl_->window->AddObserver(vtkCommand::ErrorEvent, impl_->errorObserver);
         impl_->window->SetSize(width, height);
         impl_->window->SetOffScreenRendering(1);
+        // VTK's default 8x multisampling is done in software by llvmpipe and made a
+        // 1600x1000 figure three times slower; figures are drawn without it.
         impl_->window->SetMultiSamples(0);
         impl_->window->SetReadyForRendering(true);
         impl_->window->SetIsCurrent(true);
