@@ -19,6 +19,7 @@ packages=(
   libqcustomplot-dev       # live plots (gui)
   libgtest-dev libgmock-dev  # unit tests
   xvfb xauth               # GUI tests in a real window without a display
+  fonts-dejavu-core        # the font of figures and image-test baselines
   zlib1g-dev
 )
 if [[ "${1:-}" == "--with-openfoam" ]]; then

@@ -7,7 +7,11 @@
 namespace keelson {
 
 Simulation::Simulation(TwoPhasePimple& model, TimeControls controls)
-    : model_(model), controls_(controls), time_(controls.startTime), deltaT_(controls.deltaT)
+    : model_(model),
+      controls_(controls),
+      time_(controls.startTime),
+      deltaT_(controls.deltaT),
+      naturalDeltaT_(controls.deltaT)
 {
     if (!(controls_.endTime > controls_.startTime)) {
         throw std::invalid_argument("end time must be after the start time");
@@ -27,7 +31,7 @@ void Simulation::addInitialCallback(const std::string& name, Callback callback)
     initialCallbacks_.push_back({name, Schedule::everyStep(), std::move(callback), time_});
 }
 
-Scalar Simulation::chooseDeltaT() const
+Scalar Simulation::chooseDeltaT()
 {
     Scalar dt = deltaT_;
     if (controls_.adjustTimeStep && step_ > 0) {
@@ -36,12 +40,16 @@ Scalar Simulation::chooseDeltaT() const
         const Scalar factor = std::min(controls_.maxCo / (co + 1e-300),
                                        controls_.maxAlphaCo / (alphaCo + 1e-300));
         // Growth limited to 20 % a step (and damped a little further above 1) to avoid
-        // oscillating step sizes.
-        dt = std::min({factor * deltaT_, (1 + 0.1 * factor) * deltaT_, 1.2 * deltaT_});
+        // oscillating step sizes. It grows from the step the Courant limit allowed, not
+        // from one shortened to land on a write time, so frequent writes do not hold the
+        // step down.
+        const Scalar base = std::max(deltaT_, std::min(naturalDeltaT_, factor * deltaT_));
+        dt = std::min({factor * deltaT_, (1 + 0.1 * factor) * base, 1.2 * base});
         dt = std::min(dt, controls_.maxDeltaT);
     } else if (controls_.adjustTimeStep) {
         dt = std::min(dt, controls_.maxDeltaT);
     }
+    naturalDeltaT_ = dt;
     // Land exactly on the next scheduled time (writes) and on the end time.
     Scalar next = controls_.endTime;
     for (const Entry& e : callbacks_) next = std::min(next, e.schedule.nextTime(e.lastTime));

@@ -86,12 +86,13 @@ private:
         Callback callback;
         Scalar lastTime = 0;
     };
-    Scalar chooseDeltaT() const;
+    Scalar chooseDeltaT();
 
     TwoPhasePimple& model_;
     TimeControls controls_;
     Scalar time_;
     Scalar deltaT_;
+    Scalar naturalDeltaT_;  // the last step before shortening it to land on a write time
     long step_ = 0;
     bool initialised_ = false;
     std::vector<Entry> callbacks_;
