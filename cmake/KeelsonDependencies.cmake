@@ -31,12 +31,16 @@ if(KEELSON_BUILD_IO)
   find_package(ZLIB QUIET)
   keelson_require(ZLIB_FOUND "zlib" "zlib1g-dev")
 
-  find_package(VTK 9.1 QUIET COMPONENTS
+  # One find_package for every VTK module of every layer: a second call would replace
+  # VTK_LIBRARIES with its own components only.
+  set(KEELSON_VTK_COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersGeneral
     FiltersGeometry FiltersSources FiltersExtraction FiltersModeling IOXML IOImage
     RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
     InteractionStyle ChartsCore ViewsContext2D RenderingContextOpenGL2)
+  find_package(VTK 9.1 QUIET COMPONENTS ${KEELSON_VTK_COMPONENTS})
   keelson_require(VTK_FOUND "VTK 9.1" "libvtk9-dev")
+  set(KEELSON_VTK_IO_LIBRARIES ${VTK_LIBRARIES})
 
   find_library(OSMESA_LIBRARY OSMesa)
   find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
@@ -55,7 +59,7 @@ if(KEELSON_BUILD_GUI)
   find_package(Qt5 5.15 QUIET COMPONENTS Core Gui Widgets Test PrintSupport)
   keelson_require(Qt5_FOUND "Qt 5 Widgets" "qtbase5-dev")
 
-  find_package(VTK 9.1 QUIET COMPONENTS GUISupportQt)
+  find_package(VTK 9.1 QUIET COMPONENTS ${KEELSON_VTK_COMPONENTS} GUISupportQt)
   keelson_require(VTK_GUISupportQt_FOUND "VTK's Qt module" "libvtk9-qt-dev")
 
   find_library(QCUSTOMPLOT_LIBRARY NAMES QCustomPlot qcustomplot)
