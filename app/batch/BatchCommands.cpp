@@ -32,8 +32,27 @@ std::string takeValue(const std::vector<std::string>& args, std::size_t& i)
     return args[++i];
 }
 
+// The monitors column a case figure's series name refers to: the name itself, or the
+// column whose name after its group prefix ("gauge:", "front:", "probe:") is the name.
+std::string seriesColumn(const std::string& name, const fs::path& monitorsFile)
+{
+    std::ifstream in(monitorsFile);
+    std::string header;
+    while (std::getline(in, header) && !header.empty() && header[0] == '#') {
+    }
+    std::stringstream columns(header);
+    std::string column;
+    while (std::getline(columns, column, ',')) {
+        const std::string bare = column.substr(0, column.find(" ["));
+        if (bare == name) return name;
+        const auto colon = bare.find(':');
+        if (colon != std::string::npos && bare.substr(colon + 1) == name) return bare;
+    }
+    return name;  // the renderer names the columns there are
+}
+
 // The case file's figure entry in the text form of FigureSpec.
-std::string figureSpecText(const nlohmann::json& figure, double time)
+std::string figureSpecText(const nlohmann::json& figure, double time, const fs::path& monitorsFile)
 {
     const std::string kind = figure.value("kind", "slice");
     std::ostringstream s;
@@ -51,7 +70,7 @@ std::string figureSpecText(const nlohmann::json& figure, double time)
         s << ",columns=";
         bool first = true;
         for (const auto& c : figure["series"]) {
-            s << (first ? "" : ";") << c.get<std::string>();
+            s << (first ? "" : ";") << seriesColumn(c.get<std::string>(), monitorsFile);
             first = false;
         }
     }
@@ -147,7 +166,7 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
         try {
             fs::create_directories(out.parent_path());
             render::renderFigure(run->resultsDirectory(),
-                                 render::parseFigureSpec(figureSpecText(figure, time)), out);
+                                 render::parseFigureSpec(figureSpecText(figure, time, run->monitorsFile())), out);
             figureFiles.push_back(out);
         } catch (const std::exception& e) {
             ++figureFailures;
