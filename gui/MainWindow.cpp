@@ -41,7 +41,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     createMenus();
     progress_ = new RunProgress(this);
     latencyLabel_ = new QLabel(this);
-    latencyLabel_->setToolTip(tr("How late the window's event loop answers during a run (target below 100 ms)"));
+    latencyLabel_->setToolTip(tr("How late the window answers during a run: 95 % of the checks, every "
+                                 "10 ms, are answered within this time (target below 100 ms)"));
     statusBar()->addPermanentWidget(latencyLabel_);
     statusBar()->addPermanentWidget(progress_);
     connectDocument();
@@ -80,6 +81,8 @@ void MainWindow::createDocks()
     editorDock->setWidget(editors_);
     editorDock->setMinimumWidth(380);
     addDockWidget(Qt::RightDockWidgetArea, editorDock);
+    // Wide enough at first for the boundary-condition table's longest type names.
+    resizeDocks({editorDock}, {660}, Qt::Horizontal);
 
     plots_ = new LivePlots(this);
     log_ = new QPlainTextEdit(this);
@@ -186,7 +189,7 @@ void MainWindow::connectRun()
     connect(plots_, &LivePlots::ticked, this, [this] {
         progress_->refresh();
         if (!latency_.isRunning() || latency_.sampleCount() == 0) return;
-        const QString text = tr("UI latency %1 ms").arg(latency_.quantileMilliseconds(0.99), 0, 'f', 0);
+        const QString text = tr("UI latency %1 ms").arg(latency_.quantileMilliseconds(0.95), 0, 'f', 0);
         if (latencyLabel_->text() != text) latencyLabel_->setText(text);
     });
 }

@@ -41,7 +41,9 @@ BoundaryConditionEditor::BoundaryConditionEditor(CaseDocument& document, QWidget
     layout->setContentsMargins(0, 0, 0, 0);
     auto* splitter = new QSplitter(Qt::Vertical, this);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
-    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setStretchLastSection(true);
+    parameters_->setShowsUnsetKeys(false);
     table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     splitter->addWidget(table_);
     splitter->addWidget(parameters_);
@@ -113,6 +115,7 @@ void BoundaryConditionEditor::rebuild()
                                                 (*condition)["type"].is_string()
                                             ? (*condition)["type"].get<std::string>() : std::string();
             auto* box = new QComboBox(table_);
+            box->setSizeAdjustPolicy(QComboBox::AdjustToContents);
             const QStringList offered = offeredTypes(patch, field);
             if (current.empty()) {
                 box->addItem(tr("(none)"));

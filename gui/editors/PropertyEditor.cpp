@@ -168,7 +168,7 @@ void PropertyEditor::showPointer(const std::string& pointer, const QString& titl
     rebuild();
 }
 
-QString PropertyEditor::refusal() const { return message_->isVisible() ? message_->text() : QString(); }
+QString PropertyEditor::refusal() const { return message_->isHidden() ? QString() : message_->text(); }
 
 void PropertyEditor::onDocumentChanged(const QString&)
 {
@@ -216,7 +216,14 @@ void PropertyEditor::addObjectRows(QTreeWidgetItem* parent, const std::string& p
             if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) keys.push_back(it.key());
         }
     }
-    for (const std::string& key : keys) addRow(parent, jsonPointerChild(pointer, key), qs(key), depth);
+    for (const std::string& key : keys) {
+        const std::string child = jsonPointerChild(pointer, key);
+        if (!showsUnsetKeys_ && !valueAt(doc, child) && !schema.isRequired(key) &&
+            !describeProperty(doc, child).defaultValue) {
+            continue;
+        }
+        addRow(parent, child, qs(key), depth);
+    }
 }
 
 QTreeWidgetItem* PropertyEditor::addRow(QTreeWidgetItem* parent, const std::string& pointer,

@@ -35,6 +35,9 @@ public:
     bool commitText(const std::string& pointer, const QString& text);
     QString refusal() const;
     QTreeWidget* tree() const { return tree_; }
+    // Whether optional keys the case leaves out, and that have no default, get a row (on by
+    // default; the boundary-condition parameters show only what the chosen type uses).
+    void setShowsUnsetKeys(bool show) { showsUnsetKeys_ = show; }
 
 signals:
     void editRefused(const QString& reason);
@@ -54,7 +57,8 @@ private:
     QLabel* description_;
     QTreeWidget* tree_;
     QLabel* message_;
-    std::map<std::string, bool> expanded_;  // rows the user opened or closed
+    std::map<std::string, bool> expanded_;
+    bool showsUnsetKeys_ = true;  // rows the user opened or closed
 };
 
 }  // namespace keelson::gui

@@ -16,8 +16,17 @@ void TimeLeftEstimate::add(double simulatedTime, double wallSeconds)
 std::optional<double> TimeLeftEstimate::secondsLeft(double endTime) const
 {
     if (samples_.size() < 2) return std::nullopt;
-    const auto& [wall0, sim0] = samples_.front();
     const auto& [wall1, sim1] = samples_.back();
+    // The progress at the start of the window, interpolated between the samples around it.
+    auto [wall0, sim0] = samples_.front();
+    const double start = wall1 - window_;
+    if (wall0 < start) {
+        const auto& [wallNext, simNext] = samples_[1];
+        if (wallNext > wall0) {
+            sim0 += (simNext - sim0) * (start - wall0) / (wallNext - wall0);
+            wall0 = start;
+        }
+    }
     if (!(wall1 > wall0) || !(sim1 > sim0)) return std::nullopt;
     const double rate = (sim1 - sim0) / (wall1 - wall0);
     return std::max(0.0, endTime - sim1) / rate;

@@ -82,20 +82,26 @@ SceneView::SceneView(QWidget* parent)
         connect(button, &QToolButton::clicked, this, [this, preset] { setCamera(preset); });
         bar->addWidget(button);
     }
-    bar->addSpacing(12);
+    bar->addStretch(1);
+
+    // Below the view: what is shown, and the written times of the results folder.
+    auto* footer = new QHBoxLayout();
+    footer->setContentsMargins(4, 2, 4, 2);
+    info_->setStyleSheet(QStringLiteral("color: #555;"));
+    footer->addWidget(info_, 1);
     time_->setEnabled(false);
     time_->setToolTip(tr("Written times of the results folder"));
-    bar->addWidget(time_, 1);
+    time_->setMinimumWidth(160);
+    footer->addWidget(time_, 1);
     timeLabel_->setMinimumWidth(90);
-    bar->addWidget(timeLabel_);
+    footer->addWidget(timeLabel_);
 
-    info_->setStyleSheet(QStringLiteral("color: #555;"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
     layout->addLayout(bar);
     layout->addWidget(widget_, 1);
-    layout->addWidget(info_);
+    layout->addLayout(footer);
 
     connect(field_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { rebuild(); });
     connect(freeSurface_, &QCheckBox::toggled, this, [this] { rebuild(); });

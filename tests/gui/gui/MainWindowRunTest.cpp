@@ -13,7 +13,10 @@
 #include <cstdio>
 
 #include <QElapsedTimer>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QImage>
+#include <QMimeData>
 #include <QSurfaceFormat>
 #include <QThread>
 #include <QVTKOpenGLNativeWidget.h>
@@ -24,6 +27,7 @@
 #include "XvfbDisplay.h"
 #include "gui/MainWindow.h"
 #include "gui/plots/LivePlots.h"
+#include "gui/plots/PlotTools.h"
 #include "gui/view/SceneView.h"
 
 namespace keelson::gui {
@@ -89,7 +93,9 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
     // Results of the untitled case and the window settings go to the temporary folder.
     setenv("XDG_DATA_HOME", (home.path() / "data").c_str(), 1);
     setenv("XDG_CONFIG_HOME", (home.path() / "config").c_str(), 1);
-    setenv("XDG_RUNTIME_DIR", home.path().c_str(), 1);
+    std::filesystem::create_directories(home.path() / "runtime");
+    std::filesystem::permissions(home.path() / "runtime", std::filesystem::perms::owner_all);
+    setenv("XDG_RUNTIME_DIR", (home.path() / "runtime").c_str(), 1);
     QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
     test::application();
     QCoreApplication::setApplicationName("keelson-gui-test");
@@ -110,17 +116,33 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
         << window.sceneView()->lastError().toStdString();
     waitFor([] { return false; }, 300);
 
+    // The boundary-condition table is on show during the run (and in the screenshot).
+    ASSERT_TRUE(window.caseTree()->selectPointer("/boundaryConditions"));
+    QStringList log;
+    QObject::connect(&window.runController(), &RunController::logLine, [&](const QString& l) { log << l; });
+
     window.startRun();
     QElapsedTimer running;
     running.start();
     const long redrawsBefore = window.plots()->redrawCount();
+    // While it runs: a plot colour (a GUI setting) changes; a setting the run was built
+    // from is refused with the reason; an iteration control applies at the next step.
+    ASSERT_TRUE(waitFor([&] { return window.plots()->courant()->graphCount() > 0; }, 60000));
+    QCPGraph* courant = window.plots()->courant()->graph(0);
+    setCurveColour(courant, QColor(200, 30, 30));
+    EXPECT_EQ(courant->pen().color(), QColor(200, 30, 30));
+    const EditOutcome endTime = window.document().setValue("/solver/endTime", 2.0);
+    EXPECT_FALSE(endTime);
+    EXPECT_TRUE(endTime.reason.contains("stop the run")) << endTime.reason.toStdString();
+    EXPECT_TRUE(window.document().setValue("/solver/nCorrectors", 2));
     // At least `steps` steps and 3 s, so that the latency covers several redraws of the
-    // plots and the 3D view.
+    // plots and the 3D view, but no further than half the end time, so the run is still
+    // going when it is stopped.
     ASSERT_TRUE(waitFor([&] { return window.plots()->sampleCount() >= steps; }, 300000))
         << "only " << window.plots()->sampleCount() << " steps arrived";
-    waitFor([&] { return running.elapsed() >= 3000; }, 3000);
+    waitFor([&] { return running.elapsed() >= 3000 || window.sceneView()->shownTime() >= 0.5; }, 3000);
     // Let the newest snapshot and a redraw through before the picture is taken.
-    waitFor([] { return false; }, 1100);
+    waitFor([] { return false; }, 600);
     const double seconds = double(running.elapsed()) * 1e-3;
     const long redraws = window.plots()->redrawCount() - redrawsBefore;
     // The latency of the run itself, before the test's own grabs block the event loop.
@@ -172,12 +194,40 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
     EXPECT_GT(latencySamples, 10);
     EXPECT_LT(latency95, 100.0);
 
+    EXPECT_EQ(log.filter("solver/nCorrectors = 2 from step").size(), 1) << log.join('\n').toStdString();
+
     // After Stop the written results are on the time slider, ending at the last step.
     EXPECT_FALSE(window.resultsDirectory().isEmpty());
     EXPECT_TRUE(waitFor([&] { return window.sceneView()->lastError().isEmpty(); }, 2000))
         << window.sceneView()->lastError().toStdString();
-    window.document().undoStack()->clear();
+
+    // The title names the case and marks unsaved changes (the nCorrectors edit).
+    EXPECT_TRUE(window.windowTitle().contains("damBreak")) << window.windowTitle().toStdString();
+    EXPECT_TRUE(window.isWindowModified());
+    window.document().saveAs(QString::fromStdString((home.path() / "edited.json").string()));
+    EXPECT_FALSE(window.isWindowModified());
+    EXPECT_TRUE(window.windowTitle().contains("edited.json")) << window.windowTitle().toStdString();
+
+    // A case file dropped on the window opens.
+    nlohmann::json other = test::exampleCase();
+    other["name"] = "droppedCase";
+    const auto dropped = home.path() / "dropped.json";
+    saveCase(other, dropped);
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(QString::fromStdString(dropped.string()))});
+    QDragEnterEvent enter(QPoint(800, 500), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(&window, &enter);
+    EXPECT_TRUE(enter.isAccepted());
+    QDropEvent drop(QPointF(800, 500), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(&window, &drop);
+    ASSERT_TRUE(waitFor([&] { return window.document().caseName() == "droppedCase"; }, 5000));
+    EXPECT_TRUE(window.windowTitle().contains("droppedCase"));
+
+    // The layout is kept for the next start.
+    const QSize size = window.size();
     window.close();
+    MainWindow next;
+    EXPECT_EQ(next.size(), size);
 }
 
 }  // namespace

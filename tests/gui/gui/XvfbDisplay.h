@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,10 +27,16 @@ public:
         if (pid_ < 0) throw std::runtime_error("XvfbDisplay: fork failed");
         if (pid_ == 0) {
             close(fds[0]);
+            // The server dies with the test, however the test ends, and keeps quiet: it must
+            // not hold the test's output open either.
+            prctl(PR_SET_PDEATHSIG, SIGTERM);
+            const int null = open("/dev/null", O_RDWR);
+            dup2(null, STDIN_FILENO);
+            dup2(null, STDOUT_FILENO);
+            dup2(null, STDERR_FILENO);
             const std::string fd = std::to_string(fds[1]);
             execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1600x1000x24", "-nolisten",
                    "tcp", "-noreset", static_cast<char*>(nullptr));
-            std::perror("Xvfb (install the xvfb package)");
             _exit(127);
         }
         close(fds[1]);
@@ -38,7 +46,7 @@ public:
         close(fds[0]);
         if (number.empty()) {
             stop();
-            throw std::runtime_error("XvfbDisplay: Xvfb did not start");
+            throw std::runtime_error("XvfbDisplay: Xvfb did not start (is the xvfb package installed?)");
         }
         setenv("DISPLAY", (":" + number).c_str(), 1);
     }
