@@ -199,9 +199,11 @@ void MainWindow::showSelection(const CaseTreeSelection& selection)
     if (selection.section == CaseSection::BoundaryConditions) {
         editors_->setCurrentWidget(conditions_);
         if (!selection.patch.empty()) conditions_->selectCondition(selection.patch, "U");
+        view_->highlightPatch(QString::fromStdString(selection.patch));
         return;
     }
     editors_->setCurrentWidget(properties_);
+    view_->highlightPatch(QString());
     properties_->showPointer(selection.pointer, selection.title);
     if (selection.section == CaseSection::Results && !run_.isActive()) {
         const QString dir = resultsDirectory_.isEmpty() ? runResultsDirectory() : resultsDirectory_;

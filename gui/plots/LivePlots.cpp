@@ -89,7 +89,7 @@ QCustomPlot* LivePlots::makePlot(const QString& exportName, const QString& xLabe
     auto* plot = new QCustomPlot(this);
     plot->xAxis->setLabel(xLabel);
     plot->yAxis->setLabel(yLabel);
-    plot->legend->setVisible(true);
+    plot->legend->setVisible(false);
     plot->legend->setFont(QFont(font().family(), 8));
     plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
     installPlotTools(plot, exportName);
@@ -112,6 +112,7 @@ void LivePlots::clear()
 {
     for (QCustomPlot* plot : {residuals_, courant_, water_, monitors_}) {
         plot->clearGraphs();
+        plot->legend->setVisible(false);
         plot->replot();
     }
     residualGraphs_.clear();
@@ -224,6 +225,7 @@ void LivePlots::redraw()
     }
     for (auto& [plot, stale] : stale_) {
         if (!stale || !plot->isVisible()) continue;
+        plot->legend->setVisible(plot->graphCount() > 0);  // no empty legend box before a run
         plot->rescaleAxes();
         plot->replot(QCustomPlot::rpQueuedReplot);
         stale = false;

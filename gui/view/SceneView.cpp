@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkActor.h>
 #include <vtkCellData.h>
 #include <vtkCellPicker.h>
 #include <vtkDataArray.h>
@@ -18,12 +19,15 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIntArray.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include "gui/view/SnapshotGrid.h"
 #include "io/render/Scene.h"
+#include "io/render/SceneLayers.h"
 #include "io/results/ResultsReader.h"
 
 namespace keelson::gui {
@@ -116,7 +120,10 @@ void SceneView::showMesh(const MeshSnapshotPtr& mesh)
 {
     mesh_ = mesh;
     if (!mesh_) return;
-    if (caseName_ != QString::fromStdString(mesh_->caseName)) cameraPlaced_ = false;
+    if (caseName_ != QString::fromStdString(mesh_->caseName)) {
+        cameraPlaced_ = false;
+        highlightPatch(QString());
+    }
     caseName_ = QString::fromStdString(mesh_->caseName);
     cells_ = mesh_->cells;
     boundary_ = mesh_->boundary;
@@ -311,7 +318,47 @@ void SceneView::pick(int x, int y)
     const QString type = types != nullptr && index < types->GetNumberOfValues()
                              ? QString::fromStdString(types->GetValue(index)) : QString();
     info_->setText(tr("patch %1 (%2)").arg(name, type));
+    highlightPatch(name);
     emit patchPicked(name, type);
+}
+
+bool SceneView::highlightPatch(const QString& name)
+{
+    if (highlight_) {
+        renderer_->RemoveActor(highlight_);
+        highlight_ = nullptr;
+    }
+    highlighted_.clear();
+    if (name.isEmpty() || !boundary_ || !cells_) {
+        requestRender();
+        return name.isEmpty();
+    }
+    int index = -1;
+    for (const render::layers::PatchInfo& patch : render::layers::patchInfo(boundary_)) {
+        if (QString::fromStdString(patch.name) == name) index = patch.index;
+    }
+    if (index < 0) return false;
+    vtkSmartPointer<vtkPolyData> shape = render::layers::selectPatches(boundary_, {index});
+    if (scene_->isTwoDimensional()) {
+        // Seen along the thickness a 2D patch is its trace on the mid-plane, as the scene draws it.
+        double b[6];
+        cells_->GetBounds(b);
+        const Vec3 centre(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
+        shape = render::layers::planeCut(shape, centre, scene_->frame().transverse);
+    }
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(shape);
+    mapper->ScalarVisibilityOff();
+    highlight_ = vtkSmartPointer<vtkActor>::New();
+    highlight_->SetMapper(mapper);
+    highlight_->GetProperty()->SetColor(0.90, 0.38, 0.0);  // orange: stands out on viridis and grey
+    highlight_->GetProperty()->SetLineWidth(5);
+    highlight_->GetProperty()->SetLighting(false);
+    highlight_->PickableOff();
+    renderer_->AddActor(highlight_);
+    highlighted_ = name;
+    requestRender();
+    return true;
 }
 
 }  // namespace keelson::gui

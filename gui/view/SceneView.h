@@ -25,6 +25,7 @@ class QComboBox;
 class QLabel;
 class QSlider;
 class QVTKOpenGLNativeWidget;
+class vtkActor;
 class vtkGenericOpenGLRenderWindow;
 class vtkPolyData;
 class vtkRenderer;
@@ -59,6 +60,10 @@ public:
     void setLive(bool live);
 
     void setCamera(render::CameraPreset preset);
+    // Draws the patch `name` in a highlight colour over the scene ("" for none); false when
+    // the mesh on show has no such patch.
+    bool highlightPatch(const QString& name);
+    QString highlightedPatch() const { return highlighted_; }
     void setSliceField(const QString& field);  // "alpha", "U", "p", "p_rgh" or "" for none
 
     // For tests: how many scenes were drawn, and the time shown.
@@ -113,6 +118,9 @@ private:
     QElapsedTimer sinceRefresh_;
     qint64 lastCostMilliseconds_ = 0;
     bool renderPending_ = false;
+
+    vtkSmartPointer<vtkActor> highlight_;  // the picked patch, drawn over the scene
+    QString highlighted_;
 };
 
 }  // namespace keelson::gui

@@ -116,7 +116,10 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
         << window.sceneView()->lastError().toStdString();
     waitFor([] { return false; }, 300);
 
-    // The boundary-condition table is on show during the run (and in the screenshot).
+    // Choosing a patch in the tree shows it in the 3D view; the boundary-condition table is
+    // on show during the run (and in the screenshot).
+    ASSERT_TRUE(window.caseTree()->selectPatch("lowerWall"));
+    EXPECT_EQ(window.sceneView()->highlightedPatch(), "lowerWall");
     ASSERT_TRUE(window.caseTree()->selectPointer("/boundaryConditions"));
     QStringList log;
     QObject::connect(&window.runController(), &RunController::logLine, [&](const QString& l) { log << l; });
