@@ -119,12 +119,14 @@ void MainWindow::connectDocument()
     });
     connect(&document_, &CaseDocument::changed, this, [this](const QString& pointer) {
         updateTitle();
-        if (run_.isActive() && classifyLiveEdit(pointer.toStdString()) == LiveEdit::NextStep) {
-            // The running case takes the new value (or the default, when it was removed).
-            const std::string p = pointer.toStdString();
-            std::optional<json> value = valueAt(document_.caseJson(), p);
-            if (!value) value = describeProperty(document_.caseJson(), p).defaultValue;
-            if (value) run_.applyLiveSetting(p, *value);
+        if (run_.isActive()) {
+            // The running case takes the new values (or the defaults, when they were removed);
+            // an edit may have replaced a whole section that holds some.
+            for (const std::string& p : liveSettingsUnder(pointer.toStdString())) {
+                std::optional<json> value = valueAt(document_.caseJson(), p);
+                if (!value) value = describeProperty(document_.caseJson(), p).defaultValue;
+                if (value) run_.applyLiveSetting(p, *value);
+            }
         }
         for (const char* part : {"/mesh", "/name", "/initialConditions", "/fluids", "/boundaryConditions"}) {
             if (pointer.startsWith(part) || pointer.isEmpty()) {

@@ -45,6 +45,15 @@ LiveEdit classifyLiveEdit(const std::string& pointer)
     return LiveEdit::Refused;
 }
 
+std::vector<std::string> liveSettingsUnder(const std::string& pointer)
+{
+    std::vector<std::string> under;
+    for (const auto& [key, unused] : setters()) {
+        if (key == pointer || key.rfind(pointer + "/", 0) == 0) under.push_back(key);
+    }
+    return under;
+}
+
 std::string liveEditRefusal(const std::string& pointer)
 {
     if (classifyLiveEdit(pointer) != LiveEdit::Refused) return {};

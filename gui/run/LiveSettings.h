@@ -10,6 +10,7 @@
 // chose its residual columns at the start.
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +23,10 @@ namespace keelson::gui {
 enum class LiveEdit { NotForSolver, NextStep, Refused };
 
 LiveEdit classifyLiveEdit(const std::string& pointer);
+
+// The NextStep pointers at or under `pointer` ("/solver/alpha" gives its four settings), for
+// an edit that replaced a whole section.
+std::vector<std::string> liveSettingsUnder(const std::string& pointer);
 
 // Why an edit at `pointer` is refused during a run (empty when it is not).
 std::string liveEditRefusal(const std::string& pointer);

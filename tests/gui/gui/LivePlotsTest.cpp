@@ -124,6 +124,9 @@ TEST(LiveSettings, IterationControlsApplyOthersAreRefused)
     EXPECT_EQ(classifyLiveEdit("/boundaryConditions/leftWall/U"), LiveEdit::Refused);
     EXPECT_FALSE(liveEditRefusal("/fluids/water/density").empty());
     EXPECT_TRUE(liveEditRefusal("/solver/nCorrectors").empty());
+    EXPECT_EQ(liveSettingsUnder("/solver/alpha").size(), 4u);
+    EXPECT_EQ(liveSettingsUnder("/solver/nCorrectors"), std::vector<std::string>{"/solver/nCorrectors"});
+    EXPECT_TRUE(liveSettingsUnder("/solver/n").empty());
 
     PimpleSettings settings;
     applyLiveSetting(settings, "/solver/nCorrectors", 2);
