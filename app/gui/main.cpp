@@ -2,6 +2,7 @@
 // the dam-break example when none is given.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QSurfaceFormat>
 #include <QVTKOpenGLNativeWidget.h>
 
@@ -15,6 +16,8 @@ int main(int argc, char** argv)
     QApplication::setApplicationName(QStringLiteral("keelson"));
     QApplication::setOrganizationName(QStringLiteral("Keelson"));
     QApplication::setApplicationVersion(QStringLiteral(KEELSON_VERSION));
+    QApplication::setWindowIcon(QIcon(qEnvironmentVariable("KEELSON_RESOURCE_DIR", QStringLiteral(KEELSON_RESOURCE_DIR)) +
+                                      QStringLiteral("/icons/keelson.svg")));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Keelson, a workbench for ship hydrodynamics"));
