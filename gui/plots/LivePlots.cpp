@@ -12,9 +12,10 @@ namespace keelson::gui {
 
 namespace {
 
-// 2.5 redraws a second: above the twice a second asked for, and few enough repaints of
-// the window (each one composes the whole window with the 3D view's OpenGL image).
-constexpr int RedrawMilliseconds = 400;
+// Three redraws a second: above the twice a second asked for with room for a late tick,
+// and few enough repaints of the window (each one composes the whole window with the 3D
+// view's OpenGL image).
+constexpr int RedrawMilliseconds = 333;
 
 // Columns of the monitors file drawn in their own tabs already, or not worth a curve.
 bool shownElsewhere(const results::CsvColumn& column)

@@ -3,7 +3,7 @@
 // numbers and time step, water volume, and every monitor of the case's monitors CSV
 // (probes, gauges, fronts, forces, motions: one plot per kind and unit). Step samples
 // arrive in batches from the run controller; the monitors file is followed as it grows.
-// The plots are redrawn on a timer, 2.5 times a second, when there is something new, so a
+// The plots are redrawn on a timer, three times a second, when there is something new, so a
 // fast solver cannot flood the GUI thread with redraws.
 
 #include <map>
@@ -49,7 +49,7 @@ public:
     void showMonitorGroup(const QString& group);
 
 signals:
-    // Every redraw tick (2.5 times a second), so that other live displays can update in
+    // Every redraw tick (three times a second), so that other live displays can update in
     // the same repaint of the window.
     void ticked();
 

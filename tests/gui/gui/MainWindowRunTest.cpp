@@ -138,12 +138,12 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
     EXPECT_FALSE(endTime);
     EXPECT_TRUE(endTime.reason.contains("stop the run")) << endTime.reason.toStdString();
     EXPECT_TRUE(window.document().setValue("/solver/nCorrectors", 2));
-    // At least `steps` steps and 3 s, so that the latency covers several redraws of the
+    // At least `steps` steps and 2 s, so that the latency covers several redraws of the
     // plots and the 3D view, but no further than half the end time, so the run is still
     // going when it is stopped.
     ASSERT_TRUE(waitFor([&] { return window.plots()->sampleCount() >= steps; }, 300000))
         << "only " << window.plots()->sampleCount() << " steps arrived";
-    waitFor([&] { return running.elapsed() >= 3000 || window.sceneView()->shownTime() >= 0.5; }, 3000);
+    waitFor([&] { return running.elapsed() >= 2000 || window.sceneView()->shownTime() >= 0.5; }, 2000);
     // Let the newest snapshot and a redraw through before the picture is taken.
     waitFor([] { return false; }, 600);
     const double seconds = double(running.elapsed()) * 1e-3;
