@@ -1,5 +1,8 @@
 #include "gui/plots/LivePlots.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <QComboBox>
 #include <QVBoxLayout>
 
@@ -124,6 +127,8 @@ void LivePlots::clear()
     monitorRowsShown_ = 0;
     samples_ = 0;
     dirty_ = false;
+    waiting_.invalidate();
+    drawDelays_.clear();
 }
 
 void LivePlots::addSteps(const StepBatch& steps)
@@ -139,7 +144,17 @@ void LivePlots::addSteps(const StepBatch& steps)
         graphFor(water_, waterGraphs_, "water volume")->addData(s.time, s.waterVolume);
         ++samples_;
     }
+    if (!steps->empty() && !waiting_.isValid()) waiting_.start();
     dirty_ = dirty_ || !steps->empty();
+}
+
+double LivePlots::drawDelayQuantile(double q) const
+{
+    if (drawDelays_.empty()) return 0.0;
+    std::vector<double> sorted = drawDelays_;
+    std::sort(sorted.begin(), sorted.end());
+    const auto index = static_cast<std::size_t>(std::ceil(std::clamp(q, 0.0, 1.0) * double(sorted.size() - 1)));
+    return sorted[index];
 }
 
 void LivePlots::followMonitors(const QString& file)
@@ -223,6 +238,10 @@ void LivePlots::redraw()
         for (QCustomPlot* plot : {residuals_, courant_, water_, monitors_}) stale_[plot] = true;
         dirty_ = false;
         ++redraws_;
+        if (waiting_.isValid()) {
+            drawDelays_.push_back(double(waiting_.elapsed()));
+            waiting_.invalidate();
+        }
     }
     for (auto& [plot, stale] : stale_) {
         if (!stale || !plot->isVisible()) continue;

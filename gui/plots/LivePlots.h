@@ -10,8 +10,10 @@
 #include <memory>
 #include <string>
 
+#include <QElapsedTimer>
 #include <QTabWidget>
 #include <QTimer>
+#include <vector>
 
 #include "gui/run/RunSnapshot.h"
 
@@ -41,6 +43,9 @@ public:
     // For tests and the status bar.
     long sampleCount() const { return samples_; }
     long redrawCount() const { return redraws_; }
+    // How long new steps waited to be drawn: the fraction `q` of the redraws came within
+    // this many milliseconds of the first step they drew.
+    double drawDelayQuantile(double q) const;
     QCustomPlot* residuals() const { return residuals_; }
     QCustomPlot* courant() const { return courant_; }
     QCustomPlot* waterVolume() const { return water_; }
@@ -74,6 +79,8 @@ private:
     std::map<QCustomPlot*, bool> stale_;  // replotted when its tab is shown
     long samples_ = 0;
     long redraws_ = 0;
+    QElapsedTimer waiting_;           // since the oldest step not drawn yet
+    std::vector<double> drawDelays_;  // [ms]
 };
 
 }  // namespace keelson::gui

@@ -17,6 +17,16 @@
 #include "gui/document/CaseDocument.h"
 #include "io/case/CaseFile.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+// For the asan preset: fontconfig (under Qt's font database) and libdbus (under Qt's
+// platform integration) keep allocations for the life of the process; that is the
+// libraries' business, not a leak of ours.
+extern "C" const char* __lsan_default_suppressions()
+{
+    return "leak:libfontconfig.so\nleak:libdbus-1.so\n";
+}
+#endif
+
 namespace keelson::gui::test {
 
 inline QApplication& application()

@@ -178,8 +178,12 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
     // The case's monitors (probes, gauges, fronts) were followed from the monitors file.
     EXPECT_TRUE(plots->monitorGroups().contains("probe [Pa]")) << plots->monitorGroups().join(", ").toStdString();
     EXPECT_GE(plots->monitors()->graphCount(), 1);
-    // Redrawn at least twice a second while data came (the refresh rate).
-    EXPECT_GE(double(redraws) / seconds, 2.0);
+    // Redrawn at least twice a second while data came (the refresh rate): new steps
+    // waited at most half a second to be drawn, but for a late tick now and then.
+    const double drawDelay95 = plots->drawDelayQuantile(0.95);
+    std::printf("new steps drawn within %.0f ms (95 %%), %.0f ms (all)\n", drawDelay95,
+                plots->drawDelayQuantile(1.0));
+    EXPECT_LE(drawDelay95, 500.0);
 
     // The 3D view shows the slice coloured by alpha: most of it is not background. A blank
     // or black view has no spread of luminance and no foreground.
