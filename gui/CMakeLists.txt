@@ -6,16 +6,9 @@ file(GLOB_RECURSE KEELSON_GUI_SOURCES CONFIGURE_DEPENDS
 add_library(keelson_gui STATIC ${KEELSON_GUI_SOURCES})
 target_include_directories(keelson_gui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_include_directories(keelson_gui SYSTEM PUBLIC "${QCUSTOMPLOT_INCLUDE_DIR}")
-# The VTK modules the scene of io/render draws with, named here because the second
-# find_package(VTK ... GUISupportQt) replaces VTK_LIBRARIES with the Qt module's own list.
-set(KEELSON_GUI_VTK_MODULES
-  VTK::GUISupportQt VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersSources
-  VTK::FiltersExtraction VTK::FiltersModeling VTK::IOXML VTK::IOImage VTK::RenderingCore
-  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
-  VTK::InteractionStyle VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContextOpenGL2)
 target_link_libraries(keelson_gui
-  PUBLIC keelson_io Qt5::Widgets Qt5::PrintSupport ${KEELSON_GUI_VTK_MODULES}
-         ${QCUSTOMPLOT_LIBRARY}
+  PUBLIC keelson_io Qt5::Widgets Qt5::PrintSupport VTK::GUISupportQt ${QCUSTOMPLOT_LIBRARY}
   PRIVATE keelson_warnings)
-vtk_module_autoinit(TARGETS keelson_gui MODULES ${KEELSON_GUI_VTK_MODULES})
+# Every VTK module of the build (the scene's rendering modules and the Qt one) registers its
+# object factories in the GUI, whose 3D view draws through io/render.
+vtk_module_autoinit(TARGETS keelson_gui MODULES ${VTK_LIBRARIES})
