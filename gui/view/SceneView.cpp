@@ -56,6 +56,7 @@ SceneView::SceneView(QWidget* parent)
       window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
       renderer_(vtkSmartPointer<vtkRenderer>::New()), scene_(std::make_unique<render::Scene>(renderer_)),
       field_(new QComboBox(this)), freeSurface_(new QCheckBox(tr("Free surface"), this)),
+      vectors_(new QCheckBox(tr("Vectors"), this)),
       time_(new QSlider(Qt::Horizontal, this)), timeLabel_(new QLabel(this)), info_(new QLabel(this))
 {
     widget_->setRenderWindow(window_);
@@ -77,6 +78,8 @@ SceneView::SceneView(QWidget* parent)
     freeSurface_->setChecked(true);
     freeSurface_->setToolTip(tr("The alpha = 0.5 iso-surface, coloured by elevation"));
     bar->addWidget(freeSurface_);
+    vectors_->setToolTip(tr("Velocity arrows on the slice"));
+    bar->addWidget(vectors_);
     bar->addSpacing(12);
     for (const PresetButton& b : presetButtons) {
         auto* button = new QToolButton(this);
@@ -109,6 +112,7 @@ SceneView::SceneView(QWidget* parent)
 
     connect(field_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { rebuild(); });
     connect(freeSurface_, &QCheckBox::toggled, this, [this] { rebuild(); });
+    connect(vectors_, &QCheckBox::toggled, this, [this] { rebuild(); });
     connect(time_, &QSlider::valueChanged, this, &SceneView::showWrittenTime);
     refreshTimer_.setSingleShot(true);
     connect(&refreshTimer_, &QTimer::timeout, this, &SceneView::showPendingFields);
@@ -223,6 +227,8 @@ void SceneView::setSliceField(const QString& field)
     if (index >= 0) field_->setCurrentIndex(index);
 }
 
+void SceneView::setVectorsShown(bool shown) { vectors_->setChecked(shown); }
+
 void SceneView::rebuild()
 {
     if (!cells_) return;
@@ -232,6 +238,7 @@ void SceneView::rebuild()
     render::SceneOptions options;
     options.freeSurface = hasFields_ && freeSurface_->isChecked();
     options.sliceField = hasFields_ ? field_->currentData().toString().toStdString() : std::string();
+    options.vectors = hasFields_ && vectors_->isChecked() && !options.sliceField.empty();
     options.patches = true;
     if (mesh_) options.gravity = mesh_->gravity;
     options.title = hasFields_ ? tr("%1 \u2014 t = %2 s").arg(caseName_).arg(shownTime_, 0, 'f', 3).toStdString()

@@ -65,6 +65,7 @@ public:
     bool highlightPatch(const QString& name);
     QString highlightedPatch() const { return highlighted_; }
     void setSliceField(const QString& field);  // "alpha", "U", "p", "p_rgh" or "" for none
+    void setVectorsShown(bool shown);           // velocity arrows on the slice
 
     // For tests: how many scenes were drawn, and the time shown.
     long buildCount() const { return builds_; }
@@ -95,6 +96,7 @@ private:
 
     QComboBox* field_;
     QCheckBox* freeSurface_;
+    QCheckBox* vectors_;
     QSlider* time_;
     QLabel* timeLabel_;
     QLabel* info_;

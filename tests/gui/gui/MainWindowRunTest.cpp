@@ -203,6 +203,18 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
 
     EXPECT_EQ(log.filter("solver/nCorrectors = 2 from step").size(), 1) << log.join('\n').toStdString();
 
+    // The view draws the other fields of the slice, with velocity arrows, without error.
+    for (const char* field : {"U", "p", "p_rgh"}) {
+        const long builds = window.sceneView()->buildCount();
+        window.sceneView()->setSliceField(field);
+        window.sceneView()->setVectorsShown(true);
+        EXPECT_GT(window.sceneView()->buildCount(), builds);
+        EXPECT_TRUE(window.sceneView()->lastError().isEmpty()) << field << ": "
+                                                               << window.sceneView()->lastError().toStdString();
+    }
+    waitFor([] { return false; }, 300);  // the view renders in the next turns of the loop
+    window.grab().toImage().save(QStringLiteral(KEELSON_BINARY_DIR "/keelson-main-window-vectors.png"));
+
     // After Stop the written results are on the time slider, ending at the last step.
     EXPECT_FALSE(window.resultsDirectory().isEmpty());
     EXPECT_TRUE(waitFor([&] { return window.sceneView()->lastError().isEmpty(); }, 2000))
