@@ -35,7 +35,11 @@ struct Result {
 // The synthetic dam break at t = 0.1 s on 40 x 40 cells, written and read back.
 Result damBreak()
 {
-    const fs::path dir = fs::path(KEELSON_BINARY_DIR) / "tests" / "scratch" / "RenderSceneTest";
+    // One folder per test: CTest runs the tests of this file in parallel processes.
+    const fs::path dir = fs::path(KEELSON_BINARY_DIR) / "tests" / "scratch" /
+                         ("RenderSceneTest_" + std::string(::testing::UnitTest::GetInstance()
+                                                               ->current_test_info()
+                                                               ->name()));
     fs::remove_all(dir);
     testing::writeDamBreak2D(dir, 40, 40, {0.1});
     const results::ResultsReader reader(dir);
