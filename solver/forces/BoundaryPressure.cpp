@@ -8,8 +8,8 @@ ScalarList boundaryStaticPressure(const PolyMesh& mesh, std::span<const Scalar> 
                                   std::span<const Scalar> densityBoundary, const Vec3& gravity)
 {
     const Label nBoundary = nBoundaryFaces(mesh);
-    checkListSize(pRghBoundary.size(), nBoundary, "boundaryStaticPressure",
-                  "the boundary p_rgh", "boundary face");
+    checkListSize(pRghBoundary.size(), nBoundary, "boundaryStaticPressure", "the boundary p_rgh",
+                  "boundary face");
     checkListSize(densityBoundary.size(), nBoundary, "boundaryStaticPressure",
                   "the boundary density", "boundary face");
     ScalarList p(static_cast<std::size_t>(nBoundary));

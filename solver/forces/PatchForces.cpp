@@ -16,15 +16,15 @@ void checkPressureInput(const PolyMesh& mesh, std::span<const Label> patches,
 
 void checkViscousInput(const PolyMesh& mesh, std::span<const Label> patches,
                        std::span<const Scalar> boundaryViscosity,
-                       std::span<const Vec3> cellVelocity,
-                       std::span<const Vec3> boundaryVelocity, const std::string& what)
+                       std::span<const Vec3> cellVelocity, std::span<const Vec3> boundaryVelocity,
+                       const std::string& what)
 {
     checkPatchIndices(mesh, patches, what);
-    checkListSize(boundaryViscosity.size(), nBoundaryFaces(mesh), what,
-                  "the boundary viscosity", "boundary face");
+    checkListSize(boundaryViscosity.size(), nBoundaryFaces(mesh), what, "the boundary viscosity",
+                  "boundary face");
     checkListSize(cellVelocity.size(), mesh.nCells(), what, "the cell velocity", "cell");
-    checkListSize(boundaryVelocity.size(), nBoundaryFaces(mesh), what,
-                  "the boundary velocity", "boundary face");
+    checkListSize(boundaryVelocity.size(), nBoundaryFaces(mesh), what, "the boundary velocity",
+                  "boundary face");
 }
 
 // Σ (p_f − p_ref) S_f over one patch; inputs already checked.
@@ -59,8 +59,8 @@ RigidBodyLoad patchViscousLoad(const PolyMesh& mesh, const Patch& patch,
         Vec3 normalGradient =
             (boundaryVelocity[b] - cellVelocity[mesh.owner()[f]]) * mesh.deltaCoeffs()[f];
         if (tangential) normalGradient -= n.dot(normalGradient) * n;
-        const Vec3 dF = -boundaryViscosity[b] * magS *
-                        (normalGradient - settings.bodyAngularVelocity.cross(n));
+        const Vec3 dF =
+            -boundaryViscosity[b] * magS * (normalGradient - settings.bodyAngularVelocity.cross(n));
         load.force += dF;
         load.moment += (mesh.faceCentres()[f] - settings.referencePoint).cross(dF);
     }

@@ -38,6 +38,9 @@
 //
 // Moments of both parts: dM = (x_f − x_ref) × dF, with x_f the face centre.
 //
+// On a 2D mesh (one cell thick, empty front and back) the loads are those on the
+// mesh's thickness, as in OpenFOAM.
+//
 // Inputs are plain lists laid out as the solver holds them: one value per boundary face
 // indexed by face − nInternalFaces (VolField::boundaryValues()), one per cell
 // (VolField::internal()). Example with TwoPhasePimple `flow`:
@@ -69,13 +72,14 @@ enum class ViscousTraction {
 };
 
 struct ForceSettings {
-    Vec3 referencePoint = Vec3::Zero();         // moments about this point [m]
-    Scalar referencePressure = 0;               // p_ref [Pa]
-    Vec3 bodyAngularVelocity = Vec3::Zero();    // ω of the walls, earth axes [rad/s]
+    Vec3 referencePoint = Vec3::Zero();       // moments about this point [m]
+    Scalar referencePressure = 0;             // p_ref [Pa]
+    Vec3 bodyAngularVelocity = Vec3::Zero();  // ω of the walls, earth axes [rad/s]
     ViscousTraction viscousTraction = ViscousTraction::Tangential;
 };
 
-// The flow on the boundary, as views of the caller's lists (nothing is copied).
+// The flow on the boundary, as views of the caller's lists (nothing is copied): the
+// lists must outlive the BoundaryFlow, so build it from named lists, not temporaries.
 struct BoundaryFlow {
     std::span<const Scalar> pressure;        // static p_f per boundary face [Pa]
     std::span<const Scalar> viscosity;       // effective μ_f per boundary face [Pa s]

@@ -62,8 +62,8 @@ void checkListSize(std::size_t size, Label expected, const std::string& what,
 {
     if (size != static_cast<std::size_t>(expected)) {
         throw std::invalid_argument(what + ": " + list + " has " + std::to_string(size) +
-                                    " values, expected " + std::to_string(expected) +
-                                    " (one per " + perWhat + ")");
+                                    " values, expected " + std::to_string(expected) + " (one per " +
+                                    perWhat + ")");
     }
 }
 

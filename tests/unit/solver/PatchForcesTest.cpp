@@ -42,8 +42,8 @@ PolyMesh channelMesh()
     }
     auto v = [](int i, int j, int k) { return static_cast<Label>(i + 3 * j + 6 * k); };
     for (int i = 0; i < 2; ++i) {
-        d.blocks.push_back({{v(i, 0, 0), v(i + 1, 0, 0), v(i + 1, 1, 0), v(i, 1, 0),
-                             v(i, 0, 1), v(i + 1, 0, 1), v(i + 1, 1, 1), v(i, 1, 1)},
+        d.blocks.push_back({{v(i, 0, 0), v(i + 1, 0, 0), v(i + 1, 1, 0), v(i, 1, 0), v(i, 0, 1),
+                             v(i + 1, 0, 1), v(i + 1, 1, 1), v(i, 1, 1)},
                             {i == 0 ? 4 : 6, 5, 3},
                             {1, 3, 1}});
     }
@@ -173,7 +173,8 @@ TEST(PatchForces, RigidRotationWithTheBodyGivesNoViscousLoad)
     s.bodyAngularVelocity = Vec3::Zero();
     const RigidBodyLoad uncorrected = viscousLoad(mesh, walls, muB, u.cells, u.boundary, s);
     EXPECT_LT(uncorrected.force.norm(), roundOffBound(mesh.nFaces(), scale));
-    EXPECT_LT((uncorrected.moment + 2 * mu * omega).norm(), roundOffBound(mesh.nFaces(), 2 * scale));
+    EXPECT_LT((uncorrected.moment + 2 * mu * omega).norm(),
+              roundOffBound(mesh.nFaces(), 2 * scale));
 }
 
 TEST(PatchForces, ConstantPressureOnAClosedSetIsZeroAndOnAnOpenPatchIsGauge)
@@ -193,7 +194,8 @@ TEST(PatchForces, ConstantPressureOnAClosedSetIsZeroAndOnAnOpenPatchIsGauge)
     const Scalar area = 1.0 * 0.4;
     const RigidBodyLoad open = pressureLoad(mesh, wall, p, ref);
     // S_f points out of the fluid (−y): the fluid pushes the wall down.
-    EXPECT_LT((open.force - Vec3(0, -p0 * area, 0)).norm(), roundOffBound(nFaces(mesh, wall), p0 * area));
+    EXPECT_LT((open.force - Vec3(0, -p0 * area, 0)).norm(),
+              roundOffBound(nFaces(mesh, wall), p0 * area));
     const RigidBodyLoad gauge = pressureLoad(mesh, wall, p, ref, p0);
     EXPECT_EQ(gauge.force.norm(), 0.0);
     EXPECT_EQ(gauge.moment.norm(), 0.0);
@@ -282,11 +284,17 @@ TEST(PatchForces, BadPatchesAndListSizesAreRejectedWithTheirNamesAndSizes)
 {
     const PolyMesh mesh = channelMesh();
     using ::testing::ThrowsMessage;
-    EXPECT_THAT([&] { findPatches(mesh, {"wallA", "hull"}); },
-                ThrowsMessage<std::invalid_argument>(
-                    AllOf(HasSubstr("unknown patch 'hull'"), HasSubstr("'wallA', 'wallB', 'sides'"))));
-    EXPECT_THAT([&] { findPatches(mesh, {"wallA", "wallA"}); },
-                ThrowsMessage<std::invalid_argument>(HasSubstr("'wallA' is listed twice")));
+    EXPECT_THAT(
+        [&] {
+            findPatches(mesh, {"wallA", "hull"});
+        },
+        ThrowsMessage<std::invalid_argument>(
+            AllOf(HasSubstr("unknown patch 'hull'"), HasSubstr("'wallA', 'wallB', 'sides'"))));
+    EXPECT_THAT(
+        [&] {
+            findPatches(mesh, {"wallA", "wallA"});
+        },
+        ThrowsMessage<std::invalid_argument>(HasSubstr("'wallA' is listed twice")));
 
     const Label n = nBoundaryFaces(mesh);
     const ScalarList p(n, 0.0), mu(n, 1e-3);
@@ -295,8 +303,11 @@ TEST(PatchForces, BadPatchesAndListSizesAreRejectedWithTheirNamesAndSizes)
     EXPECT_THAT([&] { pressureLoad(mesh, LabelList{3}, p, Vec3::Zero()); },
                 ThrowsMessage<std::invalid_argument>(
                     HasSubstr("patch index 3 is out of range (the mesh has 3 patches)")));
-    EXPECT_THAT([&] { pressureLoad(mesh, LabelList{1, 1}, p, Vec3::Zero()); },
-                ThrowsMessage<std::invalid_argument>(HasSubstr("'wallB' is listed twice")));
+    EXPECT_THAT(
+        [&] {
+            pressureLoad(mesh, LabelList{1, 1}, p, Vec3::Zero());
+        },
+        ThrowsMessage<std::invalid_argument>(HasSubstr("'wallB' is listed twice")));
     EXPECT_THAT([&] { pressureLoad(mesh, walls, ScalarList(mesh.nCells()), Vec3::Zero()); },
                 ThrowsMessage<std::invalid_argument>(AllOf(
                     HasSubstr("boundary pressure has " + std::to_string(mesh.nCells())),
@@ -306,10 +317,16 @@ TEST(PatchForces, BadPatchesAndListSizesAreRejectedWithTheirNamesAndSizes)
                 ThrowsMessage<std::invalid_argument>(AllOf(
                     HasSubstr("cell velocity has " + std::to_string(n)),
                     HasSubstr("expected " + std::to_string(mesh.nCells()) + " (one per cell)"))));
-    EXPECT_THAT([&] { computePatchForces(mesh, walls, {p, ScalarList(2), uCells, uB}, s); },
-                ThrowsMessage<std::invalid_argument>(HasSubstr("boundary viscosity has 2")));
-    EXPECT_THAT([&] { computePatchForces(mesh, walls, {p, mu, uCells, VectorList(5)}, s); },
-                ThrowsMessage<std::invalid_argument>(HasSubstr("boundary velocity has 5")));
+    EXPECT_THAT(
+        [&] {
+            computePatchForces(mesh, walls, {p, ScalarList(2), uCells, uB}, s);
+        },
+        ThrowsMessage<std::invalid_argument>(HasSubstr("boundary viscosity has 2")));
+    EXPECT_THAT(
+        [&] {
+            computePatchForces(mesh, walls, {p, mu, uCells, VectorList(5)}, s);
+        },
+        ThrowsMessage<std::invalid_argument>(HasSubstr("boundary velocity has 5")));
     EXPECT_THAT([&] { wettedArea(mesh, walls, ScalarList(1)); },
                 ThrowsMessage<std::invalid_argument>(HasSubstr("volume fraction has 1 values")));
 }

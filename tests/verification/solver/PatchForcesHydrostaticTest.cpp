@@ -37,7 +37,8 @@ PolyMesh cavityMesh()
     auto v = [](int i, int j, int k) { return static_cast<Label>(i + 4 * j + 16 * k); };
     for (int k = 0; k < 4; ++k) {
         for (int j = 0; j < 4; ++j) {
-            for (int i = 0; i < 4; ++i) d.vertices.emplace_back(planes[0][i], planes[1][j], planes[2][k]);
+            for (int i = 0; i < 4; ++i)
+                d.vertices.emplace_back(planes[0][i], planes[1][j], planes[2][k]);
         }
     }
     // The block face of block (i, j, k) normal to `dir` at its low (side 0) or high side.
@@ -164,8 +165,7 @@ TEST(PatchForcesHydrostatic, RotatedMeshGivesTheRotatedLoad)
     // The same linear pressure and velocity fields carried along with the mesh: force
     // and moment (about the carried reference point) rotate with it, F' = R F, M' = R M.
     const PolyMesh mesh = cavityMesh();
-    const Tensor3 R =
-        Eigen::AngleAxisd(0.7, Vec3(1, 2, -0.5).normalized()).toRotationMatrix();
+    const Tensor3 R = Eigen::AngleAxisd(0.7, Vec3(1, 2, -0.5).normalized()).toRotationMatrix();
     const Vec3 t(0.3, -1.1, 2.0);
     const PolyMesh moved = transformed(mesh, R, t);
 
@@ -182,8 +182,8 @@ TEST(PatchForcesHydrostatic, RotatedMeshGivesTheRotatedLoad)
     const Vec3 ref(1.9, 1.0, -0.7);
 
     // Fields on the moved mesh evaluated at the pulled-back positions x = Rᵀ(x' − t).
-    auto sample = [&](const PolyMesh& m, const Tensor3& rot, const Vec3& shift,
-                      ScalarList& p, VectorList& uCells, VectorList& uB) {
+    auto sample = [&](const PolyMesh& m, const Tensor3& rot, const Vec3& shift, ScalarList& p,
+                      VectorList& uCells, VectorList& uB) {
         auto pullBack = [&](const Vec3& x) { return Vec3(rot.transpose() * (x - shift)); };
         for (const Vec3& x : m.cellCentres()) uCells.push_back(rot * velocity(pullBack(x)));
         for (Label f = m.nInternalFaces(); f < m.nFaces(); ++f) {
@@ -239,7 +239,8 @@ TEST(PatchForcesHydrostatic, RotatedMeshGivesTheRotatedLoad)
     const Scalar amplification = xMax / hMin;
     auto bound = [&](Scalar scale) { return amplification * roundOffBound(mesh, body, scale); };
     EXPECT_LT((f1.pressure.force - R * f0.pressure.force).norm(), bound(original.pressure.force));
-    EXPECT_LT((f1.pressure.moment - R * f0.pressure.moment).norm(), bound(original.pressure.moment));
+    EXPECT_LT((f1.pressure.moment - R * f0.pressure.moment).norm(),
+              bound(original.pressure.moment));
     EXPECT_LT((f1.viscous.force - R * f0.viscous.force).norm(), bound(original.viscous.force));
     EXPECT_LT((f1.viscous.moment - R * f0.viscous.moment).norm(), bound(original.viscous.moment));
     // The viscous part is not trivially zero, so the comparison above has content.
