@@ -39,16 +39,7 @@ TwoPhasePimple::TwoPhasePimple(const PolyMesh& mesh, TwoPhaseMixture mixture, Ve
       U_(std::move(U)),
       pRgh_(std::move(pRgh))
 {
-    // On an orthogonal mesh the correction vectors vanish and the explicit
-    // non-orthogonal parts (gradients each corrector) can be skipped.
-    nonOrthogonal_ = false;
-    for (const Vec3& k : mesh_.nonOrthCorrectionVectors()) {
-        if (k.squaredNorm() > 1e-20) nonOrthogonal_ = true;
-    }
-    gh_.resize(mesh_.nCells());
-    for (Label c = 0; c < mesh_.nCells(); ++c) gh_[c] = gravity_.dot(mesh_.cellCentres()[c]);
-    ghf_.resize(mesh_.nFaces());
-    for (Label f = 0; f < mesh_.nFaces(); ++f) ghf_[f] = gravity_.dot(mesh_.faceCentres()[f]);
+    updateGeometryTerms();
 
     phi_.assign(mesh_.nFaces(), 0.0);
     updateVelocityBoundary();
@@ -65,6 +56,71 @@ TwoPhasePimple::TwoPhasePimple(const PolyMesh& mesh, TwoPhaseMixture mixture, Ve
     for (Label c = 0; c < mesh_.nCells(); ++c) p_[c] = pRgh_[c] + rho_[c] * gh_[c];
 }
 
+void TwoPhasePimple::updateGeometryTerms()
+{
+    // On an orthogonal mesh the correction vectors vanish and the explicit
+    // non-orthogonal parts (gradients each corrector) can be skipped.
+    nonOrthogonal_ = false;
+    for (const Vec3& k : mesh_.nonOrthCorrectionVectors()) {
+        if (k.squaredNorm() > 1e-20) nonOrthogonal_ = true;
+    }
+    gh_.resize(mesh_.nCells());
+    for (Label c = 0; c < mesh_.nCells(); ++c) gh_[c] = gravity_.dot(mesh_.cellCentres()[c]);
+    ghf_.resize(mesh_.nFaces());
+    for (Label f = 0; f < mesh_.nFaces(); ++f) ghf_[f] = gravity_.dot(mesh_.faceCentres()[f]);
+}
+
+ScalarList TwoPhasePimple::relativeFlux() const
+{
+    if (meshFlux_.empty()) return phi_;
+    ScalarList relative(phi_);
+    for (std::size_t f = 0; f < relative.size(); ++f) relative[f] -= meshFlux_[f];
+    return relative;
+}
+
+void TwoPhasePimple::moveMesh(Scalar deltaT)
+{
+    const bool backward = settings_.ddtScheme == "backward" && stepsTaken_ > 0;
+    volumesOldOld_ = stepsTaken_ > 0 && !volumesOld_.empty() ? volumesOld_ : mesh_.cellVolumes();
+    volumesOld_ = mesh_.cellVolumes();
+    const VectorList oldAreas = mesh_.faceAreas();
+    const ScalarList swept = meshMover_(deltaT);
+    if (static_cast<Label>(swept.size()) != mesh_.nFaces() ||
+        mesh_.nCells() != static_cast<Label>(volumesOld_.size())) {
+        std::ostringstream s;
+        s << "mesh motion returned " << swept.size() << " swept volumes for " << mesh_.nFaces()
+          << " faces (the topology must not change)";
+        throw std::runtime_error(s.str());
+    }
+    // Space conservation: Σ φ_mesh Δt over a cell's faces equals the change of its volume
+    // as the time scheme differentiates it. α (always Euler) and the walls use the swept
+    // volume over the step; the backward momentum derivative needs
+    // c V − c0 V⁰ + c00 V⁰⁰ = c (V − V⁰) − c00 (V⁰ − V⁰⁰), so its convecting flux carries
+    // the difference of the two mesh fluxes.
+    meshFlux_.resize(mesh_.nFaces());
+    for (Label f = 0; f < mesh_.nFaces(); ++f) meshFlux_[f] = swept[f] / deltaT;
+    backwardMeshFluxCorrection_.clear();
+    if (backward && sweptOld_.size() == swept.size()) {
+        const auto coeffs = backwardCoefficients(deltaT, deltaTOld_);
+        backwardMeshFluxCorrection_.resize(mesh_.nFaces());
+        for (Label f = 0; f < mesh_.nFaces(); ++f) {
+            backwardMeshFluxCorrection_[f] =
+                ((coeffs.c - 1.0) * swept[f] - coeffs.c00 * sweptOld_[f]) / deltaT;
+        }
+    }
+    sweptOld_ = swept;
+    updateGeometryTerms();
+    // The old flux keeps its part that differs from the interpolated velocity (the
+    // time coupling remembers it) while its U⁰_f·S part turns with the faces.
+    const VectorList UOldFaces = interpolateCells(mesh_, UOld_);
+    const auto& S = mesh_.faceAreas();
+    for (Label f = 0; f < mesh_.nFaces(); ++f) {
+        const Vec3& uf = f < mesh_.nInternalFaces() ? UOldFaces[f] : U_.boundaryValue(f);
+        phiOld_[f] += uf.dot(S[f] - oldAreas[f]);
+    }
+    phi_ = phiOld_;
+}
+
 void TwoPhasePimple::updateMixture()
 {
     rho_ = mixture_.density(alpha_.internal());
@@ -76,6 +132,7 @@ void TwoPhasePimple::updateVelocityBoundary()
 {
     BoundaryContext context;
     context.faceFlux = &phi_;
+    if (!meshFlux_.empty()) context.meshFlux = &meshFlux_;
     U_.correctBoundaryConditions(context);
 }
 
@@ -97,14 +154,15 @@ Scalar TwoPhasePimple::waterVolume() const
 
 Scalar TwoPhasePimple::courantNumber(Scalar deltaT) const
 {
+    const ScalarList phi = relativeFlux();
     const ScalarList sumPhi = [&] {
         ScalarList s(mesh_.nCells(), 0.0);
         for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
-            s[mesh_.owner()[f]] += std::abs(phi_[f]);
-            s[mesh_.neighbour()[f]] += std::abs(phi_[f]);
+            s[mesh_.owner()[f]] += std::abs(phi[f]);
+            s[mesh_.neighbour()[f]] += std::abs(phi[f]);
         }
         for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
-            s[mesh_.owner()[f]] += std::abs(phi_[f]);
+            s[mesh_.owner()[f]] += std::abs(phi[f]);
         }
         return s;
     }();
@@ -117,13 +175,14 @@ Scalar TwoPhasePimple::courantNumber(Scalar deltaT) const
 
 Scalar TwoPhasePimple::interfaceCourantNumber(Scalar deltaT) const
 {
+    const ScalarList phi = relativeFlux();
     ScalarList s(mesh_.nCells(), 0.0);
     for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
-        s[mesh_.owner()[f]] += std::abs(phi_[f]);
-        s[mesh_.neighbour()[f]] += std::abs(phi_[f]);
+        s[mesh_.owner()[f]] += std::abs(phi[f]);
+        s[mesh_.neighbour()[f]] += std::abs(phi[f]);
     }
     for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
-        s[mesh_.owner()[f]] += std::abs(phi_[f]);
+        s[mesh_.owner()[f]] += std::abs(phi[f]);
     }
     Scalar co = 0;
     for (Label c = 0; c < mesh_.nCells(); ++c) {
@@ -132,6 +191,27 @@ Scalar TwoPhasePimple::interfaceCourantNumber(Scalar deltaT) const
         }
     }
     return co;
+}
+
+void TwoPhasePimple::updateMomentumSource()
+{
+    sourceFlux_.clear();
+    if (!momentumSource_) return;
+    momentumSourceForces_ = momentumSource_(*this);
+    if (static_cast<Label>(momentumSourceForces_.size()) != mesh_.nCells()) {
+        std::ostringstream s;
+        s << "momentum source returned " << momentumSourceForces_.size() << " cell forces for "
+          << mesh_.nCells() << " cells";
+        throw std::runtime_error(s.str());
+    }
+    // Balanced like gravity: the force density enters on faces, f_f·S, next to the
+    // pressure gradient, so that a force a pressure jump can hold adds no velocity.
+    VectorList density(mesh_.nCells());
+    for (Label c = 0; c < mesh_.nCells(); ++c) {
+        density[c] = momentumSourceForces_[c] / mesh_.cellVolumes()[c];
+    }
+    const VectorList faces = interpolateCells(mesh_, density);
+    sourceFlux_ = faceFlux(mesh_, faces);
 }
 
 ScalarList TwoPhasePimple::surfaceTensionFlux() const
@@ -153,10 +233,24 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
 {
     updateVelocityBoundary();
     const bool backward = settings_.ddtScheme == "backward" && stepsTaken_ > 0;
-    FvVectorMatrix UEqn =
-        backward ? ddtBackward(U_, UOld_, UOldOld_, rho_, rhoOld_, rhoOldOld_, deltaT, deltaTOld_)
-                 : ddtEuler(U_, UOld_, rho_, rhoOld_, deltaT);
-    UEqn += convection(U_, rhoPhi_, settings_.momentumScheme, settings_.gradientScheme);
+    const ScalarList* V0 = meshFlux_.empty() ? nullptr : &volumesOld_;
+    const ScalarList* V00 = meshFlux_.empty() ? nullptr : &volumesOldOld_;
+    FvVectorMatrix UEqn = backward ? ddtBackward(U_, UOld_, UOldOld_, rho_, rhoOld_, rhoOldOld_,
+                                                 deltaT, deltaTOld_, V0, V00)
+                                   : ddtEuler(U_, UOld_, rho_, rhoOld_, deltaT, V0);
+    if (backwardMeshFluxCorrection_.empty() || !backward) {
+        UEqn += convection(U_, rhoPhi_, settings_.momentumScheme, settings_.gradientScheme);
+    } else {
+        ScalarList rhoFaces = interpolateCells(mesh_, rho_);
+        for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
+            rhoFaces[f] = rhoBoundary_[f - mesh_.nInternalFaces()];
+        }
+        ScalarList rhoPhiRelative = rhoPhi_;
+        for (Label f = 0; f < mesh_.nFaces(); ++f) {
+            rhoPhiRelative[f] -= rhoFaces[f] * backwardMeshFluxCorrection_[f];
+        }
+        UEqn += convection(U_, rhoPhiRelative, settings_.momentumScheme, settings_.gradientScheme);
+    }
 
     // Viscous stress: −∇·(μ∇U) implicit, −∇·(μ dev2(∇Uᵀ)) explicit.
     ScalarList muFaces = interpolateCells(mesh_, mu_);
@@ -241,6 +335,7 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     for (Label f = 0; f < mesh_.nFaces(); ++f) {
         if (emptyFace[f]) continue;
         phig[f] = (stf[f] - ghf_[f] * snGradRho[f]) * rAUf[f] * magS[f];
+        if (!sourceFlux_.empty()) phig[f] += rAUf[f] * sourceFlux_[f];
         phiHbyA[f] += phig[f];
     }
     for (Label f = nInternal; f < mesh_.nFaces(); ++f) {
@@ -330,20 +425,26 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
     rhoOld_ = rho_;
     UOld_ = U_.internal();
     phiOld_ = phi_;
+    if (meshMover_) moveMesh(deltaT);
 
     const int nOuter = std::max(settings_.nOuterCorrectors, 1);
     for (int outer = 0; outer < nOuter; ++outer) {
         const bool finalOuter = outer == nOuter - 1;
-        const ScalarList alphaPhi = advanceAlpha(alpha_, alphaOld_, phi_, deltaT, settings_.alpha);
+        // On a moving mesh α and momentum are carried by the flux relative to the faces.
+        const ScalarList phiRelative = relativeFlux();
+        const ScalarList alphaPhi =
+            advanceAlpha(alpha_, alphaOld_, phiRelative, deltaT, settings_.alpha,
+                         meshFlux_.empty() ? nullptr : &volumesOld_);
         updateMixture();
         const Scalar rho1 = mixture_.fluid1().density;
         const Scalar rho2 = mixture_.fluid2().density;
         for (Label f = 0; f < mesh_.nFaces(); ++f) {
-            rhoPhi_[f] = alphaPhi[f] * (rho1 - rho2) + phi_[f] * rho2;
+            rhoPhi_[f] = alphaPhi[f] * (rho1 - rho2) + phiRelative[f] * rho2;
         }
         checkFinite("alpha transport");
         // α is fixed for the rest of the outer iteration, and so is the CSF force.
         surfaceTensionFlux_ = surfaceTensionFlux();
+        updateMomentumSource();
 
         FvVectorMatrix UEqn = assembleMomentum(deltaT);
         if (settings_.momentumPredictor) {
@@ -358,6 +459,7 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
                 if (emptyFace[f]) continue;
                 forceFlux[f] = (stf[f] - ghf_[f] * snGradRho[f] - snGradP[f]) *
                                mesh_.faceAreaMagnitudes()[f];
+                if (!sourceFlux_.empty()) forceFlux[f] += sourceFlux_[f];
             }
             const VectorList force = reconstruct(mesh_, forceFlux);
             FvVectorMatrix predictor = UEqn;

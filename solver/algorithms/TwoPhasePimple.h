@@ -78,6 +78,27 @@ public:
     // Total volume of fluid 1 (Σ α V) [m³].
     Scalar waterVolume() const;
 
+    // A body force on the fluid, e.g. an actuator disk: the force per cell [N, earth axes]
+    // (nCells entries), evaluated once per outer corrector (after α) from the current
+    // solution. Its density enters on faces next to the pressure gradient, as buoyancy does.
+    using MomentumSource = std::function<VectorList(const TwoPhasePimple&)>;
+    void setMomentumSource(MomentumSource source) { momentumSource_ = std::move(source); }
+    // The force per cell of the last evaluation (empty without a source).
+    const VectorList& momentumSourceForces() const { return momentumSourceForces_; }
+
+    // Mesh motion: called once at the start of every time step with Δt, it moves the mesh
+    // (held non-const by the caller) to its position at the end of the step and returns the
+    // volume swept by every face (PolyMesh::movePoints). Fluxes are then relative to the
+    // moving faces and the time derivatives use each level's own cell volumes, so that
+    // space conservation holds to round-off (a uniform field stays uniform).
+    using MeshMover = std::function<ScalarList(Scalar deltaT)>;
+    void setMeshMover(MeshMover mover) { meshMover_ = std::move(mover); }
+    bool meshMoving() const { return static_cast<bool>(meshMover_); }
+    // Flux of the moving faces over the last step [m³/s] (empty on a static mesh).
+    const ScalarList& meshFlux() const { return meshFlux_; }
+    // φ − φ_mesh (or φ on a static mesh) [m³/s].
+    ScalarList relativeFlux() const;
+
 private:
     void updateMixture();
     void updateVelocityBoundary();
@@ -87,6 +108,9 @@ private:
                          StepDiagnostics& diagnostics);
     ScalarList surfaceTensionFlux() const;
     void checkFinite(const std::string& stage) const;
+    void moveMesh(Scalar deltaT);
+    void updateMomentumSource();
+    void updateGeometryTerms();
 
     const PolyMesh& mesh_;
     TwoPhaseMixture mixture_;
@@ -112,6 +136,17 @@ private:
     VectorList UOld_, UOldOld_;
     Scalar deltaTOld_ = 0;
     long stepsTaken_ = 0;
+
+    MomentumSource momentumSource_;
+    VectorList momentumSourceForces_;
+    ScalarList sourceFlux_;  // f_f·S of the source's force density [N/m]
+
+    MeshMover meshMover_;
+    ScalarList meshFlux_;          // φ_mesh of the current step
+    ScalarList sweptOld_;          // face swept volumes of the previous step (backward ddt)
+    ScalarList backwardMeshFluxCorrection_;  // backward minus Euler mesh flux [m³/s]
+    ScalarList volumesOld_;        // V⁰: cell volumes at the start of the step
+    ScalarList volumesOldOld_;     // V⁰⁰
 };
 
 }  // namespace keelson

@@ -143,15 +143,25 @@ void PressureInletOutletVelocityCondition::update(const PolyMesh& mesh, const Pa
     }
 }
 
-void MovingWallVelocityCondition::update(const PolyMesh&, const Patch& patch, const VectorList&,
-                                         const BoundaryContext&,
+void MovingWallVelocityCondition::update(const PolyMesh& mesh, const Patch& patch,
+                                         const VectorList&, const BoundaryContext& context,
                                          BoundaryCoefficients<Vec3>& coeffs)
 {
     resize(patch, coeffs);
     wallVelocity_.resize(patch.size, Vec3::Zero());
     for (Label i = 0; i < patch.size; ++i) {
+        Vec3 u = wallVelocity_[i];
+        if (context.meshFlux) {
+            const Label f = patch.start + i;
+            const Vec3& S = mesh.faceAreas()[f];
+            const Scalar magS = mesh.faceAreaMagnitudes()[f];
+            if (magS > 0) {
+                const Vec3 n = S / magS;
+                u += n * ((*context.meshFlux)[f] / magS - n.dot(u));
+            }
+        }
         coeffs.internal[i] = Vec3::Zero();
-        coeffs.boundary[i] = wallVelocity_[i];
+        coeffs.boundary[i] = u;
     }
 }
 

@@ -22,6 +22,7 @@ struct BoundaryContext {
     const ScalarList* faceFlux = nullptr;          // volumetric flux φ on every face [m³/s]
     const VectorList* velocityBoundary = nullptr;  // U on boundary faces (nBoundaryFaces)
     const ScalarList* densityBoundary = nullptr;   // ρ on boundary faces [kg/m³]
+    const ScalarList* meshFlux = nullptr;          // flux of the moving faces [m³/s], or none
 };
 
 template <class T>
@@ -185,11 +186,14 @@ public:
 };
 
 // Velocity of a moving wall given per face (set by mesh motion); no-slip when at rest.
+// On a moving mesh the normal component is replaced by the face's own flux, φ_mesh/|S|,
+// so that no fluid crosses the wall relative to it (the swept volume and the wall
+// velocity differ by the change of the motion within the step).
 class MovingWallVelocityCondition final : public BoundaryCondition<Vec3> {
 public:
     std::string type() const override { return "movingWallVelocity"; }
-    void update(const PolyMesh&, const Patch& patch, const VectorList&, const BoundaryContext&,
-                BoundaryCoefficients<Vec3>& coeffs) override;
+    void update(const PolyMesh& mesh, const Patch& patch, const VectorList&,
+                const BoundaryContext& context, BoundaryCoefficients<Vec3>& coeffs) override;
     bool fixesValue() const override { return true; }
     std::unique_ptr<BoundaryCondition<Vec3>> clone() const override
     {

@@ -13,34 +13,43 @@ Vec3 projectGradient(const Vec3& k, const Tensor3& grad) { return grad.transpose
 
 template <class T>
 FvMatrix<T> ddtEuler(VolField<T>& field, const std::vector<T>& oldValues, const ScalarList& rho,
-                     const ScalarList& rhoOld, Scalar deltaT)
+                     const ScalarList& rhoOld, Scalar deltaT, const ScalarList* oldVolumes)
 {
     FvMatrix<T> m(field);
     const auto& V = field.mesh().cellVolumes();
+    const auto& V0 = oldVolumes ? *oldVolumes : V;
     const Scalar rDeltaT = 1.0 / deltaT;
     for (Label c = 0; c < field.mesh().nCells(); ++c) {
         m.diag()[c] = rho[c] * V[c] * rDeltaT;
-        m.source()[c] = rhoOld[c] * V[c] * rDeltaT * oldValues[c];
+        m.source()[c] = rhoOld[c] * V0[c] * rDeltaT * oldValues[c];
     }
     return m;
+}
+
+BackwardCoefficients backwardCoefficients(Scalar deltaT, Scalar deltaT0)
+{
+    // The quadratic through t⁰⁰, t⁰ and t, differentiated at t.
+    const Scalar c = 1.0 + deltaT / (deltaT + deltaT0);
+    const Scalar c00 = deltaT * deltaT / (deltaT0 * (deltaT + deltaT0));
+    return {c, c + c00, c00};
 }
 
 template <class T>
 FvMatrix<T> ddtBackward(VolField<T>& field, const std::vector<T>& old, const std::vector<T>& oldOld,
                         const ScalarList& rho, const ScalarList& rhoOld,
-                        const ScalarList& rhoOldOld, Scalar deltaT, Scalar deltaT0)
+                        const ScalarList& rhoOldOld, Scalar deltaT, Scalar deltaT0,
+                        const ScalarList* oldVolumes, const ScalarList* oldOldVolumes)
 {
-    // Three-level backward difference on a variable step (coefficients of the quadratic
-    // through t⁰⁰, t⁰ and t, differentiated at t).
-    const Scalar c = 1.0 + deltaT / (deltaT + deltaT0);
-    const Scalar c00 = deltaT * deltaT / (deltaT0 * (deltaT + deltaT0));
-    const Scalar c0 = c + c00;
+    const auto [c, c0, c00] = backwardCoefficients(deltaT, deltaT0);
     FvMatrix<T> m(field);
     const auto& V = field.mesh().cellVolumes();
+    const auto& V0 = oldVolumes ? *oldVolumes : V;
+    const auto& V00 = oldOldVolumes ? *oldOldVolumes : V0;
     const Scalar rDeltaT = 1.0 / deltaT;
     for (Label i = 0; i < field.mesh().nCells(); ++i) {
         m.diag()[i] = c * rho[i] * V[i] * rDeltaT;
-        m.source()[i] = V[i] * rDeltaT * (c0 * rhoOld[i] * old[i] - c00 * rhoOldOld[i] * oldOld[i]);
+        m.source()[i] =
+            rDeltaT * (c0 * rhoOld[i] * V0[i] * old[i] - c00 * rhoOldOld[i] * V00[i] * oldOld[i]);
     }
     return m;
 }
@@ -178,15 +187,15 @@ ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFac
 }
 
 template FvMatrix<Scalar> ddtEuler(VolField<Scalar>&, const ScalarList&, const ScalarList&,
-                                   const ScalarList&, Scalar);
+                                   const ScalarList&, Scalar, const ScalarList*);
 template FvMatrix<Vec3> ddtEuler(VolField<Vec3>&, const VectorList&, const ScalarList&,
-                                 const ScalarList&, Scalar);
+                                 const ScalarList&, Scalar, const ScalarList*);
 template FvMatrix<Scalar> ddtBackward(VolField<Scalar>&, const ScalarList&, const ScalarList&,
                                       const ScalarList&, const ScalarList&, const ScalarList&,
-                                      Scalar, Scalar);
+                                      Scalar, Scalar, const ScalarList*, const ScalarList*);
 template FvMatrix<Vec3> ddtBackward(VolField<Vec3>&, const VectorList&, const VectorList&,
                                     const ScalarList&, const ScalarList&, const ScalarList&,
-                                    Scalar, Scalar);
+                                    Scalar, Scalar, const ScalarList*, const ScalarList*);
 template FvMatrix<Scalar> convection(VolField<Scalar>&, const ScalarList&, ConvectionScheme,
                                      GradientScheme);
 template FvMatrix<Vec3> convection(VolField<Vec3>&, const ScalarList&, ConvectionScheme,

@@ -9,17 +9,28 @@
 
 namespace keelson {
 
-// ∂(ρφ)/∂t, Euler implicit: (ρ φ − ρ⁰ φ⁰) V / Δt. ρ per cell (pass ones for φ alone).
+// ∂(ρφ)/∂t, Euler implicit: (ρ φ V − ρ⁰ φ⁰ V⁰) / Δt. ρ per cell (pass ones for φ alone).
+// On a moving mesh `oldVolumes` holds V⁰ (the mesh's volumes are V); without it V⁰ = V.
 template <class T>
 FvMatrix<T> ddtEuler(VolField<T>& field, const std::vector<T>& oldValues, const ScalarList& rho,
-                     const ScalarList& rhoOld, Scalar deltaT);
+                     const ScalarList& rhoOld, Scalar deltaT,
+                     const ScalarList* oldVolumes = nullptr);
 
 // ∂(ρφ)/∂t, second-order backward: (1.5 ρφ − 2 ρ⁰φ⁰ + 0.5 ρ⁰⁰φ⁰⁰) V / Δt for constant Δt
-// (the coefficients for a changing Δt are used when deltaT != deltaT0).
+// (the coefficients for a changing Δt are used when deltaT != deltaT0). On a moving mesh
+// each level carries its own volume: V, V⁰ = *oldVolumes, V⁰⁰ = *oldOldVolumes.
 template <class T>
 FvMatrix<T> ddtBackward(VolField<T>& field, const std::vector<T>& old, const std::vector<T>& oldOld,
                         const ScalarList& rho, const ScalarList& rhoOld,
-                        const ScalarList& rhoOldOld, Scalar deltaT, Scalar deltaT0);
+                        const ScalarList& rhoOldOld, Scalar deltaT, Scalar deltaT0,
+                        const ScalarList* oldVolumes = nullptr,
+                        const ScalarList* oldOldVolumes = nullptr);
+
+// Coefficients of the variable-step backward difference dψ/dt ≈ (c ψ − c0 ψ⁰ + c00 ψ⁰⁰)/Δt.
+struct BackwardCoefficients {
+    Scalar c, c0, c00;
+};
+BackwardCoefficients backwardCoefficients(Scalar deltaT, Scalar deltaT0);
 
 // ∇·(F φ) with F the face (mass or volume) flux: implicit upwind, and the difference
 // to the chosen higher-order scheme as an explicit deferred correction.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "solver/finiteVolume/Gradient.h"
 #include "solver/finiteVolume/ImplicitOperators.h"
@@ -37,12 +38,13 @@ void updateBoundary(VolScalarField& alpha, const ScalarList& phi)
 // The implicit upwind solution of the α equation over dt (an M-matrix, so bounded for any
 // step) and its face flux, which is the low-order flux of the corrections.
 ScalarList implicitUpwindPredictor(VolScalarField& alpha, const ScalarList& alphaStart,
-                                   const ScalarList& phi, Scalar dt, const AlphaSettings& settings)
+                                   const ScalarList& phi, Scalar dt, const AlphaSettings& settings,
+                                   const ScalarList* oldVolumes)
 {
     const PolyMesh& mesh = alpha.mesh();
     updateBoundary(alpha, phi);
     const ScalarList ones(mesh.nCells(), 1.0);
-    FvScalarMatrix eqn = ddtEuler(alpha, alphaStart, ones, ones, dt);
+    FvScalarMatrix eqn = ddtEuler(alpha, alphaStart, ones, ones, dt, oldVolumes);
     eqn += convection(alpha, phi, ConvectionScheme::Upwind);
     eqn.solve(settings.predictorSolver);
     updateBoundary(alpha, phi);
@@ -61,7 +63,7 @@ ScalarList implicitUpwindPredictor(VolScalarField& alpha, const ScalarList& alph
 
 // One MULES step of length dt from alphaStart; returns the limited flux of α.
 ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const ScalarList& phi,
-                     Scalar dt, const AlphaSettings& settings)
+                     Scalar dt, const AlphaSettings& settings, const ScalarList* oldVolumes)
 {
     const PolyMesh& mesh = alpha.mesh();
     const Label nInternal = mesh.nInternalFaces();
@@ -71,7 +73,9 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
 
     ScalarList alphaFlux(mesh.nFaces(), 0.0);
     ScalarList implicitFlux;
-    if (settings.semiImplicit) implicitFlux = implicitUpwindPredictor(alpha, alphaStart, phi, dt, settings);
+    if (settings.semiImplicit) {
+        implicitFlux = implicitUpwindPredictor(alpha, alphaStart, phi, dt, settings, oldVolumes);
+    }
     for (int corr = 0; corr < settings.nAlphaCorr; ++corr) {
         updateBoundary(alpha, phi);
         const VectorList grad = gradient(alpha);
@@ -115,14 +119,19 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
             }
         }
         const ScalarList lambda = mulesLimiter(mesh, alphaStart, lowFlux, antidiffusive, dt,
-                                               MulesBounds{0.0, 1.0}, settings.nLimiterIter);
+                                               MulesBounds{0.0, 1.0}, settings.nLimiterIter, oldVolumes);
         for (Label f = 0; f < mesh.nFaces(); ++f) {
             alphaFlux[f] = lowFlux[f] + lambda[f] * antidiffusive[f];
         }
-        // α = α⁰ − Δt/V Σ ±φ_α, restarting from the start of the step each correction.
+        // α = (α⁰ V⁰ − Δt Σ ±φ_α) / V, restarting from the start of the step each
+        // correction.
         const ScalarList divFlux = divergence(mesh, alphaFlux);
+        const auto& V = mesh.cellVolumes();
         auto& x = alpha.internal();
-        for (Label c = 0; c < mesh.nCells(); ++c) x[c] = alphaStart[c] - dt * divFlux[c];
+        for (Label c = 0; c < mesh.nCells(); ++c) {
+            const Scalar volumeRatio = oldVolumes ? (*oldVolumes)[c] / V[c] : 1.0;
+            x[c] = alphaStart[c] * volumeRatio - dt * divFlux[c];
+        }
     }
     updateBoundary(alpha, phi);
     return alphaFlux;
@@ -131,15 +140,21 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
 }  // namespace
 
 ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const ScalarList& phi,
-                        Scalar deltaT, const AlphaSettings& settings)
+                        Scalar deltaT, const AlphaSettings& settings,
+                        const ScalarList* oldVolumes)
 {
     const int nSub = std::max(settings.nAlphaSubCycles, 1);
-    if (nSub == 1) return mulesStep(alpha, alphaOld, phi, deltaT, settings);
+    if (nSub == 1) return mulesStep(alpha, alphaOld, phi, deltaT, settings, oldVolumes);
+    if (oldVolumes) {
+        throw std::invalid_argument(
+            "alpha transport: nAlphaSubCycles > 1 is not available on a moving mesh; use 1 "
+            "(with semiImplicit MULES for large Courant numbers)");
+    }
     const Scalar dt = deltaT / nSub;
     ScalarList total(alpha.mesh().nFaces(), 0.0);
     ScalarList start = alphaOld;
     for (int s = 0; s < nSub; ++s) {
-        const ScalarList flux = mulesStep(alpha, start, phi, dt, settings);
+        const ScalarList flux = mulesStep(alpha, start, phi, dt, settings, nullptr);
         for (std::size_t f = 0; f < total.size(); ++f) total[f] += flux[f] / nSub;
         start = alpha.internal();
     }

@@ -27,8 +27,13 @@ struct AlphaSettings {
 // Advances α over Δt in place from `alphaOld` (cell values at the start of the step),
 // with volumetric flux φ. Returns the face flux of α [m³/s] averaged over the step,
 // from which the mass flux ρφ = φ_α (ρ₁ − ρ₂) + φ ρ₂ is formed.
+// On a moving mesh φ is the flux relative to the moving faces (φ − φ_mesh) and
+// `oldVolumes` the cell volumes at the start of the step, so that
+// (α V − α⁰ V⁰)/Δt + Σ φ_α = 0; sub-cycling is then refused (the volumes in between are
+// not known).
 ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const ScalarList& phi,
-                        Scalar deltaT, const AlphaSettings& settings);
+                        Scalar deltaT, const AlphaSettings& settings,
+                        const ScalarList* oldVolumes = nullptr);
 
 // Interface normal on faces n̂_f·S_f (zero where ∇α vanishes).
 ScalarList interfaceNormalFlux(const VolScalarField& alpha);

@@ -7,7 +7,7 @@ namespace keelson {
 
 ScalarList mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const ScalarList& lowFlux,
                         const ScalarList& antidiffusiveFlux, Scalar deltaT, MulesBounds bounds,
-                        int iterations)
+                        int iterations, const ScalarList* oldVolumes)
 {
     const Label nC = mesh.nCells();
     const Label nInternal = mesh.nInternalFaces();
@@ -24,6 +24,9 @@ ScalarList mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const Sc
 
     // The low-order solution, and the local extrema of old and low-order values.
     ScalarList psiLow(psiOld);
+    if (oldVolumes) {
+        for (Label c = 0; c < nC; ++c) psiLow[c] *= (*oldVolumes)[c] / V[c];
+    }
     for (Label f = 0; f < nInternal; ++f) {
         psiLow[own[f]] -= deltaT * lowFlux[f] / V[own[f]];
         psiLow[nei[f]] += deltaT * lowFlux[f] / V[nei[f]];

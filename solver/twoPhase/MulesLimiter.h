@@ -16,9 +16,10 @@ struct MulesBounds {
 
 // Returns λ per face. `psiOld` is the field at the start of the step, `lowFlux` and
 // `antidiffusiveFlux` are face fluxes of ψ [ψ·m³/s] (boundary faces included),
-// `iterations` refines λ as OpenFOAM's nLimiterIter does.
+// `iterations` refines λ as OpenFOAM's nLimiterIter does. On a moving mesh the update is
+// ψ = (ψ⁰ V⁰ − Δt Σ F) / V with V⁰ = *oldVolumes and V the mesh's current volumes.
 ScalarList mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const ScalarList& lowFlux,
                         const ScalarList& antidiffusiveFlux, Scalar deltaT, MulesBounds bounds,
-                        int iterations);
+                        int iterations, const ScalarList* oldVolumes = nullptr);
 
 }  // namespace keelson

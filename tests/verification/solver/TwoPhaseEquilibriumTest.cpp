@@ -6,18 +6,13 @@
 #include <gtest/gtest.h>
 
 #include "solver/algorithms/TwoPhasePimple.h"
+#include "tests/support/EmptyConditions.h"
 #include "tests/support/UnitSquareMesh.h"
 
 using namespace keelson;
+using keelson::test::setEmpty;
 
 namespace {
-
-void setEmpty(VolScalarField& a, VolVectorField& U, VolScalarField& p, Label patch)
-{
-    a.setCondition(patch, std::make_unique<EmptyCondition<Scalar>>());
-    U.setCondition(patch, std::make_unique<EmptyCondition<Vec3>>());
-    p.setCondition(patch, std::make_unique<EmptyCondition<Scalar>>());
-}
 
 double maxSpeed(const TwoPhasePimple& model)
 {
