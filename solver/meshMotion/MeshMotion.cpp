@@ -98,7 +98,8 @@ MeshMotion::MeshMotion(const PolyMesh& referenceMesh, MeshMotionSettings setting
     : mesh_(referenceMesh),
       settings_(std::move(settings)),
       referencePoints_(referenceMesh.points()),
-      referenceVolumes_(referenceMesh.cellVolumes())
+      referenceVolumes_(referenceMesh.cellVolumes()),
+      referenceCentres_(referenceMesh.cellCentres())
 {
     validateSettings(settings_);
     if (mesh_.nSolvedDimensions() == 2) {
@@ -208,7 +209,7 @@ MeshMotionResult MeshMotion::pointsFor(const BodyPose& pose) const
     for (std::size_t p = 0; p < referencePoints_.size(); ++p) {
         result.points[p] = referencePoints_[p] + d[p];
     }
-    result.quality = assessMotionQuality(mesh_, result.points, referenceVolumes_);
+    result.quality = assessMotionQuality(mesh_, result.points, referenceVolumes_, referenceCentres_);
     requireAcceptableQuality(result.quality, settings_.minVolumeRatio, describePose(pose));
     return result;
 }

@@ -89,6 +89,7 @@ private:
     MeshMotionSettings settings_;
     VectorList referencePoints_;
     ScalarList referenceVolumes_;
+    VectorList referenceCentres_;
     MotionBoundary boundary_;
     ScalarList cellDistances_;
     ScalarList cellDiffusivities_;

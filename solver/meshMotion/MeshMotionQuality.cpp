@@ -43,7 +43,8 @@ MeshMotionQualityError::MeshMotionQualityError(const std::string& message, Label
 }
 
 MeshMotionQuality assessMotionQuality(const PolyMesh& mesh, const VectorList& points,
-                                      const ScalarList& referenceVolumes)
+                                      const ScalarList& referenceVolumes,
+                                      const VectorList& referenceCentres)
 {
     const Label nFaces = mesh.nFaces();
     const Label nCells = mesh.nCells();
@@ -105,13 +106,13 @@ MeshMotionQuality assessMotionQuality(const PolyMesh& mesh, const VectorList& po
         if (ratio < quality.minVolumeRatio) {
             quality.minVolumeRatio = ratio;
             quality.minVolumeRatioCell = c;
-            quality.minVolumeRatioLocation = cellCentres[c];
+            quality.minVolumeRatioLocation = referenceCentres[c];
         }
         const Scalar tetFraction = minTet[c] / referenceVolumes[c];
         if (tetFraction < quality.minTetVolumeFraction) {
             quality.minTetVolumeFraction = tetFraction;
             quality.minTetVolumeCell = c;
-            quality.minTetVolumeLocation = cellCentres[c];
+            quality.minTetVolumeLocation = referenceCentres[c];
         }
     }
     Scalar maxCosineDeficit = -1;  // 1 - cos(angle); the largest is the worst face
@@ -137,9 +138,9 @@ void requireAcceptableQuality(const MeshMotionQuality& quality, Scalar minVolume
 {
     if (!(quality.minTetVolumeFraction > 0)) {
         std::ostringstream message;
-        message << what << ": cell " << quality.minTetVolumeCell << " at "
+        message << what << ": cell " << quality.minTetVolumeCell << " (at "
                 << formatLocation(quality.minTetVolumeLocation)
-                << " would fold: a tetrahedron of its decomposition has the volume "
+                << " in the reference mesh) would fold: a tetrahedron of its decomposition has the volume "
                 << quality.minTetVolumeFraction
                 << " times the cell's reference volume, at or below the limit 0; the points "
                    "were not moved";
@@ -149,9 +150,9 @@ void requireAcceptableQuality(const MeshMotionQuality& quality, Scalar minVolume
     }
     if (!(quality.minVolumeRatio >= minVolumeRatio)) {
         std::ostringstream message;
-        message << what << ": cell " << quality.minVolumeRatioCell << " at "
+        message << what << ": cell " << quality.minVolumeRatioCell << " (at "
                 << formatLocation(quality.minVolumeRatioLocation)
-                << " would shrink to the volume ratio " << quality.minVolumeRatio
+                << " in the reference mesh) would shrink to the volume ratio " << quality.minVolumeRatio
                 << " of its reference volume, below the limit " << minVolumeRatio
                 << "; the points were not moved";
         throw MeshMotionQualityError(message.str(), quality.minVolumeRatioCell,

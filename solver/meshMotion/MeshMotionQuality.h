@@ -25,7 +25,7 @@ namespace keelson {
 struct MeshMotionQuality {
     Scalar minVolumeRatio = 1;   // min over cells of V / V_ref
     Label minVolumeRatioCell = -1;
-    Vec3 minVolumeRatioLocation = Vec3::Zero();  // cell centre estimate [m]
+    Vec3 minVolumeRatioLocation = Vec3::Zero();  // the cell's reference centre [m]
 
     // Min over tetrahedra of V_tet / V_ref of their cell (negative: a folded cell).
     Scalar minTetVolumeFraction = 1;
@@ -59,9 +59,11 @@ private:
 };
 
 // The quality of `mesh` (its topology) with its points replaced by `points`, measured
-// against the cell volumes `referenceVolumes`.
+// against the cell volumes `referenceVolumes`. Cells are located by their centres in the
+// reference mesh, `referenceCentres` (a folding cell's own centre says little).
 MeshMotionQuality assessMotionQuality(const PolyMesh& mesh, const VectorList& points,
-                                      const ScalarList& referenceVolumes);
+                                      const ScalarList& referenceVolumes,
+                                      const VectorList& referenceCentres);
 
 // Throws MeshMotionQualityError for the worst cell if a tetrahedron is not positive or the
 // volume ratio is below minVolumeRatio; `what` opens the message (e.g. the body's pose).

@@ -63,8 +63,8 @@ struct PointDisplacementLaplacian::System {
 
     SparseMatrix matrix;    // A: couplings of the unknowns
     SparseMatrix coupling;  // B: right-hand side b = B d_moving
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
-                             Eigen::IncompleteCholesky<Scalar>>
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower,
+                             Eigen::DiagonalPreconditioner<Scalar>>
         solver;
 };
 
@@ -123,6 +123,7 @@ PointDisplacementLaplacian::PointDisplacementLaplacian(const PolyMesh& reference
         } else if (s.nodeRole[node] == PointMotionRole::Slip) {
             const auto basis = tangentBasis(nodeNormals[node]);
             k = static_cast<int>(basis.cols());
+            s.nodeBasis[node].setZero();
             s.nodeBasis[node].leftCols(k) = basis;
         }
         s.nodeDofStart[node] = s.nUnknowns;
@@ -163,10 +164,13 @@ PointDisplacementLaplacian::PointDisplacementLaplacian(const PolyMesh& reference
     // A = T_i^T (L (x) I_3) T_j over the unknowns, B the part coupling them to the moving
     // nodes' prescribed displacements (fixed nodes add only to the diagonal).
     std::vector<Triplet> a, b;
+    a.reserve(static_cast<std::size_t>(3 * weights.nonZeros() + s.nUnknowns));
     for (Label i = 0; i < nNodes; ++i) {
         const int ki = s.nodeDofCount[i];
         if (ki == 0) continue;
-        const auto Ti = s.nodeBasis[i].leftCols(ki);
+        // Columns beyond ki (and kj) of the bases are not used, so the fixed-size products
+        // below are only read in their leading ki x kj corner.
+        const Tensor3 TiT = s.nodeBasis[i].transpose();
         const Label ri = s.nodeDofStart[i];
         Scalar diagonal = 0;
         for (SparseMatrix::InnerIterator it(weights, i); it; ++it) {
@@ -175,17 +179,21 @@ PointDisplacementLaplacian::PointDisplacementLaplacian(const PolyMesh& reference
             diagonal += w;
             const int kj = s.nodeDofCount[j];
             if (kj > 0) {
-                const Eigen::MatrixXd block = -w * Ti.transpose() * s.nodeBasis[j].leftCols(kj);
+                const Tensor3 block = -w * TiT * s.nodeBasis[j];
                 for (int r = 0; r < ki; ++r) {
                     for (int q = 0; q < kj; ++q) {
-                        if (block(r, q) != 0) a.emplace_back(ri + r, s.nodeDofStart[j] + q, block(r, q));
+                        if (block(r, q) != 0) {
+                            a.emplace_back(ri + r, s.nodeDofStart[j] + q, block(r, q));
+                        }
                     }
                 }
             } else if (s.nodeMovingIndex[j] >= 0) {
-                const Eigen::MatrixXd block = w * Ti.transpose();
+                const Tensor3 block = w * TiT;
                 for (int r = 0; r < ki; ++r) {
                     for (int q = 0; q < 3; ++q) {
-                        if (block(r, q) != 0) b.emplace_back(ri + r, 3 * s.nodeMovingIndex[j] + q, block(r, q));
+                        if (block(r, q) != 0) {
+                            b.emplace_back(ri + r, 3 * s.nodeMovingIndex[j] + q, block(r, q));
+                        }
                     }
                 }
             }

@@ -22,7 +22,11 @@
 // tangent basis of their slip planes), which keeps the system symmetric positive definite.
 // On a 2D mesh (empty patches), the points joined by an edge along the empty direction
 // share one unknown, so the two layers of points move identically, bit for bit.
-// The system is solved by conjugate gradients with an incomplete-Cholesky preconditioner.
+// The system is solved by conjugate gradients with a diagonal (Jacobi) preconditioner,
+// which takes out the wide range of gamma V / L^2 between cells; Eigen's incomplete
+// Cholesky cut the iterations by only ~15 % here at four times the cost per iteration.
+// The matrix-vector products are serial (lower triangle, self-adjoint view), so a solve
+// does not compete for the cores with the flow solver's threads.
 
 #include <memory>
 

@@ -283,7 +283,7 @@ TEST(MeshMotionQualityWatch, FoldedCellIsRefusedWithItsLocation)
     for (Vec3& p : points) {
         if (p == Vec3(1, 1, 1)) p = Vec3(0.3, 0.3, 0.3);
     }
-    const MeshMotionQuality folded = assessMotionQuality(cube, points, cube.cellVolumes());
+    const MeshMotionQuality folded = assessMotionQuality(cube, points, cube.cellVolumes(), cube.cellCentres());
     EXPECT_GT(folded.minVolumeRatio, 0.1);
     EXPECT_LT(folded.minTetVolumeFraction, 0);
     try {
@@ -293,14 +293,16 @@ TEST(MeshMotionQualityWatch, FoldedCellIsRefusedWithItsLocation)
         EXPECT_EQ(e.cell(), 0);
         EXPECT_EQ(e.measure(), "tetrahedron");
         const std::string message = e.what();
-        EXPECT_NE(message.find("test motion: cell 0 at ("), std::string::npos) << message;
+        EXPECT_NE(message.find("test motion: cell 0 (at (0.5, 0.5, 0.5) m in the reference mesh)"),
+                  std::string::npos)
+            << message;
         EXPECT_NE(message.find("not moved"), std::string::npos) << message;
     }
 
     // Uniform shrinking by 0.4 in each direction: volume ratio 0.064, no fold.
     points = cube.points();
     for (Vec3& p : points) p *= 0.4;
-    const MeshMotionQuality shrunk = assessMotionQuality(cube, points, cube.cellVolumes());
+    const MeshMotionQuality shrunk = assessMotionQuality(cube, points, cube.cellVolumes(), cube.cellCentres());
     EXPECT_NEAR(shrunk.minVolumeRatio, 0.064, 1e-15);
     EXPECT_GT(shrunk.minTetVolumeFraction, 0);
     try {
@@ -310,7 +312,7 @@ TEST(MeshMotionQualityWatch, FoldedCellIsRefusedWithItsLocation)
         EXPECT_EQ(e.measure(), "volume ratio");
         EXPECT_NEAR(e.value(), 0.064, 1e-15);
         EXPECT_EQ(e.limit(), 0.1);
-        EXPECT_NEAR((e.location() - Vec3(0.2, 0.2, 0.2)).norm(), 0, 1e-15);
+        EXPECT_NEAR((e.location() - Vec3(0.5, 0.5, 0.5)).norm(), 0, 1e-15);  // reference centre
     }
     EXPECT_NO_THROW(requireAcceptableQuality(shrunk, 0.05, "test motion"));
 }
