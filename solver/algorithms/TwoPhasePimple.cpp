@@ -78,13 +78,18 @@ ScalarList TwoPhasePimple::relativeFlux() const
     return relative;
 }
 
-void TwoPhasePimple::moveMesh(Scalar deltaT)
+void TwoPhasePimple::moveMesh(Scalar deltaT, int outerCorrector)
 {
     const bool backward = settings_.ddtScheme == "backward" && stepsTaken_ > 0;
-    volumesOldOld_ = stepsTaken_ > 0 && !volumesOld_.empty() ? volumesOld_ : mesh_.cellVolumes();
-    volumesOld_ = mesh_.cellVolumes();
-    const VectorList oldAreas = mesh_.faceAreas();
-    const ScalarList swept = meshMover_(deltaT);
+    const bool firstMove = outerCorrector == 0;
+    if (firstMove) {
+        volumesOldOld_ =
+            stepsTaken_ > 0 && !volumesOld_.empty() ? volumesOld_ : mesh_.cellVolumes();
+        volumesOld_ = mesh_.cellVolumes();
+        sweptThisStep_.assign(mesh_.nFaces(), 0.0);
+    }
+    const VectorList areasBefore = mesh_.faceAreas();
+    const ScalarList swept = meshMover_(deltaT, outerCorrector);
     if (static_cast<Label>(swept.size()) != mesh_.nFaces() ||
         mesh_.nCells() != static_cast<Label>(volumesOld_.size())) {
         std::ostringstream s;
@@ -92,33 +97,63 @@ void TwoPhasePimple::moveMesh(Scalar deltaT)
           << " faces (the topology must not change)";
         throw std::runtime_error(s.str());
     }
+    // Moves within a step add up: each is exact for its increment, so their sum is the
+    // volume swept from the start of the step to the latest position.
+    for (Label f = 0; f < mesh_.nFaces(); ++f) sweptThisStep_[f] += swept[f];
     // Space conservation: Σ φ_mesh Δt over a cell's faces equals the change of its volume
     // as the time scheme differentiates it. α (always Euler) and the walls use the swept
     // volume over the step; the backward momentum derivative needs
     // c V − c0 V⁰ + c00 V⁰⁰ = c (V − V⁰) − c00 (V⁰ − V⁰⁰), so its convecting flux carries
     // the difference of the two mesh fluxes.
     meshFlux_.resize(mesh_.nFaces());
-    for (Label f = 0; f < mesh_.nFaces(); ++f) meshFlux_[f] = swept[f] / deltaT;
+    for (Label f = 0; f < mesh_.nFaces(); ++f) meshFlux_[f] = sweptThisStep_[f] / deltaT;
     backwardMeshFluxCorrection_.clear();
-    if (backward && sweptOld_.size() == swept.size()) {
+    if (backward && sweptOld_.size() == sweptThisStep_.size()) {
         const auto coeffs = backwardCoefficients(deltaT, deltaTOld_);
         backwardMeshFluxCorrection_.resize(mesh_.nFaces());
         for (Label f = 0; f < mesh_.nFaces(); ++f) {
             backwardMeshFluxCorrection_[f] =
-                ((coeffs.c - 1.0) * swept[f] - coeffs.c00 * sweptOld_[f]) / deltaT;
+                ((coeffs.c - 1.0) * sweptThisStep_[f] - coeffs.c00 * sweptOld_[f]) / deltaT;
         }
     }
-    sweptOld_ = swept;
     updateGeometryTerms();
-    // The old flux keeps its part that differs from the interpolated velocity (the
-    // time coupling remembers it) while its U⁰_f·S part turns with the faces.
-    const VectorList UOldFaces = interpolateCells(mesh_, UOld_);
+    // The fluxes keep their part that differs from the interpolated velocity (the time
+    // coupling remembers it) while their U_f·S part turns with the faces.
     const auto& S = mesh_.faceAreas();
-    for (Label f = 0; f < mesh_.nFaces(); ++f) {
-        const Vec3& uf = f < mesh_.nInternalFaces() ? UOldFaces[f] : U_.boundaryValue(f);
-        phiOld_[f] += uf.dot(S[f] - oldAreas[f]);
+    auto turnWithFaces = [&](ScalarList& flux, const VectorList& cells) {
+        const VectorList faces = interpolateCells(mesh_, cells);
+        for (Label f = 0; f < mesh_.nFaces(); ++f) {
+            const Vec3& uf = f < mesh_.nInternalFaces() ? faces[f] : U_.boundaryValue(f);
+            flux[f] += uf.dot(S[f] - areasBefore[f]);
+        }
+    };
+    turnWithFaces(phiOld_, UOld_);
+    if (firstMove) {
+        phi_ = phiOld_;
+    } else {
+        turnWithFaces(phi_, U_.internal());
     }
-    phi_ = phiOld_;
+}
+
+void TwoPhasePimple::setWallVelocity(Label patch, const VectorList& faceVelocities)
+{
+    if (patch < 0 || patch >= static_cast<Label>(mesh_.patches().size())) {
+        throw std::invalid_argument("setWallVelocity: no patch " + std::to_string(patch));
+    }
+    const Patch& p = mesh_.patches()[patch];
+    auto* wall = dynamic_cast<MovingWallVelocityCondition*>(U_.condition(patch));
+    if (!wall) {
+        throw std::invalid_argument("patch '" + p.name + "' has U condition '" +
+                                    U_.condition(patch)->type() +
+                                    "', not movingWallVelocity, so its velocity cannot be set");
+    }
+    if (static_cast<Label>(faceVelocities.size()) != p.size) {
+        throw std::invalid_argument("patch '" + p.name + "': " +
+                                    std::to_string(faceVelocities.size()) +
+                                    " wall velocities for " + std::to_string(p.size) + " faces");
+    }
+    wall->wallVelocity() = faceVelocities;
+    updateVelocityBoundary();
 }
 
 void TwoPhasePimple::updateMixture()
@@ -425,11 +460,13 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
     rhoOld_ = rho_;
     UOld_ = U_.internal();
     phiOld_ = phi_;
-    if (meshMover_) moveMesh(deltaT);
 
     const int nOuter = std::max(settings_.nOuterCorrectors, 1);
     for (int outer = 0; outer < nOuter; ++outer) {
         const bool finalOuter = outer == nOuter - 1;
+        if (meshMover_ && (outer == 0 || settings_.moveMeshOuterCorrectors)) {
+            moveMesh(deltaT, outer);
+        }
         // On a moving mesh α and momentum are carried by the flux relative to the faces.
         const ScalarList phiRelative = relativeFlux();
         const ScalarList alphaPhi =
@@ -478,6 +515,7 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
         for (Label c = 0; c < mesh_.nCells(); ++c) p_[c] = pRgh_[c] + rho_[c] * gh_[c];
         checkFinite("pressure correction");
     }
+    if (meshMover_) sweptOld_ = sweptThisStep_;
     deltaTOld_ = deltaT;
     ++stepsTaken_;
     const auto [mn, mx] = std::minmax_element(alpha_.internal().begin(), alpha_.internal().end());

@@ -39,6 +39,9 @@ struct PimpleSettings {
     AlphaSettings alpha;
     Label pressureReferenceCell = 0;
     Scalar pressureReferenceValue = 0;
+    // Move the mesh in every outer corrector (a body's motion sub-iterated with the flow),
+    // not only in the first.
+    bool moveMeshOuterCorrectors = false;
 };
 
 // Residuals and diagnostics of one time step.
@@ -86,18 +89,25 @@ public:
     // The force per cell of the last evaluation (empty without a source).
     const VectorList& momentumSourceForces() const { return momentumSourceForces_; }
 
-    // Mesh motion: called once at the start of every time step with Δt, it moves the mesh
-    // (held non-const by the caller) to its position at the end of the step and returns the
-    // volume swept by every face (PolyMesh::movePoints). Fluxes are then relative to the
-    // moving faces and the time derivatives use each level's own cell volumes, so that
-    // space conservation holds to round-off (a uniform field stays uniform).
-    using MeshMover = std::function<ScalarList(Scalar deltaT)>;
+    // Mesh motion: called with Δt at the start of the first outer corrector of every time
+    // step (and of every outer corrector with moveMeshOuterCorrectors), it moves the mesh
+    // (held non-const by the caller) to its latest estimate of the position at the end of
+    // the step and returns the volume swept by every face on the way (the return value of
+    // PolyMesh::movePoints). Fluxes are then relative to the moving faces and the time
+    // derivatives use each level's own cell volumes, so that space conservation holds to
+    // round-off (a uniform field stays uniform).
+    using MeshMover = std::function<ScalarList(Scalar deltaT, int outerCorrector)>;
     void setMeshMover(MeshMover mover) { meshMover_ = std::move(mover); }
     bool meshMoving() const { return static_cast<bool>(meshMover_); }
     // Flux of the moving faces over the last step [m³/s] (empty on a static mesh).
     const ScalarList& meshFlux() const { return meshFlux_; }
     // φ − φ_mesh (or φ on a static mesh) [m³/s].
     ScalarList relativeFlux() const;
+
+    // Sets the velocity of the faces of a movingWallVelocity patch [m/s, earth axes], one
+    // per face; throws std::invalid_argument if the patch has another condition for U or
+    // the size differs.
+    void setWallVelocity(Label patch, const VectorList& faceVelocities);
 
 private:
     void updateMixture();
@@ -108,7 +118,7 @@ private:
                          StepDiagnostics& diagnostics);
     ScalarList surfaceTensionFlux() const;
     void checkFinite(const std::string& stage) const;
-    void moveMesh(Scalar deltaT);
+    void moveMesh(Scalar deltaT, int outerCorrector);
     void updateMomentumSource();
     void updateGeometryTerms();
 
@@ -143,6 +153,7 @@ private:
 
     MeshMover meshMover_;
     ScalarList meshFlux_;          // φ_mesh of the current step
+    ScalarList sweptThisStep_;     // face swept volumes since the start of this step
     ScalarList sweptOld_;          // face swept volumes of the previous step (backward ddt)
     ScalarList backwardMeshFluxCorrection_;  // backward minus Euler mesh flux [m³/s]
     ScalarList volumesOld_;        // V⁰: cell volumes at the start of the step

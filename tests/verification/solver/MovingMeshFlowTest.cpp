@@ -38,7 +38,9 @@ struct Deviation {
     double alpha = 0, velocity = 0;
 };
 
-void uniformStateOnDeformingMesh(const std::string& ddtScheme)
+// With `trialMoves` the mesh moves in every outer corrector, through trial positions
+// short of the final one, as a body sub-iterated with the flow moves it.
+void uniformStateOnDeformingMesh(const std::string& ddtScheme, bool trialMoves = false)
 {
     PolyMesh mesh = test::unitSquareMesh(16);
     const VectorList reference = mesh.points();
@@ -53,14 +55,16 @@ void uniformStateOnDeformingMesh(const std::string& ddtScheme)
     setEmpty(alpha, U, p, mesh.findPatch("frontAndBack"));
     PimpleSettings settings;
     settings.ddtScheme = ddtScheme;
-    settings.nOuterCorrectors = 2;
+    settings.nOuterCorrectors = trialMoves ? 3 : 2;
+    settings.moveMeshOuterCorrectors = trialMoves;
     settings.pressure.tolerance = settings.pressureFinal.tolerance = 1e-13;
     TwoPhasePimple model(mesh, TwoPhaseMixture({1000, 1e-6}, {1, 1.48e-5}, 0.07),
                          Vec3(0, -9.81, 0), settings, std::move(alpha), std::move(U), std::move(p));
     double time = 0;
-    model.setMeshMover([&](Scalar deltaT) {
-        time += deltaT;
-        return mesh.movePoints(deformedPoints(reference, time));
+    model.setMeshMover([&](Scalar deltaT, int outer) {
+        if (outer == 0) time += deltaT;
+        const double lag = trialMoves ? 0.4 * (2 - outer) * deltaT : 0.0;
+        return mesh.movePoints(deformedPoints(reference, time - lag));
     });
     const double totalVolume = mesh.totalVolume();
     Deviation worst;
@@ -72,8 +76,9 @@ void uniformStateOnDeformingMesh(const std::string& ddtScheme)
             worst.velocity = std::max(worst.velocity, model.U()[c].norm());
         }
     }
-    std::printf("%s on a deforming mesh: max |alpha - alpha0| %.3e, max |U| %.3e m/s\n",
-                ddtScheme.c_str(), worst.alpha, worst.velocity);
+    std::printf("%s on a deforming mesh%s: max |alpha - alpha0| %.3e, max |U| %.3e m/s\n",
+                ddtScheme.c_str(), trialMoves ? " moved in every outer corrector" : "",
+                worst.alpha, worst.velocity);
     // Exact in exact arithmetic (space conservation); the bounds allow round-off and the
     // 1e-13 pressure tolerance. Without the old-volume terms the deviation is of the
     // relative volume change, about 1e-2.
@@ -92,6 +97,12 @@ TEST(MovingMeshFlow, UniformStateStaysUniformOnADeformingMeshEuler)
 TEST(MovingMeshFlow, UniformStateStaysUniformOnADeformingMeshBackward)
 {
     uniformStateOnDeformingMesh("backward");
+}
+
+TEST(MovingMeshFlow, UniformStateStaysUniformWhenTheMeshMovesInEveryOuterCorrector)
+{
+    uniformStateOnDeformingMesh("Euler", true);
+    uniformStateOnDeformingMesh("backward", true);
 }
 
 TEST(MovingMeshFlow, TwoPhaseFieldTravelsWithATranslatingBox)
@@ -121,7 +132,7 @@ TEST(MovingMeshFlow, TwoPhaseFieldTravelsWithATranslatingBox)
     TwoPhasePimple model(mesh, TwoPhaseMixture({1000, 1e-6}, {1, 1.48e-5}, 0.0), Vec3::Zero(),
                          settings, std::move(alpha), std::move(U), std::move(p));
     double time = 0;
-    model.setMeshMover([&](Scalar deltaT) {
+    model.setMeshMover([&](Scalar deltaT, int) {
         time += deltaT;
         VectorList points = reference;
         for (Vec3& x : points) x += Vm * time;
