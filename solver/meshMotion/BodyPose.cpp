@@ -17,8 +17,9 @@ Vec3 BodyPose::displacement(const Vec3& referencePoint) const
 void BodyPose::validate() const
 {
     if (!rotation.allFinite() || !referenceCentre.allFinite() || !centre.allFinite()) {
-        throw std::invalid_argument("body pose: a component of the rotation or a centre is not "
-                                    "finite");
+        throw std::invalid_argument(
+            "body pose: a component of the rotation or a centre is not "
+            "finite");
     }
     const Scalar orthogonality = (rotation.transpose() * rotation - Tensor3::Identity()).norm();
     const Scalar determinant = rotation.determinant();

@@ -168,29 +168,30 @@ VectorList MeshMotion::displacementsFor(const BodyPose& pose, MeshMotionResult& 
     const auto nPoints = referencePoints_.size();
     VectorList d(nPoints, Vec3::Zero());
     switch (settings_.mode) {
-    case Mode::SolidBody:
-        for (std::size_t p = 0; p < nPoints; ++p) d[p] = pose.displacement(referencePoints_[p]);
-        break;
-    case Mode::InnerRegion: {
-        const BodyPoseBlend blend(pose);
-        for (std::size_t p = 0; p < nPoints; ++p) {
-            const auto point = static_cast<Label>(p);
-            if (boundary_.role[p] == PointMotionRole::Fixed || rigidFractions_[p] == 0) continue;
-            d[p] = blend.displacement(referencePoints_[p], rigidFractions_[p]);
-            // Slip points stay in their planes, whatever the rigid motion does.
-            if (boundary_.role[p] == PointMotionRole::Slip) {
-                d[p] = boundary_.projectOntoSlipPlanes(point, d[p]);
+        case Mode::SolidBody:
+            for (std::size_t p = 0; p < nPoints; ++p) d[p] = pose.displacement(referencePoints_[p]);
+            break;
+        case Mode::InnerRegion: {
+            const BodyPoseBlend blend(pose);
+            for (std::size_t p = 0; p < nPoints; ++p) {
+                const auto point = static_cast<Label>(p);
+                if (boundary_.role[p] == PointMotionRole::Fixed || rigidFractions_[p] == 0)
+                    continue;
+                d[p] = blend.displacement(referencePoints_[p], rigidFractions_[p]);
+                // Slip points stay in their planes, whatever the rigid motion does.
+                if (boundary_.role[p] == PointMotionRole::Slip) {
+                    d[p] = boundary_.projectOntoSlipPlanes(point, d[p]);
+                }
             }
+            break;
         }
-        break;
-    }
-    case Mode::Laplacian: {
-        DisplacementSolveReport report;
-        d = laplacian_->displacements(pose, report);
-        result.solverIterations = report.iterations;
-        result.solverResidual = report.relativeResidual;
-        break;
-    }
+        case Mode::Laplacian: {
+            DisplacementSolveReport report;
+            d = laplacian_->displacements(pose, report);
+            result.solverIterations = report.iterations;
+            result.solverResidual = report.relativeResidual;
+            break;
+        }
     }
     return d;
 }
@@ -209,7 +210,8 @@ MeshMotionResult MeshMotion::pointsFor(const BodyPose& pose) const
     for (std::size_t p = 0; p < referencePoints_.size(); ++p) {
         result.points[p] = referencePoints_[p] + d[p];
     }
-    result.quality = assessMotionQuality(mesh_, result.points, referenceVolumes_, referenceCentres_);
+    result.quality =
+        assessMotionQuality(mesh_, result.points, referenceVolumes_, referenceCentres_);
     requireAcceptableQuality(result.quality, settings_.minVolumeRatio, describePose(pose));
     return result;
 }

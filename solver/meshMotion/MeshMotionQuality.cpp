@@ -140,7 +140,8 @@ void requireAcceptableQuality(const MeshMotionQuality& quality, Scalar minVolume
         std::ostringstream message;
         message << what << ": cell " << quality.minTetVolumeCell << " (at "
                 << formatLocation(quality.minTetVolumeLocation)
-                << " in the reference mesh) would fold: a tetrahedron of its decomposition has the volume "
+                << " in the reference mesh) would fold: a tetrahedron of its decomposition has the "
+                   "volume "
                 << quality.minTetVolumeFraction
                 << " times the cell's reference volume, at or below the limit 0; the points "
                    "were not moved";
@@ -152,9 +153,9 @@ void requireAcceptableQuality(const MeshMotionQuality& quality, Scalar minVolume
         std::ostringstream message;
         message << what << ": cell " << quality.minVolumeRatioCell << " (at "
                 << formatLocation(quality.minVolumeRatioLocation)
-                << " in the reference mesh) would shrink to the volume ratio " << quality.minVolumeRatio
-                << " of its reference volume, below the limit " << minVolumeRatio
-                << "; the points were not moved";
+                << " in the reference mesh) would shrink to the volume ratio "
+                << quality.minVolumeRatio << " of its reference volume, below the limit "
+                << minVolumeRatio << "; the points were not moved";
         throw MeshMotionQualityError(message.str(), quality.minVolumeRatioCell,
                                      quality.minVolumeRatioLocation, "volume ratio",
                                      quality.minVolumeRatio, minVolumeRatio);

@@ -23,7 +23,7 @@
 namespace keelson {
 
 struct MeshMotionQuality {
-    Scalar minVolumeRatio = 1;   // min over cells of V / V_ref
+    Scalar minVolumeRatio = 1;  // min over cells of V / V_ref
     Label minVolumeRatioCell = -1;
     Vec3 minVolumeRatioLocation = Vec3::Zero();  // the cell's reference centre [m]
 

@@ -5,9 +5,12 @@ namespace keelson {
 const char* toString(MeshMotionSettings::Mode mode)
 {
     switch (mode) {
-    case MeshMotionSettings::Mode::Laplacian: return "laplacian";
-    case MeshMotionSettings::Mode::SolidBody: return "solidBody";
-    case MeshMotionSettings::Mode::InnerRegion: return "innerRegion";
+        case MeshMotionSettings::Mode::Laplacian:
+            return "laplacian";
+        case MeshMotionSettings::Mode::SolidBody:
+            return "solidBody";
+        case MeshMotionSettings::Mode::InnerRegion:
+            return "innerRegion";
     }
     return "unknown";
 }
@@ -15,10 +18,12 @@ const char* toString(MeshMotionSettings::Mode mode)
 const char* toString(MeshMotionSettings::Diffusivity diffusivity)
 {
     switch (diffusivity) {
-    case MeshMotionSettings::Diffusivity::Uniform: return "uniform";
-    case MeshMotionSettings::Diffusivity::InverseDistance: return "inverseDistance";
-    case MeshMotionSettings::Diffusivity::QuadraticInverseDistance:
-        return "quadraticInverseDistance";
+        case MeshMotionSettings::Diffusivity::Uniform:
+            return "uniform";
+        case MeshMotionSettings::Diffusivity::InverseDistance:
+            return "inverseDistance";
+        case MeshMotionSettings::Diffusivity::QuadraticInverseDistance:
+            return "quadraticInverseDistance";
     }
     return "unknown";
 }
@@ -32,8 +37,7 @@ std::optional<MeshMotionSettings::Mode> meshMotionModeFromString(const std::stri
     return std::nullopt;
 }
 
-std::optional<MeshMotionSettings::Diffusivity> motionDiffusivityFromString(
-    const std::string& name)
+std::optional<MeshMotionSettings::Diffusivity> motionDiffusivityFromString(const std::string& name)
 {
     for (auto d : {MeshMotionSettings::Diffusivity::Uniform,
                    MeshMotionSettings::Diffusivity::InverseDistance,

@@ -60,7 +60,6 @@ const char* toString(MeshMotionSettings::Diffusivity diffusivity);
 // "laplacian", "solidBody", "innerRegion"; nullopt for another name.
 std::optional<MeshMotionSettings::Mode> meshMotionModeFromString(const std::string& name);
 // "uniform", "inverseDistance", "quadraticInverseDistance"; nullopt for another name.
-std::optional<MeshMotionSettings::Diffusivity> motionDiffusivityFromString(
-    const std::string& name);
+std::optional<MeshMotionSettings::Diffusivity> motionDiffusivityFromString(const std::string& name);
 
 }  // namespace keelson

@@ -85,8 +85,10 @@ MotionBoundary classifyMotionBoundary(const PolyMesh& mesh, const MeshMotionSett
     boundary.movingPatches = patchIndices(mesh, settings.movingPatches, "moving");
     const LabelList namedSlip = patchIndices(mesh, settings.slipPatches, "slip");
     if (boundary.movingPatches.empty()) {
-        throw std::invalid_argument("mesh motion: no moving patch is given; the mesh's patches "
-                                    "are " + patchNames(mesh));
+        throw std::invalid_argument(
+            "mesh motion: no moving patch is given; the mesh's patches "
+            "are " +
+            patchNames(mesh));
     }
     for (Label p : namedSlip) {
         if (contains(boundary.movingPatches, p)) {

@@ -20,10 +20,10 @@ namespace keelson {
 enum class PointMotionRole : char { Free, Slip, Fixed, Moving };
 
 struct MotionBoundary {
-    std::vector<PointMotionRole> role;        // per point
-    std::vector<VectorList> slipNormals;      // per point; orthonormal, empty unless Slip
-    LabelList movingPatches;                  // patch indices
-    LabelList slipPatches;                    // named slip patches and every empty patch
+    std::vector<PointMotionRole> role;    // per point
+    std::vector<VectorList> slipNormals;  // per point; orthonormal, empty unless Slip
+    LabelList movingPatches;              // patch indices
+    LabelList slipPatches;                // named slip patches and every empty patch
     LabelList fixedPatches;
 
     // d with its components along the slip normals of `point` removed.

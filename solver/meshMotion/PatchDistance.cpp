@@ -11,7 +11,10 @@ namespace {
 
 constexpr Label leafSize = 4;
 
-Vec3 centroid(const Vec3& a, const Vec3& b, const Vec3& c) { return (a + b + c) / 3.0; }
+Vec3 centroid(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    return (a + b + c) / 3.0;
+}
 
 // The closest point to x on the segment [a, b].
 Vec3 closestPointOnSegment(const Vec3& x, const Vec3& a, const Vec3& b)
@@ -135,8 +138,8 @@ Scalar PatchDistance::distance(const Vec3& x) const
         if (node.count > 0) {
             for (Label t = node.first; t < node.first + node.count; ++t) {
                 const Triangle& tri = triangles_[t];
-                best2 = std::min(best2, (closestPointOnTriangle(x, tri.a, tri.b, tri.c) - x)
-                                            .squaredNorm());
+                best2 = std::min(
+                    best2, (closestPointOnTriangle(x, tri.a, tri.b, tri.c) - x).squaredNorm());
             }
             continue;
         }

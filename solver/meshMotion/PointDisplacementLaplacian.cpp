@@ -52,19 +52,18 @@ LabelList thicknessGroups(const PolyMesh& mesh)
 struct PointDisplacementLaplacian::System {
     VectorList referencePoints;
     std::vector<PointMotionRole> pointRole;
-    LabelList pointNode;              // node of each point
+    LabelList pointNode;  // node of each point
     std::vector<PointMotionRole> nodeRole;
-    LabelList nodeDofStart;           // first unknown of each node
-    std::vector<int> nodeDofCount;    // 3 free, 1-2 slip, 0 prescribed
-    std::vector<Tensor3> nodeBasis;   // first nodeDofCount columns: tangent basis T
-    LabelList nodeMovingIndex;        // index among the moving nodes, or -1
-    LabelList movingNodePoint;        // a point of each moving node
+    LabelList nodeDofStart;          // first unknown of each node
+    std::vector<int> nodeDofCount;   // 3 free, 1-2 slip, 0 prescribed
+    std::vector<Tensor3> nodeBasis;  // first nodeDofCount columns: tangent basis T
+    LabelList nodeMovingIndex;       // index among the moving nodes, or -1
+    LabelList movingNodePoint;       // a point of each moving node
     Label nUnknowns = 0;
 
     SparseMatrix matrix;    // A: couplings of the unknowns
     SparseMatrix coupling;  // B: right-hand side b = B d_moving
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower,
-                             Eigen::DiagonalPreconditioner<Scalar>>
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower, Eigen::DiagonalPreconditioner<Scalar>>
         solver;
 };
 
@@ -77,10 +76,9 @@ PointDisplacementLaplacian::PointDisplacementLaplacian(const PolyMesh& reference
     const PolyMesh& mesh = referenceMesh;
     System& s = *system_;
     if (static_cast<Label>(cellDiffusivity.size()) != mesh.nCells()) {
-        throw std::invalid_argument("point displacement Laplacian: " +
-                                    std::to_string(cellDiffusivity.size()) +
-                                    " diffusivities for " + std::to_string(mesh.nCells()) +
-                                    " cells");
+        throw std::invalid_argument(
+            "point displacement Laplacian: " + std::to_string(cellDiffusivity.size()) +
+            " diffusivities for " + std::to_string(mesh.nCells()) + " cells");
     }
     for (Label c = 0; c < mesh.nCells(); ++c) {
         if (!(cellDiffusivity[c] > 0) || !std::isfinite(cellDiffusivity[c])) {
@@ -151,7 +149,8 @@ PointDisplacementLaplacian::PointDisplacementLaplacian(const PolyMesh& reference
         for (const auto& [a, b] : edges) {
             const Label na = s.pointNode[a], nb = s.pointNode[b];
             if (na == nb) continue;
-            const Scalar w = cellWeight / (s.referencePoints[b] - s.referencePoints[a]).squaredNorm();
+            const Scalar w =
+                cellWeight / (s.referencePoints[b] - s.referencePoints[a]).squaredNorm();
             weightEntries.emplace_back(na, nb, w);
             weightEntries.emplace_back(nb, na, w);
         }
@@ -210,15 +209,19 @@ PointDisplacementLaplacian::PointDisplacementLaplacian(const PolyMesh& reference
         s.solver.setMaxIterations(maxIterations);
         s.solver.compute(s.matrix);
         if (s.solver.info() != Eigen::Success) {
-            throw std::runtime_error("point displacement Laplacian: the incomplete-Cholesky "
-                                     "factorisation of the displacement matrix failed");
+            throw std::runtime_error(
+                "point displacement Laplacian: the incomplete-Cholesky "
+                "factorisation of the displacement matrix failed");
         }
     }
 }
 
 PointDisplacementLaplacian::~PointDisplacementLaplacian() = default;
 
-Label PointDisplacementLaplacian::nUnknowns() const { return system_->nUnknowns; }
+Label PointDisplacementLaplacian::nUnknowns() const
+{
+    return system_->nUnknowns;
+}
 
 VectorList PointDisplacementLaplacian::displacements(const BodyPose& pose,
                                                      DisplacementSolveReport& report) const

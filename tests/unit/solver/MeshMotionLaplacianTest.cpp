@@ -32,7 +32,10 @@ MeshMotionSettings laplacianSettings(Diffusivity diffusivity)
     return s;
 }
 
-BodyPose translation(const Vec3& shift) { return {Tensor3::Identity(), Vec3::Zero(), shift}; }
+BodyPose translation(const Vec3& shift)
+{
+    return {Tensor3::Identity(), Vec3::Zero(), shift};
+}
 
 bool onPatch(const PolyMesh& mesh, const std::string& name, Label point)
 {
@@ -56,7 +59,8 @@ Scalar maxStrainNextToBody(const PolyMesh& mesh, const VectorList& moved)
             for (std::size_t i = 0; i < face.size(); ++i) {
                 const Label a = face[i], b = face[(i + 1) % face.size()];
                 const Vec3 da = moved[a] - mesh.points()[a], db = moved[b] - mesh.points()[b];
-                worst = std::max(worst, (db - da).norm() / (mesh.points()[b] - mesh.points()[a]).norm());
+                worst = std::max(worst,
+                                 (db - da).norm() / (mesh.points()[b] - mesh.points()[a]).norm());
             }
         }
     }
@@ -92,8 +96,8 @@ TEST_P(MeshMotionLaplacianDiffusivity, TranslatedBodyMovesRigidlyAndTheInteriorI
         }
         if (x.y() == 0 && x.z() == 0 && x.x() >= 0.5) alongAxis[x.x()] = d.x();
     }
-    std::printf("%s: %d CG iterations, residual %.1e, overshoot %.1e m; %s\n",
-                toString(GetParam()), moved.solverIterations, moved.solverResidual, overshoot,
+    std::printf("%s: %d CG iterations, residual %.1e, overshoot %.1e m; %s\n", toString(GetParam()),
+                moved.solverIterations, moved.solverResidual, overshoot,
                 moved.quality.summary().c_str());
     // Maximum principle of the positive edge weights: no component beyond the body's, up
     // to the solve's error (relative residual 1e-10 times a condition number of ~1e3).
@@ -122,8 +126,8 @@ TEST(MeshMotionLaplacian, DistanceDiffusivityKeepsTheCellsNextToTheBodyStiffer)
         const MeshMotion motion(mesh, laplacianSettings(kinds[i]));
         strain[i] = maxStrainNextToBody(mesh, motion.pointsFor(pose).points);
     }
-    std::printf("max edge strain next to the body: uniform %.4f, 1/r %.4f, 1/r^2 %.4f\n",
-                strain[0], strain[1], strain[2]);
+    std::printf("max edge strain next to the body: uniform %.4f, 1/r %.4f, 1/r^2 %.4f\n", strain[0],
+                strain[1], strain[2]);
     // gamma growing towards the body moves the deformation out into the far cells.
     EXPECT_LT(strain[1], 0.8 * strain[0]);
     EXPECT_LT(strain[2], 0.8 * strain[1]);
@@ -134,9 +138,9 @@ TEST(MeshMotionLaplacian, StartPoseReturnsTheReferencePointsExactly)
     PolyMesh mesh = boxAroundBodyMesh({});
     const MeshMotion motion(mesh, laplacianSettings(Diffusivity::InverseDistance));
     const Vec3 centre(0.1, -0.05, 0.0);
-    const BodyPose turned{Eigen::AngleAxisd(10 * degree, Vec3(0.3, 0.4, 1).normalized())
-                              .toRotationMatrix(),
-                          centre, centre + Vec3(0.15, 0.05, -0.1)};
+    const BodyPose turned{
+        Eigen::AngleAxisd(10 * degree, Vec3(0.3, 0.4, 1).normalized()).toRotationMatrix(), centre,
+        centre + Vec3(0.15, 0.05, -0.1)};
     mesh.movePoints(motion.pointsFor(turned).points);
     const MeshMotionResult back = motion.pointsFor(Tensor3::Identity(), centre, centre);
     EXPECT_EQ(back.points, motion.referencePoints());
@@ -152,9 +156,9 @@ TEST(MeshMotionLaplacian, TwoDimensionalLayersMoveIdenticallyInTheirPlane)
     box.cellSize = 0.125;
     const PolyMesh mesh = boxAroundBodyMesh(box);
     const MeshMotion motion(mesh, laplacianSettings(Diffusivity::QuadraticInverseDistance));
-    const MeshMotionResult moved = motion.pointsFor(
-        Eigen::AngleAxisd(12 * degree, Vec3::UnitZ()).toRotationMatrix(), Vec3::Zero(),
-        Vec3(0.2, -0.15, 0));
+    const MeshMotionResult moved =
+        motion.pointsFor(Eigen::AngleAxisd(12 * degree, Vec3::UnitZ()).toRotationMatrix(),
+                         Vec3::Zero(), Vec3(0.2, -0.15, 0));
     // Pair each front point (z = 0) with the back point above it.
     std::map<std::pair<Scalar, Scalar>, Label> front;
     for (Label p = 0; p < mesh.nPoints(); ++p) {

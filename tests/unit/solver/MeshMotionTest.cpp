@@ -115,8 +115,7 @@ TEST(MeshMotionPose, InvalidRotationIsRefused)
     const MeshMotion motion(mesh, settingsFor(MeshMotionSettings::Mode::SolidBody));
     Tensor3 notRotation = Tensor3::Identity();
     notRotation(0, 0) = 1.01;
-    EXPECT_THROW(motion.pointsFor(notRotation, Vec3::Zero(), Vec3::Zero()),
-                 std::invalid_argument);
+    EXPECT_THROW(motion.pointsFor(notRotation, Vec3::Zero(), Vec3::Zero()), std::invalid_argument);
     EXPECT_THROW(motion.pointsFor(-Tensor3::Identity(), Vec3::Zero(), Vec3::Zero()),
                  std::invalid_argument);  // a reflection, det = -1
 }
@@ -191,9 +190,10 @@ TEST(MeshMotionSolidBody, ReproducesTheRigidTransformAndConservesSpace)
     }
     Scalar worstMismatch = 0, worstChange = 0;
     for (Label c = 0; c < mesh.nCells(); ++c) {
-        worstChange = std::max(worstChange, std::abs(mesh.cellVolumes()[c] - before[c]) / before[c]);
-        worstMismatch = std::max(worstMismatch,
-                                 std::abs(net[c] - (mesh.cellVolumes()[c] - before[c])) / before[c]);
+        worstChange =
+            std::max(worstChange, std::abs(mesh.cellVolumes()[c] - before[c]) / before[c]);
+        worstMismatch = std::max(
+            worstMismatch, std::abs(net[c] - (mesh.cellVolumes()[c] - before[c])) / before[c]);
     }
     std::printf("solid body: worst point error %.2e m, volume change %.2e, swept mismatch %.2e\n",
                 worst, worstChange, worstMismatch);
@@ -203,8 +203,8 @@ TEST(MeshMotionSolidBody, ReproducesTheRigidTransformAndConservesSpace)
     EXPECT_LT(worstMismatch, 1e-12);
 
     // The start pose gives the reference points back exactly.
-    const MeshMotionResult back = motion.pointsFor(Tensor3::Identity(), pose.referenceCentre,
-                                                   pose.referenceCentre);
+    const MeshMotionResult back =
+        motion.pointsFor(Tensor3::Identity(), pose.referenceCentre, pose.referenceCentre);
     EXPECT_EQ(back.points, motion.referencePoints());
 }
 
@@ -230,7 +230,8 @@ TEST(MeshMotionInnerRegion, RigidInsideFixedOutsideAndValidAt30Degrees)
         const Scalar r = body.distance(x);
         if (r <= s.innerDistance) {
             ++nRigid;
-            worstRigid = std::max(worstRigid, (moved.points[p] - (x + pose.displacement(x))).norm());
+            worstRigid =
+                std::max(worstRigid, (moved.points[p] - (x + pose.displacement(x))).norm());
         } else if (r >= s.outerDistance) {
             ++nFixed;
             EXPECT_EQ(moved.points[p], x) << "point " << p;
@@ -259,8 +260,8 @@ TEST(MeshMotionInnerRegion, TwoDimensionalRotationKeepsTheLayersAndThePlane)
     s.innerDistance = 0.2;
     s.outerDistance = 1.5;
     const MeshMotion motion(mesh, s);
-    const MeshMotionResult moved =
-        motion.pointsFor(rotationAbout(Vec3::UnitZ(), 30 * degree), Vec3::Zero(), Vec3(0.1, 0.05, 0));
+    const MeshMotionResult moved = motion.pointsFor(rotationAbout(Vec3::UnitZ(), 30 * degree),
+                                                    Vec3::Zero(), Vec3(0.1, 0.05, 0));
     for (Label p = 0; p < mesh.nPoints(); ++p) {
         EXPECT_EQ(moved.points[p].z(), mesh.points()[p].z()) << "point " << p;
     }
@@ -283,7 +284,8 @@ TEST(MeshMotionQualityWatch, FoldedCellIsRefusedWithItsLocation)
     for (Vec3& p : points) {
         if (p == Vec3(1, 1, 1)) p = Vec3(0.3, 0.3, 0.3);
     }
-    const MeshMotionQuality folded = assessMotionQuality(cube, points, cube.cellVolumes(), cube.cellCentres());
+    const MeshMotionQuality folded =
+        assessMotionQuality(cube, points, cube.cellVolumes(), cube.cellCentres());
     EXPECT_GT(folded.minVolumeRatio, 0.1);
     EXPECT_LT(folded.minTetVolumeFraction, 0);
     try {
@@ -302,7 +304,8 @@ TEST(MeshMotionQualityWatch, FoldedCellIsRefusedWithItsLocation)
     // Uniform shrinking by 0.4 in each direction: volume ratio 0.064, no fold.
     points = cube.points();
     for (Vec3& p : points) p *= 0.4;
-    const MeshMotionQuality shrunk = assessMotionQuality(cube, points, cube.cellVolumes(), cube.cellCentres());
+    const MeshMotionQuality shrunk =
+        assessMotionQuality(cube, points, cube.cellVolumes(), cube.cellCentres());
     EXPECT_NEAR(shrunk.minVolumeRatio, 0.064, 1e-15);
     EXPECT_GT(shrunk.minTetVolumeFraction, 0);
     try {
@@ -323,9 +326,9 @@ TEST(MeshMotionPose, TwoDimensionalMeshRefusesMotionOutOfItsPlane)
     box.twoD = true;
     const PolyMesh mesh = boxAroundBodyMesh(box);
     const MeshMotion motion(mesh, settingsFor(MeshMotionSettings::Mode::SolidBody));
-    EXPECT_THROW(motion.pointsFor(rotationAbout(Vec3::UnitX(), 1 * degree), Vec3::Zero(),
-                                  Vec3::Zero()),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        motion.pointsFor(rotationAbout(Vec3::UnitX(), 1 * degree), Vec3::Zero(), Vec3::Zero()),
+        std::invalid_argument);
     EXPECT_THROW(motion.pointsFor(Tensor3::Identity(), Vec3::Zero(), Vec3(0, 0, 0.01)),
                  std::invalid_argument);
     EXPECT_NO_THROW(motion.pointsFor(rotationAbout(Vec3::UnitZ(), 10 * degree), Vec3::Zero(),

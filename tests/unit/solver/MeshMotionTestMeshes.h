@@ -43,9 +43,7 @@ inline PolyMesh boxAroundBodyMesh(const BoxAroundBody& box)
         }
     }
     auto v = [](int i, int j, int k) { return static_cast<Label>(i + 4 * (j + 4 * k)); };
-    auto isHole = [&](int i, int j, int k) {
-        return i == 1 && j == 1 && (box.twoD || k == 1);
-    };
+    auto isHole = [&](int i, int j, int k) { return i == 1 && j == 1 && (box.twoD || k == 1); };
     auto cells = [&](int axis, int segment) {
         if (axis == 2 && box.twoD) return Label{1};
         const Scalar length = coordinates[axis][segment + 1] - coordinates[axis][segment];
@@ -71,19 +69,25 @@ inline PolyMesh boxAroundBodyMesh(const BoxAroundBody& box)
                 // The six block faces, each with the block across it (i, j, k offsets).
                 const std::array<std::array<Label, 4>, 6> faces{{
                     {v(i, j, k), v(i, j + 1, k), v(i, j + 1, k + 1), v(i, j, k + 1)},
-                    {v(i + 1, j, k), v(i + 1, j + 1, k), v(i + 1, j + 1, k + 1), v(i + 1, j, k + 1)},
+                    {v(i + 1, j, k), v(i + 1, j + 1, k), v(i + 1, j + 1, k + 1),
+                     v(i + 1, j, k + 1)},
                     {v(i, j, k), v(i + 1, j, k), v(i + 1, j, k + 1), v(i, j, k + 1)},
-                    {v(i, j + 1, k), v(i + 1, j + 1, k), v(i + 1, j + 1, k + 1), v(i, j + 1, k + 1)},
+                    {v(i, j + 1, k), v(i + 1, j + 1, k), v(i + 1, j + 1, k + 1),
+                     v(i, j + 1, k + 1)},
                     {v(i, j, k), v(i + 1, j, k), v(i + 1, j + 1, k), v(i, j + 1, k)},
-                    {v(i, j, k + 1), v(i + 1, j, k + 1), v(i + 1, j + 1, k + 1), v(i, j + 1, k + 1)},
+                    {v(i, j, k + 1), v(i + 1, j, k + 1), v(i + 1, j + 1, k + 1),
+                     v(i, j + 1, k + 1)},
                 }};
-                const std::array<std::array<int, 3>, 6> across{
-                    {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1},
-                     {i, j, k + 1}}};
+                const std::array<std::array<int, 3>, 6> across{{{i - 1, j, k},
+                                                                {i + 1, j, k},
+                                                                {i, j - 1, k},
+                                                                {i, j + 1, k},
+                                                                {i, j, k - 1},
+                                                                {i, j, k + 1}}};
                 for (int side = 0; side < 6; ++side) {
                     const auto [ni, nj, nk] = across[side];
-                    const bool outside = ni < 0 || ni > 2 || nj < 0 || nj > 2 || nk < 0 ||
-                                         nk >= nkBlocks;
+                    const bool outside =
+                        ni < 0 || ni > 2 || nj < 0 || nj > 2 || nk < 0 || nk >= nkBlocks;
                     if (outside) {
                         if (!(box.twoD && side >= 4)) sides[side].faces.push_back(faces[side]);
                     } else if (isHole(ni, nj, nk)) {
