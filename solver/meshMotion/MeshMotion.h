@@ -63,8 +63,8 @@ public:
 
     // The points for the body at `pose`. Throws MeshMotionQualityError (nothing returned)
     // if a cell would fold or fall below minVolumeRatio, std::invalid_argument for an
-    // invalid pose (or, on a 2D mesh, one out of the plane), std::runtime_error if the Laplacian
-    // solve fails.
+    // invalid pose (or, on a 2D mesh, one out of the plane), std::runtime_error if the
+    // Laplacian solve fails. Deterministic: the same pose gives the same points, bit for bit.
     MeshMotionResult pointsFor(const BodyPose& pose) const;
     // The same with the pose given as R, c_ref and c.
     MeshMotionResult pointsFor(const Tensor3& rotation, const Vec3& referenceCentre,

@@ -8,6 +8,7 @@
 
 #include "solver/meshMotion/MeshMotion.h"
 #include "solver/meshMotion/PatchDistance.h"
+#include "solver/rigidBody/RigidBody.h"
 #include "tests/unit/solver/MeshMotionTestMeshes.h"
 
 using namespace keelson;
@@ -333,4 +334,21 @@ TEST(MeshMotionPose, TwoDimensionalMeshRefusesMotionOutOfItsPlane)
                  std::invalid_argument);
     EXPECT_NO_THROW(motion.pointsFor(rotationAbout(Vec3::UnitZ(), 10 * degree), Vec3::Zero(),
                                      Vec3(0.1, 0.2, 0)));
+}
+
+TEST(MeshMotionPose, RigidBodyPoseMovesItsReferencePoints)
+{
+    const RigidBodyProperties properties(12.0, Vec3(2, 0, 0.5), Vec3(0.3, -0.2, 0.15),
+                                         RigidBodyProperties::inertiaTensor(4, 5.5, 6, 0, 0, 0),
+                                         RigidBodyProperties::InertiaReference::centreOfGravity);
+    RigidBodyState state;
+    state.position = Vec3(2.1, 0.05, 0.4);
+    state.orientation = UnitQuaternion::fromAxisAngle(Vec3(0.1, 1, 0.2), 10 * degree);
+    const RigidBody body(RigidBodyDynamics(properties, MotionConstraint::allFree(), Vec3::Zero()),
+                         state);
+    const BodyPose pose = bodyPoseOf(body);
+    for (const Vec3& x : {Vec3(5.6, 0.3, 0.2), Vec3(-1, 2, 0), Vec3(2, 0, 0.5)}) {
+        // Two evaluations of R (x - c_ref) + c on ~5 m coordinates: a few ulps of 5 m.
+        EXPECT_LT((x + pose.displacement(x) - body.transformReferencePoint(x)).norm(), 1e-14);
+    }
 }
