@@ -1,0 +1,88 @@
+#include "solver/coupling/RigidBodyCoupling.h"
+
+#include <stdexcept>
+
+#include "solver/forces/BoundaryPressure.h"
+#include "solver/forces/PatchSelection.h"
+#include "solver/meshMotion/BodyPose.h"
+
+namespace keelson {
+
+RigidBodyCoupling::RigidBodyCoupling(PolyMesh& mesh, TwoPhasePimple& flow, RigidBody& body,
+                                     const MeshMotion& motion,
+                                     RigidBodyCouplingSettings settings)
+    : mesh_(mesh), flow_(flow), body_(body), motion_(motion), settings_(std::move(settings))
+{
+    if (&flow_.mesh() != &mesh_) {
+        throw std::invalid_argument("coupling: the flow solver was built on another mesh");
+    }
+    if (settings_.bodyPatches.empty()) {
+        throw std::invalid_argument("coupling: no body patches given");
+    }
+    bodyPatches_ = findPatches(mesh_, settings_.bodyPatches);
+    for (Label patch : bodyPatches_) {
+        const std::string type = flow_.U().condition(patch)->type();
+        if (type != "movingWallVelocity") {
+            throw std::invalid_argument("coupling: body patch '" + mesh_.patches()[patch].name +
+                                        "' has U condition '" + type +
+                                        "'; a moving body needs movingWallVelocity");
+        }
+    }
+    setWallVelocities();
+    lastLoad_ = fluidLoad();
+    body_.setExternalLoad(lastLoad_.total());
+    flow_.setMeshMover(
+        [this](Scalar deltaT, int outerCorrector) { return moveBody(deltaT, outerCorrector); });
+}
+
+PatchForces RigidBodyCoupling::fluidLoad() const
+{
+    const ScalarList alphaB = flow_.alpha().boundaryValues();
+    const ScalarList rhoB = flow_.mixture().density(alphaB);
+    const ScalarList pB =
+        boundaryStaticPressure(mesh_, flow_.pRgh().boundaryValues(), rhoB, flow_.gravity());
+    const ScalarList muB = flow_.mixture().dynamicViscosity(alphaB);
+    const BoundaryFlow boundary{pB, muB, flow_.U().internal(), flow_.U().boundaryValues()};
+    ForceSettings forceSettings;
+    forceSettings.referencePoint = body_.state().position;
+    forceSettings.bodyAngularVelocity = body_.state().earthAngularVelocity();
+    forceSettings.viscousTraction = settings_.viscousTraction;
+    return computePatchForces(mesh_, bodyPatches_, boundary, forceSettings);
+}
+
+void RigidBodyCoupling::setWallVelocities()
+{
+    const RigidBodyState& state = body_.state();
+    for (Label patch : bodyPatches_) {
+        const Patch& p = mesh_.patches()[patch];
+        VectorList velocities(p.size);
+        for (Label i = 0; i < p.size; ++i) {
+            const Vec3& x = mesh_.faceCentres()[p.start + i];
+            velocities[i] = state.pointVelocity(state.pointToBody(x));
+        }
+        flow_.setWallVelocity(patch, velocities);
+    }
+}
+
+ScalarList RigidBodyCoupling::moveBody(Scalar deltaT, int outerCorrector)
+{
+    // The latest estimate of the load at the end of the step (see the header).
+    const RigidBodyLoad load = outerCorrector == 0 ? lastLoad_.total() : fluidLoad().total();
+    body_.update(load, deltaT);
+    const MeshMotionResult moved = motion_.pointsFor(bodyPoseOf(body_));
+    meshQuality_ = moved.quality;
+    ScalarList swept = mesh_.movePoints(moved.points);
+    setWallVelocities();
+    outerCorrectors_ = outerCorrector + 1;
+    return swept;
+}
+
+StepDiagnostics RigidBodyCoupling::advance(Scalar deltaT)
+{
+    StepDiagnostics diagnostics = flow_.advance(deltaT);
+    body_.commit();
+    lastLoad_ = fluidLoad();
+    return diagnostics;
+}
+
+}  // namespace keelson
