@@ -148,7 +148,8 @@ struct SphereInTankSettings {
 void validateCylinderInTankSettings(const CylinderInTankSettings& settings);
 void validateSphereInTankSettings(const SphereInTankSettings& settings);
 
-// Build the mesh (validating the settings first).
+// Build the mesh: validate the settings (std::invalid_argument as above), generate, and
+// check it with requireValidMesh (std::runtime_error, which valid settings do not meet).
 PolyMesh generateCylinderInTankMesh(const CylinderInTankSettings& settings);
 PolyMesh generateSphereInTankMesh(const SphereInTankSettings& settings);
 
