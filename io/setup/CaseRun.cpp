@@ -12,6 +12,7 @@
 #include "io/results/ResultsWriter.h"
 #include "io/setup/MeshFromCase.h"
 #include "io/setup/MonitorWriter.h"
+#include "io/setup/MotionFromCase.h"
 #include "solver/mesh/MeshCheck.h"
 
 namespace keelson {
@@ -265,6 +266,30 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
     model_ = std::make_unique<TwoPhasePimple>(
         *mesh_, TwoPhaseMixture(water, air, fluids.value("surfaceTension", 0.07)), gravity,
         pimpleSettings(solver), std::move(alpha), std::move(U), std::move(pRgh));
+    if (ic.value("hydrostaticPressure", false)) {
+        model_->solveHydrostaticPressure();
+        log("initial pressure: hydrostatic for the initial water");
+    }
+    if (doc.contains("motion")) {
+        BodyFromCase body = bodyFromCase(doc.at("motion"), gravity, *mesh_, caseFile);
+        body_ = std::move(body.body);
+        try {
+            meshMotion_ = std::make_unique<MeshMotion>(*mesh_, body.meshMotion);
+        } catch (const std::invalid_argument& e) {
+            setupError(caseFile, "/motion/meshMotion", e.what());
+        }
+        try {
+            coupling_ = std::make_unique<RigidBodyCoupling>(*mesh_, *model_, *body_,
+                                                            *meshMotion_, body.coupling);
+        } catch (const std::invalid_argument& e) {
+            setupError(caseFile, "/motion/patches", e.what());
+        }
+        // The body is sub-iterated with the flow: it moves in every outer corrector.
+        model_->settings().moveMeshOuterCorrectors = true;
+        log("motion: " + body_->dynamics().constraint().describe() + ", mass " +
+            std::to_string(body_->properties().mass()) + " kg, mesh " +
+            toString(body.meshMotion.mode));
+    }
     simulation_ = std::make_unique<Simulation>(*model_, timeControls(solver));
 
     // Outputs.
@@ -302,8 +327,11 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
     addLines("fronts", LineMonitor::Kind::Front);
     std::vector<std::string> residuals = {"p_rgh"};
     if (model_->settings().momentumPredictor) residuals.insert(residuals.begin(), "U");
+    MonitorWriter::ExtraColumns bodyColumns;
+    if (coupling_) bodyColumns = [this] { return bodyMonitorValues(*coupling_); };
     monitors_ = std::make_unique<MonitorWriter>(results::monitorsFile(resultsDirectory_),
-                                                std::move(probes), std::move(lines), residuals);
+                                                std::move(probes), std::move(lines), residuals,
+                                                std::move(bodyColumns));
     simulation_->addCallback("monitors", Schedule::everyStep(),
                              [this](const Simulation&, const StepReport& r) {
                                  monitors_->write(*model_, r);

@@ -19,6 +19,9 @@
 namespace keelson {
 
 class MonitorWriter;
+class MeshMotion;
+class RigidBody;
+class RigidBodyCoupling;
 namespace results {
 class ResultsWriter;
 }
@@ -52,6 +55,8 @@ public:
     const PolyMesh& mesh() const { return *mesh_; }
     TwoPhasePimple& model() { return *model_; }
     Simulation& simulation() { return *simulation_; }
+    // The moving body of a case with a "motion" section, or null.
+    const RigidBodyCoupling* bodyCoupling() const { return coupling_.get(); }
     const std::filesystem::path& resultsDirectory() const { return resultsDirectory_; }
     std::filesystem::path monitorsFile() const;
     std::filesystem::path fieldsCollection() const;  // the .pvd
@@ -64,6 +69,9 @@ private:
     std::string name_;
     std::unique_ptr<PolyMesh> mesh_;
     std::unique_ptr<TwoPhasePimple> model_;
+    std::unique_ptr<RigidBody> body_;
+    std::unique_ptr<MeshMotion> meshMotion_;
+    std::unique_ptr<RigidBodyCoupling> coupling_;
     std::unique_ptr<Simulation> simulation_;
     std::filesystem::path resultsDirectory_;
     std::unique_ptr<MonitorWriter> monitors_;

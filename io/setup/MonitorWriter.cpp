@@ -33,11 +33,13 @@ std::string unitOf(const std::string& field)
 }  // namespace
 
 MonitorWriter::MonitorWriter(const std::filesystem::path& file, std::vector<ProbeMonitor> probes,
-                             std::vector<LineMonitor> lines, std::vector<std::string> residualFields)
+                             std::vector<LineMonitor> lines, std::vector<std::string> residualFields,
+                             ExtraColumns extraColumns)
     : file_(file),
       probes_(std::move(probes)),
       lines_(std::move(lines)),
-      residualFields_(std::move(residualFields))
+      residualFields_(std::move(residualFields)),
+      extraColumns_(std::move(extraColumns))
 {
     std::filesystem::create_directories(file_.parent_path());
     out_.open(file_);
@@ -52,6 +54,9 @@ MonitorWriter::MonitorWriter(const std::filesystem::path& file, std::vector<Prob
     for (const LineMonitor& l : lines_) {
         out_ << "," << (l.kind == LineMonitor::Kind::Height ? "gauge:" : "front:") << l.name
              << " [m]";
+    }
+    if (extraColumns_) {
+        for (const auto& [name, value] : extraColumns_()) out_ << ',' << name;
     }
     out_ << ",wallTime [s]\n";
     out_ << std::setprecision(10);
@@ -115,6 +120,9 @@ void MonitorWriter::write(const TwoPhasePimple& model, const StepReport& report)
         out_ << ',' << v;
     }
     for (const LineMonitor& l : lines_) out_ << ',' << lineValue(l, model.alpha().internal());
+    if (extraColumns_) {
+        for (const auto& [name, value] : extraColumns_()) out_ << ',' << value;
+    }
     out_ << ',' << report.wallSeconds << '\n';
     out_.flush();
 }

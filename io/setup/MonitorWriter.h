@@ -5,7 +5,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solver/simulation/Simulation.h"
@@ -31,8 +33,13 @@ struct LineMonitor {
 
 class MonitorWriter {
 public:
+    // Further columns (e.g. a moving body's motions and loads): names with units, in the
+    // same order on every call; asked once for the header and once per row.
+    using ExtraColumns = std::function<std::vector<std::pair<std::string, Scalar>>()>;
+
     MonitorWriter(const std::filesystem::path& file, std::vector<ProbeMonitor> probes,
-                  std::vector<LineMonitor> lines, std::vector<std::string> residualFields);
+                  std::vector<LineMonitor> lines, std::vector<std::string> residualFields,
+                  ExtraColumns extraColumns = {});
 
     void write(const TwoPhasePimple& model, const StepReport& report);
     const std::filesystem::path& file() const { return file_; }
@@ -45,6 +52,7 @@ private:
     std::vector<ProbeMonitor> probes_;
     std::vector<LineMonitor> lines_;
     std::vector<std::string> residualFields_;
+    ExtraColumns extraColumns_;
 };
 
 // Index of the cell whose centre is nearest `point`.

@@ -156,6 +156,40 @@ void TwoPhasePimple::setWallVelocity(Label patch, const VectorList& faceVelociti
     updateVelocityBoundary();
 }
 
+void TwoPhasePimple::solveHydrostaticPressure()
+{
+    const auto& magS = mesh_.faceAreaMagnitudes();
+    const std::vector<char> emptyFace = emptyFaceMask(mesh_);
+    const ScalarList unit(mesh_.nFaces(), 1.0);
+    const ScalarList snGradRho = snGrad(mesh_, rho_, rhoBoundary_);
+    ScalarList buoyancyFlux(mesh_.nFaces(), 0.0);
+    for (Label f = 0; f < mesh_.nFaces(); ++f) {
+        if (!emptyFace[f]) buoyancyFlux[f] = -ghf_[f] * snGradRho[f] * magS[f];
+    }
+    for (std::size_t pi = 0; pi < mesh_.patches().size(); ++pi) {
+        auto* ffp = dynamic_cast<FixedGradientCondition*>(pRgh_.condition(static_cast<Label>(pi)));
+        if (!ffp || ffp->type() != "fixedFluxPressure") continue;
+        const Patch& patch = mesh_.patches()[pi];
+        ffp->gradient().resize(patch.size);
+        for (Label i = 0; i < patch.size; ++i) {
+            ffp->gradient()[i] = buoyancyFlux[patch.start + i] / magS[patch.start + i];
+        }
+    }
+    updatePressureBoundary();
+    FvScalarMatrix pEqn = negativeLaplacian(pRgh_, unit, false);
+    const ScalarList divBuoyancy = surfaceSum(mesh_, buoyancyFlux);
+    for (Label c = 0; c < mesh_.nCells(); ++c) pEqn.source()[c] -= divBuoyancy[c];
+    if (!pRgh_.hasFixedValue()) {
+        pEqn.setReference(settings_.pressureReferenceCell, settings_.pressureReferenceValue);
+    }
+    LinearSolverSettings solver = settings_.pressureFinal;
+    solver.maxIterations = std::max(solver.maxIterations, 5000);
+    pEqn.solve(solver);
+    updatePressureBoundary();
+    for (Label c = 0; c < mesh_.nCells(); ++c) p_[c] = pRgh_[c] + rho_[c] * gh_[c];
+    checkFinite("the hydrostatic pressure initialisation");
+}
+
 void TwoPhasePimple::updateMixture()
 {
     rho_ = mixture_.density(alpha_.internal());

@@ -78,6 +78,12 @@ public:
     const PimpleSettings& settings() const { return settings_; }
     PimpleSettings& settings() { return settings_; }
 
+    // Replaces p_rgh by the pressure that holds the present α at rest (the pressure
+    // equation of a step with U = 0 and unit A⁻¹: buoyancy flux against pressure flux face
+    // by face, the boundary conditions as they are), so that a run starts in hydrostatic
+    // balance and a floating body's first load is its buoyancy.
+    void solveHydrostaticPressure();
+
     // Total volume of fluid 1 (Σ α V) [m³].
     Scalar waterVolume() const;
 

@@ -66,6 +66,8 @@ void RigidBodyCoupling::setWallVelocities()
 
 ScalarList RigidBodyCoupling::moveBody(Scalar deltaT, int outerCorrector)
 {
+    // A step taken by flow.advance() alone is accepted when the next one starts.
+    if (outerCorrector == 0) finishStep();
     // The latest estimate of the load at the end of the step (see the header).
     const RigidBodyLoad load = outerCorrector == 0 ? lastLoad_.total() : fluidLoad().total();
     body_.update(load, deltaT);
@@ -80,9 +82,15 @@ ScalarList RigidBodyCoupling::moveBody(Scalar deltaT, int outerCorrector)
 StepDiagnostics RigidBodyCoupling::advance(Scalar deltaT)
 {
     StepDiagnostics diagnostics = flow_.advance(deltaT);
+    finishStep();
+    return diagnostics;
+}
+
+void RigidBodyCoupling::finishStep()
+{
+    if (!body_.stepInProgress()) return;
     body_.commit();
     lastLoad_ = fluidLoad();
-    return diagnostics;
 }
 
 }  // namespace keelson

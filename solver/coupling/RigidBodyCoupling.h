@@ -44,8 +44,11 @@ public:
     RigidBodyCoupling(PolyMesh& mesh, TwoPhasePimple& flow, RigidBody& body,
                       const MeshMotion& motion, RigidBodyCouplingSettings settings);
 
-    // One time step of flow and body; returns the flow's diagnostics.
+    // One time step of flow and body; returns the flow's diagnostics. Calling
+    // flow.advance() directly (e.g. from a Simulation) works too: the body's step is then
+    // accepted at the start of the next one, or by finishStep().
     StepDiagnostics advance(Scalar deltaT);
+    void finishStep();
 
     // The load of the present flow on the body (earth axes, moment about the body's
     // present centre of rotation), pressure and viscous parts apart.

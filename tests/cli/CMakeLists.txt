@@ -21,3 +21,5 @@ keelson_cli_test(wrongType 7 "wrongType.json: /solver/endTime: expected a number
 keelson_cli_test(unknownKey 6 "unknownKey.json: /solver: unknown key 'maxCourant'; did you mean 'maxCo'" ${batch} run ${cases}/unknownKey.json)
 keelson_cli_test(missingPatch 6 "/boundaryConditions/roof: the mesh has no patch 'roof'" ${batch} run ${cases}/missingPatch.json --results ${work}/missingPatch)
 keelson_cli_test(shortRun 0 "monitors: .*monitors.csv" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/damBreak/damBreak.json --end-time 0.02 --results ${work}/shortRun)
+keelson_cli_test(motionUnknownPatch 10 "motionUnknownPatch.json:[^/]*/motion/patches/0: the mesh has no patch 'hull'" ${batch} run ${cases}/motionUnknownPatch.json --results ${work}/motionUnknownPatch)
+keelson_cli_test(floatingBoxShortRun 0 "motion: translation free along earth y" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/floatingBox/floatingBox.json --end-time 0.004 --results ${work}/floatingBoxShortRun)

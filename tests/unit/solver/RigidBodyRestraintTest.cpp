@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/rigidBody/AngularDamperRestraint.h"
+#include "solver/rigidBody/LinearDamperRestraint.h"
 #include "solver/rigidBody/LinearSpringRestraint.h"
 #include "solver/rigidBody/RigidBody.h"
 
@@ -174,6 +175,37 @@ TEST(AngularDamperRestraint, SpinDecaysExponentially)
         EXPECT_LT((body.state().angularVelocity - discrete).norm(), 1e-11 * w0.norm()) << name;
         EXPECT_LT((body.state().angularVelocity - exact).norm(),
                   steps * h * h * h / 12 * exact.norm() * (1 + 1e-2))
+            << name;
+    }
+}
+
+TEST(LinearDamperRestraint, DriftDecaysExponentially)
+{
+    // A free body drifting at 1.5 m/s along an oblique direction: m x_ddot = -c x_dot,
+    // u(t) = u0 exp(-c t / m); per step both schemes give u_{n+1} = u_n (1 - h/2)/(1 + h/2),
+    // h = c dt / m (the trapezoidal rule of a linear equation).
+    const Scalar mass = 3.0, c = 0.6, dt = 0.05;
+    const int steps = 100;
+    const RigidBodyProperties p(mass, Vec3::Zero(), Vec3::Zero(),
+                                Vec3::Constant(0.5).asDiagonal(), Ref::centreOfGravity);
+    EXPECT_THROW(LinearDamperRestraint(-1.0), std::invalid_argument);
+    for (const std::string name : {"crankNicolson", "symplectic"}) {
+        RigidBodyDynamics dynamics(p, MotionConstraint::allFree(), Vec3::Zero());
+        dynamics.addRestraint(std::make_shared<LinearDamperRestraint>(c));
+        RigidBodyState s;
+        const Vec3 u0 = 1.5 * Vec3(2, -1, 2).normalized();
+        s.linearVelocity = u0;
+        RigidBody body(std::move(dynamics), s, name);
+        for (int n = 0; n < steps; ++n) {
+            body.update({}, dt);
+            body.commit();
+        }
+        const Scalar h = c * dt / mass;
+        const Vec3 discrete = u0 * std::pow((1 - h / 2) / (1 + h / 2), steps);
+        // Fixed-point tolerance 1e-13 per step, accumulated over the steps.
+        EXPECT_LT((body.state().earthVelocity() - discrete).norm(), 1e-11 * u0.norm()) << name;
+        EXPECT_NEAR(body.state().earthVelocity().norm(), u0.norm() * std::exp(-c * steps * dt / mass),
+                    steps * h * h * h / 12 * u0.norm() * 1.01)
             << name;
     }
 }

@@ -53,6 +53,43 @@ TEST(TwoPhaseEquilibrium, HydrostaticColumnStaysAtRest)
     EXPECT_NEAR(model.waterVolume(), v0, 1e-12 * v0);
 }
 
+TEST(TwoPhaseEquilibrium, HydrostaticInitialisationHoldsTheWaterAtRest)
+{
+    // The same column started from p_rgh = 0 everywhere: the initialisation must find the
+    // hydrostatic p_rgh, piecewise constant: g·h_surface (ρ_w − ρ_a) in the water, 0 in the
+    // air under the open top's total pressure 0.
+    PolyMesh mesh = test::unitSquareMesh(20);
+    VolScalarField alpha("alpha", mesh, 0.0);
+    VolVectorField U("U", mesh, Vec3::Zero());
+    VolScalarField p("p_rgh", mesh, 0.0);
+    for (Label c = 0; c < mesh.nCells(); ++c) alpha[c] = mesh.cellCentres()[c].y() < 0.5 ? 1 : 0;
+    const Label sides = mesh.findPatch("sides");
+    alpha.setCondition(sides, std::make_unique<ZeroGradientCondition<Scalar>>());
+    U.setCondition(sides, std::make_unique<FixedValueCondition<Vec3>>(Vec3::Zero()));
+    p.setCondition(sides, std::make_unique<FixedGradientCondition>("fixedFluxPressure"));
+    setEmpty(alpha, U, p, mesh.findPatch("frontAndBack"));
+    PimpleSettings settings;
+    settings.pressureFinal.tolerance = settings.pressure.tolerance = 1e-12;
+    // Closed box: p_rgh is fixed by the reference cell 0 (in the water) at the expected level.
+    settings.pressureReferenceValue = 9.81 * 0.5 * 999;
+    TwoPhasePimple model(mesh, TwoPhaseMixture({1000, 1e-6}, {1, 1.48e-5}, 0.0),
+                         Vec3(0, -9.81, 0), settings, std::move(alpha), std::move(U), std::move(p));
+    model.solveHydrostaticPressure();
+    double worst = 0;
+    for (Label c = 0; c < mesh.nCells(); ++c) {
+        const double expected = mesh.cellCentres()[c].y() < 0.5 ? 9.81 * 0.5 * 999 : 0.0;
+        worst = std::max(worst, std::abs(model.pRgh()[c] - expected));
+    }
+    for (int step = 0; step < 20; ++step) model.advance(1e-3);
+    std::printf("hydrostatic initialisation: max |p_rgh - exact| %.3e Pa; max speed after 20 "
+                "steps %.3e m/s\n",
+                worst, maxSpeed(model));
+    // Exact face by face (a flat interface on a face row); 1e-6 Pa allows the solver
+    // tolerance over the 4.9 kPa range. Without it the first step accelerates the column.
+    EXPECT_LT(worst, 1e-6);
+    EXPECT_LT(maxSpeed(model), 1e-9);
+}
+
 TEST(TwoPhaseEquilibrium, UniformFlowStaysUniform)
 {
     // Water everywhere moving at 1 m/s in x through a channel with slip walls; no gravity.
