@@ -263,9 +263,12 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
                               fluids.at("air").value("kinematicViscosity", 1.48e-5)};
     const Vec3 gravity = toVec3(fluids.value("gravity", json::array({0, 0, -9.81})));
     const json solver = doc.value("solver", json::object());
+    PimpleSettings settings = pimpleSettings(solver);
+    settings.hydrostaticReference =
+        toVec3(fluids.value("hydrostaticReference", json::array({0, 0, 0})));
     model_ = std::make_unique<TwoPhasePimple>(
         *mesh_, TwoPhaseMixture(water, air, fluids.value("surfaceTension", 0.07)), gravity,
-        pimpleSettings(solver), std::move(alpha), std::move(U), std::move(pRgh));
+        std::move(settings), std::move(alpha), std::move(U), std::move(pRgh));
     if (ic.value("hydrostaticPressure", false)) {
         model_->solveHydrostaticPressure();
         log("initial pressure: hydrostatic for the initial water");

@@ -64,10 +64,24 @@ void TwoPhasePimple::updateGeometryTerms()
     for (const Vec3& k : mesh_.nonOrthCorrectionVectors()) {
         if (k.squaredNorm() > 1e-20) nonOrthogonal_ = true;
     }
+    const Vec3& x0 = settings_.hydrostaticReference;
     gh_.resize(mesh_.nCells());
-    for (Label c = 0; c < mesh_.nCells(); ++c) gh_[c] = gravity_.dot(mesh_.cellCentres()[c]);
+    for (Label c = 0; c < mesh_.nCells(); ++c) gh_[c] = gravity_.dot(mesh_.cellCentres()[c] - x0);
     ghf_.resize(mesh_.nFaces());
-    for (Label f = 0; f < mesh_.nFaces(); ++f) ghf_[f] = gravity_.dot(mesh_.faceCentres()[f]);
+    for (Label f = 0; f < mesh_.nFaces(); ++f) ghf_[f] = gravity_.dot(mesh_.faceCentres()[f] - x0);
+}
+
+ScalarList TwoPhasePimple::densityGradientNormal() const
+{
+    ScalarList g = snGrad(mesh_, rho_, rhoBoundary_);
+    if (!(settings_.laplacianCorrected && nonOrthogonal_)) return g;
+    // The same non-orthogonal correction as the p_rgh Laplacian's, so that buoyancy and
+    // pressure gradient are differenced alike on every face: ρ = ρ₂ + (ρ₁ − ρ₂) α.
+    const Scalar drho = mixture_.fluid1().density - mixture_.fluid2().density;
+    const VectorList gradAlphaFaces = interpolateCells(mesh_, gradient(alpha_));
+    const auto& k = mesh_.nonOrthCorrectionVectors();
+    for (Label f = 0; f < mesh_.nInternalFaces(); ++f) g[f] += drho * k[f].dot(gradAlphaFaces[f]);
+    return g;
 }
 
 ScalarList TwoPhasePimple::relativeFlux() const
@@ -161,7 +175,7 @@ void TwoPhasePimple::solveHydrostaticPressure()
     const auto& magS = mesh_.faceAreaMagnitudes();
     const std::vector<char> emptyFace = emptyFaceMask(mesh_);
     const ScalarList unit(mesh_.nFaces(), 1.0);
-    const ScalarList snGradRho = snGrad(mesh_, rho_, rhoBoundary_);
+    const ScalarList snGradRho = densityGradientNormal();
     ScalarList buoyancyFlux(mesh_.nFaces(), 0.0);
     for (Label f = 0; f < mesh_.nFaces(); ++f) {
         if (!emptyFace[f]) buoyancyFlux[f] = -ghf_[f] * snGradRho[f] * magS[f];
@@ -399,7 +413,7 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
 
     // Buoyancy and surface tension enter as the face flux φ_g.
     const ScalarList& stf = surfaceTensionFlux_;
-    const ScalarList snGradRho = snGrad(mesh_, rho_, rhoBoundary_);
+    const ScalarList snGradRho = densityGradientNormal();
     ScalarList phig(mesh_.nFaces(), 0.0);
     for (Label f = 0; f < mesh_.nFaces(); ++f) {
         if (emptyFace[f]) continue;
@@ -522,8 +536,14 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
             // Solve with the pressure, buoyancy and surface-tension forces of the last
             // corrector reconstructed from their face fluxes.
             const ScalarList& stf = surfaceTensionFlux_;
-            const ScalarList snGradRho = snGrad(mesh_, rho_, rhoBoundary_);
-            const ScalarList snGradP = snGrad(mesh_, pRgh_.internal(), pRgh_.boundaryValues());
+            const ScalarList snGradRho = densityGradientNormal();
+            ScalarList snGradP = snGrad(mesh_, pRgh_.internal(), pRgh_.boundaryValues());
+            if (settings_.laplacianCorrected && nonOrthogonal_) {
+                // Corrected like the buoyancy term and the pressure equation.
+                const VectorList gradP = interpolateCells(mesh_, gradient(pRgh_));
+                const auto& k = mesh_.nonOrthCorrectionVectors();
+                for (Label f = 0; f < mesh_.nInternalFaces(); ++f) snGradP[f] += k[f].dot(gradP[f]);
+            }
             const std::vector<char> emptyFace = emptyFaceMask(mesh_);
             ScalarList forceFlux(mesh_.nFaces(), 0.0);
             for (Label f = 0; f < mesh_.nFaces(); ++f) {

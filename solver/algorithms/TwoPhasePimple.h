@@ -39,6 +39,11 @@ struct PimpleSettings {
     AlphaSettings alpha;
     Label pressureReferenceCell = 0;
     Scalar pressureReferenceValue = 0;
+    // p_rgh = p − ρ g·(x − x_ref): a point on the undisturbed free surface keeps g·(x − x_ref)
+    // small at the interface, where buoyancy and pressure gradient must cancel on every face
+    // (on non-orthogonal meshes they cancel only approximately, with an error proportional
+    // to it; OpenFOAM's hRef serves the same end).
+    Vec3 hydrostaticReference = Vec3::Zero();
     // Move the mesh in every outer corrector (a body's motion sub-iterated with the flow),
     // not only in the first.
     bool moveMeshOuterCorrectors = false;
@@ -126,6 +131,7 @@ private:
     void checkFinite(const std::string& stage) const;
     void moveMesh(Scalar deltaT, int outerCorrector);
     void updateMomentumSource();
+    ScalarList densityGradientNormal() const;
     void updateGeometryTerms();
 
     const PolyMesh& mesh_;

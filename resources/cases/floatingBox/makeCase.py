@@ -62,7 +62,8 @@ case = {
                          {"name": "frontAndBack", "type": "empty", "faces": empty}]},
     "fluids": {"water": {"density": rho_water, "kinematicViscosity": 1e-6},
                "air": {"density": rho_air, "kinematicViscosity": 1.48e-5},
-               "surfaceTension": 0.07, "gravity": [0, -9.81, 0]},
+               "surfaceTension": 0.07, "gravity": [0, -9.81, 0],
+               "hydrostaticReference": [cx, depth, thickness / 2]},
     "initialConditions": {"U": [0, 0, 0], "p_rgh": 0, "hydrostaticPressure": True,
                           "alpha": {"value": 0, "regions": [{"box": {"min": [-1, -1, -1], "max": [2, depth, 1]}, "value": 1}]}},
     "boundaryConditions": {

@@ -157,3 +157,4 @@ TEST(MovingMeshFlow, TwoPhaseFieldTravelsWithATranslatingBox)
     EXPECT_LT(courant, 1e-10);
     EXPECT_NEAR(mesh.cellCentres()[0].x(), reference[0].x() + Vm.x() * time + 1.0 / 32, 1e-12);
 }
+
