@@ -281,6 +281,10 @@ public:
         model_->setMomentumSource([this](const TwoPhasePimple&) { return forces_; });
     }
 
+    // The momentum source refers to this object's forces.
+    ActuatorDiskChannel(const ActuatorDiskChannel&) = delete;
+    ActuatorDiskChannel& operator=(const ActuatorDiskChannel&) = delete;
+
     const ActuatorDiskChannelSpec& spec() const { return spec_; }
     const PolyMesh& mesh() const { return channel_.mesh; }
     const ChannelMesh& channel() const { return channel_; }
@@ -337,9 +341,10 @@ private:
 // ---- Integrals over the channel's boundary and over cross-sections (face planes x = const).
 
 // Axial momentum leaving through the boundary, sum of rho phi u_x + p S_x over every boundary
-// face [N] (slip walls carry neither flux nor axial pressure force; the viscous stress at
-// the inlet and outlet, mu du_x/dx, is below 1e-6 of it here and left out). In a steady
-// state it equals the axial force of the disk on the water.
+// face [N]. Slip walls carry neither flux nor axial pressure force; the viscous stress
+// mu du_x/dx is zero at the zero-gradient outlet and acts on the inlet's faint upstream
+// perturbation only, so it is left out. In a steady state the sum equals the axial force of
+// the disk on the water.
 inline Scalar boundaryMomentumOutflow(const TwoPhasePimple& model)
 {
     const PolyMesh& mesh = model.mesh();
@@ -511,13 +516,13 @@ struct DiskFlowFigures {
 // Disk speed: the volume flux through the disk circle r < R_P in the disk mid-plane over
 // A = pi R_P^2, the speed of one-dimensional theory (mass conservation through the disk).
 // Wake speed: in each section the streamtube that carries that same flux (the slipstream of
-// the disk), and in it the mass-weighted axial speed (momentum flux over mass flux). With
-// these means the axial momentum of the slipstream is exactly rho A u_d (u_w - U) times its
-// pressure-free part, as in the one-dimensional theory, for any radial loading; what the
-// non-uniform Hough-Ordway loading changes is only the energy relation u_d = (U + u_w)/2.
-// Annulus-by-annulus momentum theory puts that change at -0.13 % (C_T = 0.5) and -0.33 %
-// (C_T = 1) on u_d and +0.02 %, +0.10 % on the mass-weighted u_w (the local a(C_T) is
-// concave in the local loading), well inside the 5 % of the issue.
+// the disk; a circle, as the flow is nearly axisymmetric), and in it the mass-weighted
+// axial speed (momentum flux over mass flux). With these means the slipstream's momentum
+// gain is exactly rho A u_d (u_w - U) for any radial loading, as in the one-dimensional
+// theory; what the non-uniform Hough-Ordway loading changes is only the energy relation
+// u_d = (U + u_w)/2. Annulus-by-annulus momentum theory, with the local a of the local
+// loading (concave in it), puts that change at -0.13 % (C_T = 0.5) and -0.33 % (C_T = 1) on
+// u_d and +0.02 %, +0.10 % on the mass-weighted u_w: well inside the issue's 5 %.
 inline DiskFlowFigures measureDiskFlow(const ActuatorDiskChannel& c,
                                        const std::vector<Scalar>& wakeStations)
 {
@@ -562,10 +567,12 @@ inline void printDiskFlowFigures(const ActuatorDiskChannel& c, const SteadyRun& 
     const ActuatorDiskChannelSpec& s = c.spec();
     const Scalar U = s.inflowSpeed;
     std::printf(
-        "actuator disk channel: C_T %.2f, %d cells (h = %.4f m = R_P/%.2f, Delta = %d "
-        "cells), channel %.1f R_P square (A/A_c = %.4f), %.1f R_P up, %.1f R_P down\n",
-        s.thrustCoefficient, c.mesh().nCells(), s.cellSize(), s.tipRadius / s.cellSize(),
-        s.thicknessCells, 2 * s.halfWidth, s.blockage(), s.upstream, s.downstream);
+        "actuator disk channel: C_T %.2f, Q/(T R_P) %.2f, %d cells (%d across R_P - R_H, "
+        "h = %.4f m = R_P/%.2f, Delta = %d cells), channel %.1f R_P square (A/A_c = %.4f), "
+        "%.1f R_P up, %.1f R_P down\n",
+        s.thrustCoefficient, s.torquePerThrustRadius, c.mesh().nCells(), s.cellsAcrossBlade,
+        s.cellSize(), s.tipRadius / s.cellSize(), s.thicknessCells, 2 * s.halfWidth, s.blockage(),
+        s.upstream, s.downstream);
     std::printf(
         "  run: %d steps of %.4f s (Co %.2f), %s, last max|dU|/U %.2e (tolerance %.1e), "
         "continuity %.2e, %.1f s\n",

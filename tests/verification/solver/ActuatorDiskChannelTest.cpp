@@ -1,7 +1,7 @@
 // Coarse actuator disk in a slip-wall channel (issue 7): the CI version of the momentum-theory
 // validation (tests/validation/solver/ActuatorDiskMomentumTheoryTest.cpp, same case and
-// definitions, tests/support/ActuatorDiskChannel.h). 2.5 cells across R_P - R_H, a 6 R_P
-// square channel (blockage 8.7 %, in the theory), C_T = 1, Q = 0.2 T R_P; about 1 s.
+// definitions, tests/support/ActuatorDiskChannel.h). 2 cells across R_P - R_H (h = R_P/2.5),
+// a 6 R_P square channel (blockage 8.7 %, in the theory), C_T = 1, Q = 0.2 T R_P; about 1 s.
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -47,18 +47,18 @@ TEST(ActuatorDiskChannel, CoarseDiskConservesMomentumAndMeetsMomentumTheory)
     EXPECT_NEAR(f.depositedAxialForce / f.thrust, 1.0, 1e-5);
 
     // The disk speed is the flux through the disk, set by the pressure field of the whole
-    // channel: within the issue's 5 % already here (measured -1.4 %; -0.8 % at 7.5 cells
-    // across the blade in an 8 R_P channel).
+    // channel: within the issue's 5 % already here (measured -1.4 %; -0.7 % with 8 cells
+    // across the blade in the validation case).
     EXPECT_NEAR(f.diskVelocity / f.theory.diskVelocity, 1.0, 0.05);
     // Angular momentum is conserved by the equations but not exactly by the scheme
-    // (numerical diffusion of the swirl on 2.5 cells per blade); 2 R_P behind the disk it is
-    // within the issue's 5 % (measured -2.2 %; -0.2 % at 7.5 cells across the blade).
+    // (numerical diffusion of the swirl on 2 cells across the blade); 2 R_P behind the disk
+    // it is within the issue's 5 % (measured -2.2 %; -0.14 % with 8 cells across the blade).
     const WakeStation& nearWake = f.wake[0];
     EXPECT_NEAR(nearWake.angularMomentumFlux / (std::copysign(1.0, f.depositedTorque) * f.torque),
                 1.0, 0.05);
     // The far-wake speed needs resolution: its deficit falls with the cell size (measured
-    // -5.1 % here, -0.9 % at 7.5 cells across the blade in an 8 R_P channel), so this mesh
-    // gets a looser 8 %, which still catches a doubled error.
+    // -5.1 % here, -0.9 % with 6 and -0.5 % with 8 cells across the blade in an 8 R_P
+    // channel), so this mesh gets a looser 8 %, which still catches a doubled error.
     const WakeStation& farWake = f.wake[1];
     EXPECT_NEAR(farWake.velocity / f.theory.wakeVelocity, 1.0, 0.08);
 }
