@@ -39,8 +39,11 @@ PatchForces RigidBodyCoupling::fluidLoad() const
 {
     const ScalarList alphaB = flow_.alpha().boundaryValues();
     const ScalarList rhoB = flow_.mixture().density(alphaB);
-    const ScalarList pB =
-        boundaryStaticPressure(mesh_, flow_.pRgh().boundaryValues(), rhoB, flow_.gravity());
+    // p_rgh is relative to the flow's hydrostatic reference point: p = p_rgh + ρ g·(x − x_ref).
+    ScalarList pRghB = flow_.pRgh().boundaryValues();
+    const Scalar ghRef = flow_.gravity().dot(flow_.settings().hydrostaticReference);
+    for (std::size_t i = 0; i < pRghB.size(); ++i) pRghB[i] -= rhoB[i] * ghRef;
+    const ScalarList pB = boundaryStaticPressure(mesh_, pRghB, rhoB, flow_.gravity());
     const ScalarList muB = flow_.mixture().dynamicViscosity(alphaB);
     const BoundaryFlow boundary{pB, muB, flow_.U().internal(), flow_.U().boundaryValues()};
     ForceSettings forceSettings;

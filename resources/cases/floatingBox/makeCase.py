@@ -75,7 +75,7 @@ case = {
     "motion": {"patches": ["box"], "mass": mass, "centreOfMass": [cx, cy, thickness / 2],
                "radiiOfGyration": [0.04, 0.04, 0.04], "freeDOFs": ["heave"],
                "integrator": "crankNicolson", "accelerationRelaxation": 0.5,
-               "meshMotion": {"mode": "laplacian", "diffusivity": "inverseDistance"}},
+               "meshMotion": {"mode": "laplacian", "diffusivity": "inverseDistance", "slipPatches": ["walls"]}},
     "solver": {"endTime": 2.0, "deltaT": 0.001, "adjustTimeStep": True, "maxCo": 0.5, "maxAlphaCo": 0.5,
                "maxDeltaT": 0.005, "nOuterCorrectors": 3, "nCorrectors": 2, "momentumPredictor": True,
                "threads": 1},

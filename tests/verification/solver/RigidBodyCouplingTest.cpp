@@ -34,7 +34,7 @@ struct Tank {
 };
 
 // Water below `waterline` at rest in hydrostatic balance (p_rgh piecewise constant with
-// p_rgh = 0 at the open top, gravity −y).
+// p_rgh = 0 at the open top, gravity −y); solved, not set, when the reference is used.
 TwoPhasePimple makeFlow(const PolyMesh& mesh, Scalar waterline)
 {
     VolScalarField alpha("alpha", mesh, 0.0);
@@ -43,7 +43,7 @@ TwoPhasePimple makeFlow(const PolyMesh& mesh, Scalar waterline)
     for (Label c = 0; c < mesh.nCells(); ++c) {
         if (mesh.cellCentres()[c].y() < waterline) {
             alpha[c] = 1;
-            p[c] = g * waterline * (rhoWater - rhoAir);
+            p[c] = g * waterline * (rhoWater - rhoAir);  // reference at y = 0
         }
     }
     const Label body = mesh.findPatch("body"), walls = mesh.findPatch("walls"),
@@ -62,6 +62,8 @@ TwoPhasePimple makeFlow(const PolyMesh& mesh, Scalar waterline)
     settings.nOuterCorrectors = 3;
     settings.moveMeshOuterCorrectors = true;
     settings.momentumPredictor = true;
+    // p_rgh relative to the waterline, so the load on the body must add ρ g·x_ref back.
+    if (waterline > 0) settings.hydrostaticReference = Vec3(0, waterline, 0);
     return TwoPhasePimple(mesh, TwoPhaseMixture({rhoWater, 1e-6}, {rhoAir, 1.48e-5}, 0.0),
                           Vec3(0, -g, 0), settings, std::move(alpha), std::move(U), std::move(p));
 }
@@ -130,6 +132,7 @@ TEST(RigidBodyCoupling, HalfDensityBoxFloatsAtRestAtItsHalfDraft)
     Tank tank;
     const Vec3 centre = tank.bodyCentre();
     TwoPhasePimple flow = makeFlow(tank.mesh, centre.y());  // waterline at mid-height
+    flow.solveHydrostaticPressure();  // p_rgh for the reference point at the waterline
     // Equilibrium: the body displaces half its volume of water and half of air.
     RigidBody body = makeBody(tank, 0.5 * (rhoWater + rhoAir));
     const MeshMotion motion(tank.mesh, laplacianMotion());
