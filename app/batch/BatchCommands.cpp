@@ -177,7 +177,7 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
     if (figures) {
         for (const auto& figure : caseFigures) {
             const std::string kind = figure.value("kind", "slice");
-            if (kind == "timeSeries" || kind == "comparison") continue;
+            if (kind != "slice" && kind != "freeSurface") continue;  // plots: at the end
             const double every = figure.value("every", 0.0);
             if (every <= 0) continue;
             run->simulation().addCallback(
@@ -208,7 +208,9 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
     if (figures) {
         for (const auto& figure : caseFigures) {
             const std::string kind = figure.value("kind", "slice");
-            if (kind == "timeSeries") drawFigure(figure, run->simulation().time(), true);
+            // Plots of the monitors (comparisons are drawn by `render` with their data).
+            const bool plot = kind != "slice" && kind != "freeSurface" && kind != "comparison";
+            if (plot) drawFigure(figure, run->simulation().time(), true);
         }
     }
     std::ostringstream done;

@@ -98,10 +98,12 @@ PreparedPanel prepare(const ChartPanel& panel)
 
 vtkSmartPointer<vtkTable> seriesTable(const Series& series)
 {
+    // Fixed column names: vtkPlot finds its columns by name, so a series called "x" (the
+    // x position of a body) must not share the abscissa's. The legend uses the plot label.
     vtkNew<vtkDoubleArray> x;
-    x->SetName("x");
+    x->SetName("abscissa");
     vtkNew<vtkDoubleArray> y;
-    y->SetName(series.name.empty() ? "y" : series.name.c_str());
+    y->SetName("ordinate");
     for (std::size_t i = 0; i < series.x.size(); ++i) {
         x->InsertNextValue(series.x[i]);
         y->InsertNextValue(series.y[i]);
