@@ -13,6 +13,7 @@
 #include "io/setup/MeshFromCase.h"
 #include "io/setup/MonitorWriter.h"
 #include "io/setup/MotionFromCase.h"
+#include "io/setup/PropulsionFromCase.h"
 #include "solver/mesh/MeshCheck.h"
 
 namespace keelson {
@@ -293,6 +294,13 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
             std::to_string(body_->properties().mass()) + " kg, mesh " +
             toString(body.meshMotion.mode));
     }
+    if (doc.contains("propulsion")) {
+        propulsion_ = std::make_unique<CasePropulsion>(
+            diskSpecificationsFromCase(doc.at("propulsion"), water.density, caseFile), *model_,
+            coupling_ ? &coupling_->body() : nullptr, caseFile);
+        propulsion_->install(*model_);
+        for (const std::string& line : propulsion_->describe()) log(line);
+    }
     simulation_ = std::make_unique<Simulation>(*model_, timeControls(solver));
 
     // Outputs.
@@ -330,11 +338,20 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
     addLines("fronts", LineMonitor::Kind::Front);
     std::vector<std::string> residuals = {"p_rgh"};
     if (model_->settings().momentumPredictor) residuals.insert(residuals.begin(), "U");
-    MonitorWriter::ExtraColumns bodyColumns;
-    if (coupling_) bodyColumns = [this] { return bodyMonitorValues(*coupling_); };
+    MonitorWriter::ExtraColumns extraColumns;
+    if (coupling_ || propulsion_) {
+        extraColumns = [this] {
+            std::vector<std::pair<std::string, Scalar>> values;
+            if (coupling_) values = bodyMonitorValues(*coupling_);
+            if (propulsion_) {
+                for (auto& value : propulsion_->monitorValues()) values.push_back(std::move(value));
+            }
+            return values;
+        };
+    }
     monitors_ = std::make_unique<MonitorWriter>(results::monitorsFile(resultsDirectory_),
                                                 std::move(probes), std::move(lines), residuals,
-                                                std::move(bodyColumns));
+                                                std::move(extraColumns));
     simulation_->addCallback("monitors", Schedule::everyStep(),
                              [this](const Simulation&, const StepReport& r) {
                                  monitors_->write(*model_, r);

@@ -18,6 +18,7 @@
 
 namespace keelson {
 
+class CasePropulsion;
 class MonitorWriter;
 class MeshMotion;
 class RigidBody;
@@ -57,6 +58,8 @@ public:
     Simulation& simulation() { return *simulation_; }
     // The moving body of a case with a "motion" section, or null.
     const RigidBodyCoupling* bodyCoupling() const { return coupling_.get(); }
+    // The actuator disks of a case with a "propulsion" section, or null.
+    const CasePropulsion* propulsion() const { return propulsion_.get(); }
     const std::filesystem::path& resultsDirectory() const { return resultsDirectory_; }
     std::filesystem::path monitorsFile() const;
     std::filesystem::path fieldsCollection() const;  // the .pvd
@@ -72,6 +75,7 @@ private:
     std::unique_ptr<RigidBody> body_;
     std::unique_ptr<MeshMotion> meshMotion_;
     std::unique_ptr<RigidBodyCoupling> coupling_;
+    std::unique_ptr<CasePropulsion> propulsion_;
     std::unique_ptr<Simulation> simulation_;
     std::filesystem::path resultsDirectory_;
     std::unique_ptr<MonitorWriter> monitors_;
