@@ -319,7 +319,7 @@ std::vector<std::string> CasePropulsion::describe() const
               << table.maxAdvanceRatio() << " (" << table.advanceRatios().size() << " rows"
               << (table.extrapolationAllowed() ? ", extrapolated" : "") << "), D "
               << spec.diameter << " m, n " << spec.revolutionsPerSecond << " 1/s; initial U_a "
-              << state->advanceSpeed << " m/s, J " << *state->load.advanceRatio << ": ";
+              << state->advanceSpeed + 0.0 << " m/s, J " << *state->load.advanceRatio + 0.0 << ": ";
         } else {
             s << "prescribed ";
         }

@@ -125,7 +125,7 @@ case = {
                "pressure": {"tolerance": 1e-8, "relTol": 0.01, "finalTolerance": 1e-9},
                "threads": 1},
     "output": {"writeInterval": 0.5, "directory": "results"},
-    "monitors": {"probes": [{"name": "wake", "location": [0.6, 0, 0], "fields": ["U", "p"]},
+    "monitors": {"probes": [{"name": "wake", "location": [0.6, 0.06, 0], "fields": ["U", "p"]},
                             {"name": "disk", "location": [0, 0.06, 0], "fields": ["U", "p"]}],
                  "waterVolume": False},
 }
