@@ -300,6 +300,21 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
             coupling_ ? &coupling_->body() : nullptr, caseFile);
         propulsion_->install(*model_);
         for (const std::string& line : propulsion_->describe()) log(line);
+        if (coupling_) {
+            // The propellers on the body push it: the reaction of their body force.
+            coupling_->addLoad([this](const RigidBody& body) {
+                RigidBodyLoad load;
+                for (std::size_t i = 0; i < propulsion_->size(); ++i) {
+                    if (propulsion_->specification(i).frame != DiskFrame::Body) continue;
+                    const PropellerReaction r = propulsion_->disk(i).reactionOnBody(
+                        propulsion_->load(i).thrust, propulsion_->load(i).torque,
+                        body.state().position);
+                    load += RigidBodyLoad{r.force, r.moment};
+                }
+                return load;
+            });
+            log("propulsion: the body-frame disks' thrust and torque act on the body");
+        }
     }
     simulation_ = std::make_unique<Simulation>(*model_, timeControls(solver));
 

@@ -30,9 +30,27 @@ RigidBodyCoupling::RigidBodyCoupling(PolyMesh& mesh, TwoPhasePimple& flow, Rigid
     }
     setWallVelocities();
     lastLoad_ = fluidLoad();
-    body_.setExternalLoad(lastLoad_.total());
+    lastTotal_ = lastLoad_.total();
+    body_.setExternalLoad(lastTotal_);
     flow_.setMeshMover(
         [this](Scalar deltaT, int outerCorrector) { return moveBody(deltaT, outerCorrector); });
+}
+
+void RigidBodyCoupling::addLoad(ExtraLoad load)
+{
+    if (body_.stepInProgress()) {
+        throw std::logic_error("coupling: loads are added before the run, not during a step");
+    }
+    extraLoads_.push_back(std::move(load));
+    lastTotal_ = totalLoad();
+    body_.setExternalLoad(lastTotal_);
+}
+
+RigidBodyLoad RigidBodyCoupling::totalLoad() const
+{
+    RigidBodyLoad total = fluidLoad().total();
+    for (const ExtraLoad& extra : extraLoads_) total += extra(body_);
+    return total;
 }
 
 PatchForces RigidBodyCoupling::fluidLoad() const
@@ -72,7 +90,7 @@ ScalarList RigidBodyCoupling::moveBody(Scalar deltaT, int outerCorrector)
     // A step taken by flow.advance() alone is accepted when the next one starts.
     if (outerCorrector == 0) finishStep();
     // The latest estimate of the load at the end of the step (see the header).
-    const RigidBodyLoad load = outerCorrector == 0 ? lastLoad_.total() : fluidLoad().total();
+    const RigidBodyLoad load = outerCorrector == 0 ? lastTotal_ : totalLoad();
     body_.update(load, deltaT);
     const MeshMotionResult moved = motion_.pointsFor(bodyPoseOf(body_));
     meshQuality_ = moved.quality;
@@ -94,6 +112,7 @@ void RigidBodyCoupling::finishStep()
     if (!body_.stepInProgress()) return;
     body_.commit();
     lastLoad_ = fluidLoad();
+    lastTotal_ = totalLoad();
 }
 
 }  // namespace keelson

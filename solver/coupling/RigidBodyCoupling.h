@@ -22,6 +22,7 @@
 // before the mesh is moved) or a non-finite solution propagates out of advance(); the
 // caller keeps its last written state.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,14 @@ public:
     PatchForces fluidLoad() const;
     // The load at the end of the last step (or at the start), as handed to the body next.
     const PatchForces& lastLoad() const { return lastLoad_; }
+
+    // A further load on the body besides the fluid's on its patches, e.g. the reaction of a
+    // propeller modelled as an actuator disk: earth axes, moment about the body's present
+    // centre of rotation, evaluated with the fluid load (every outer corrector).
+    using ExtraLoad = std::function<RigidBodyLoad(const RigidBody&)>;
+    void addLoad(ExtraLoad load);
+    // Fluid load plus the extra loads, as the body gets it.
+    RigidBodyLoad totalLoad() const;
     // Quality of the mesh after its last move.
     const MeshMotionQuality& meshQuality() const { return meshQuality_; }
     int outerCorrectorsOfLastStep() const { return outerCorrectors_; }
@@ -72,6 +81,8 @@ private:
     RigidBodyCouplingSettings settings_;
     LabelList bodyPatches_;
     PatchForces lastLoad_;
+    RigidBodyLoad lastTotal_;
+    std::vector<ExtraLoad> extraLoads_;
     MeshMotionQuality meshQuality_;
     int outerCorrectors_ = 0;
 };

@@ -158,3 +158,31 @@ TEST(RigidBodyCoupling, HalfDensityBoxFloatsAtRestAtItsHalfDraft)
     // the half height).
     EXPECT_LT(worst, 0.01 * halfHeight);
 }
+
+TEST(RigidBodyCoupling, AnExtraLoadActsOnTheBody)
+{
+    // The falling box of the first test held up by an extra load equal to its weight less
+    // the air's buoyancy: it must stay where it is (the route a propeller's thrust takes).
+    Tank tank;
+    TwoPhasePimple flow = makeFlow(tank.mesh, -1.0);
+    const Scalar density = 500;
+    RigidBody body = makeBody(tank, density);
+    const MeshMotion motion(tank.mesh, laplacianMotion());
+    RigidBodyCoupling coupling(tank.mesh, flow, body, motion, {.bodyPatches = {"body"}});
+    const Scalar support = body.properties().mass() * g * (1 - rhoAir / density);
+    int calls = 0;
+    coupling.addLoad([&](const RigidBody&) {
+        ++calls;
+        return RigidBodyLoad{Vec3(0, support, 0), Vec3::Zero()};
+    });
+    const Scalar y0 = body.state().position.y();
+    for (int step = 0; step < 30; ++step) coupling.advance(0.005);
+    const Scalar drift = std::abs(body.state().position.y() - y0);
+    std::printf("held by an extra load: drift %.3e m in 0.15 s (free fall 0.110 m), %d "
+                "evaluations\n",
+                drift, calls);
+    // Against the 0.11 m of free fall: 0.1 % leaves room for the air's drag and the
+    // discrete buoyancy, both of order ρ_air/ρ_body of the weight.
+    EXPECT_LT(drift, 1e-3 * 0.110142);
+    EXPECT_GE(calls, 30 * 3);  // with the fluid load, every outer corrector
+}
