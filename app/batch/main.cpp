@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/batch/BatchCommands.h"
+#include "app/batch/HydrostaticsCommand.h"
 
 namespace {
 
@@ -26,6 +27,13 @@ const char* kUsage =
     "        comparison; see the README for every key).\n"
     "  check CASE.json\n"
     "        Validate a case file and build its mesh; prints a summary.\n"
+    "  hydrostatics CASE.json [--drafts FROM:TO:STEP] [--output FILE.csv] [--hull NAME]\n"
+    "        [--trim DEG] [--heel DEG] [--kg M] [--mass KG --lcg M]\n"
+    "        Hydrostatic table of the hull in /geometry/surfaces (the surface named hull,\n"
+    "        or the only one) against the draft above the keel [m] (default: ten drafts\n"
+    "        up to the hull's depth), as CSV (default CASE-NAME-hydrostatics.csv next to\n"
+    "        the case). Trim bow down +, heel starboard down +; --kg (G above the keel)\n"
+    "        adds GM; with --mass, --lcg (x of G) and --kg also the floating draft and trim.\n"
     "\n"
     "Options:\n"
     "  --help       this text\n"
@@ -43,6 +51,8 @@ const char* kUsage =
     "  12  the case cannot be set up (mesh, patches, conditions)\n"
     "  13  the run diverged (the last good written state is kept)\n"
     "  14  a figure could not be drawn (e.g. no OSMesa context)\n"
+    "  15  a surface file cannot be imported    16 the hull is not closed\n"
+    "  17  no free-floating equilibrium (the hull sinks, or no convergence)\n"
     "  130 interrupted (SIGINT/SIGTERM); the state at the stop is written\n";
 
 std::atomic<bool> gStop{false};
@@ -74,6 +84,7 @@ int main(int argc, char** argv)
         if (command == "run") return keelson::batch::runCommand(args, gStop);
         if (command == "render") return keelson::batch::renderCommand(args);
         if (command == "check") return keelson::batch::checkCommand(args);
+        if (command == "hydrostatics") return keelson::batch::hydrostaticsCommand(args);
     } catch (const keelson::batch::UsageError& e) {
         std::fprintf(stderr, "keelson-batch %s: %s\n(keelson-batch --help lists the options)\n",
                      command.c_str(), e.what());

@@ -25,3 +25,16 @@ keelson_cli_test(motionUnknownPatch 10 "motionUnknownPatch.json:[^/]*/motion/pat
 keelson_cli_test(floatingBoxShortRun 0 "motion: translation free along earth y" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/floatingBox/floatingBox.json --end-time 0.004 --results ${work}/floatingBoxShortRun)
 keelson_cli_test(diskHubBeyondTip 10 "diskHubBeyondTip.json: /propulsion/actuatorDisks/0/tipRadius: 0.1 is not beyond hubRadius 0.12" ${batch} run ${cases}/diskHubBeyondTip.json --results ${work}/diskHubBeyondTip)
 keelson_cli_test(actuatorDiskChannelShortRun 0 "actuator disk propeller: prescribed T 7.854 N, Q 0.1571 N m; [0-9]+ cells, 100 % of T and 100 % of Q inside the mesh; earth frame" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/actuatorDiskChannel/actuatorDiskChannel.json --end-time 0.2 --results ${work}/actuatorDiskChannelShortRun)
+# keelson-batch hydrostatics on a 2 m x 1 m x 1 m box (keel z = 0, fresh water 1000 kg/m^3):
+# at draft T the exact values are V = 2 T m^3, A_wp = 2 m^2, S = 2 + 6 T m^2, C_b = C_wp = 1,
+# BM_T = (L B^3/12)/V = 1/(12 T) m; at T = 0.5 m: V = 1, mass 1000 kg, VCB 0.25, S = 5,
+# BM_T = 0.166667, BM_L = (B L^3/12)/V = 0.666667, KM_T = 0.416667 (printed to 6 digits).
+# Free floating with m = 1000 kg, LCG = 0.1 m, KG = 0.3 m: the wall-sided box keeps V = L B T
+# at the station x = 0 (T = 0.5 m), and B lies on the vertical through G when, with t = tan(trim),
+# LCG = t (BM_L + T/2 - KG) + t^3 BM_L/2 (x_B = t BM_L, z_B = T/2 + t^2 BM_L/2): trim 9.08749 deg.
+keelson_cli_test(hydrostaticsBox 0 " 0\\.5 +1 +1000 +0 +0\\.25 +2 +0 +5 +1 +1 +1 +1 +0\\.166667 +0\\.666667 +0\\.416667 *.*equilibrium for mass 1000 kg.*: draft 0\\.5 m at x = 0 m, trim 9\\.08749 deg.*hydrostatics: .*hydrostaticsBox\\.csv" ${batch} hydrostatics ${cases}/hydrostaticsBox.json --drafts 0.25:1:0.25 --mass 1000 --lcg 0.1 --kg 0.3 --output ${work}/hydrostaticsBox.csv)
+keelson_cli_test(hydrostaticsOpenHull 16 "hydrostaticsOpenHull.json: /geometry/surfaces/0 \\(boxOpenTop.stl\\): hydrostatics of 'hull' need a closed surface \\(a volume\\), but it has 4 open edges" ${batch} hydrostatics ${cases}/hydrostaticsOpenHull.json --output ${work}/hydrostaticsOpenHull.csv)
+keelson_cli_test(hydrostaticsNoGeometry 5 "hydrostaticsNoGeometry.json: /geometry: no geometry section" ${batch} hydrostatics ${cases}/hydrostaticsNoGeometry.json)
+keelson_cli_test(hydrostaticsDraftAboveHull 8 "hydrostaticsBox.json: --drafts 0.5:2:0.5: the drafts must lie above the keel \\(> 0 m\\) and within the hull's depth 1 m" ${batch} hydrostatics ${cases}/hydrostaticsBox.json --drafts 0.5:2:0.5 --output ${work}/hydrostaticsDraftAboveHull.csv)
+keelson_cli_test(hydrostaticsMissingSurface 2 "hydrostaticsMissingSurface.json: /geometry/surfaces/1/file: surface file .*no-such-hull.stl does not exist" ${batch} hydrostatics ${cases}/hydrostaticsMissingSurface.json)
+keelson_cli_test(hydrostaticsBoxSinks 17 "hydrostaticsBox.json: free-floating equilibrium: .*the mass 3000 kg is not less than the buoyancy of the fully submerged hull \\(2000 kg" ${batch} hydrostatics ${cases}/hydrostaticsBox.json --mass 3000 --lcg 0 --kg 0.3 --output ${work}/hydrostaticsBoxSinks.csv)
