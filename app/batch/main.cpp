@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/ProcessMemory.h"
 #include "app/batch/BatchCommands.h"
 #include "app/batch/HydrostaticsCommand.h"
 
@@ -63,6 +64,7 @@ void onSignal(int) { gStop.store(true); }
 
 int main(int argc, char** argv)
 {
+    keelson::app::keepFreedMemoryForReuse();
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty()) {
         std::fputs(kUsage, stderr);

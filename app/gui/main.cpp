@@ -6,10 +6,12 @@
 #include <QSurfaceFormat>
 #include <QVTKOpenGLNativeWidget.h>
 
+#include "app/ProcessMemory.h"
 #include "gui/MainWindow.h"
 
 int main(int argc, char** argv)
 {
+    keelson::app::keepFreedMemoryForReuse();
     // VTK's widget needs its OpenGL format before the application exists (DESIGN.md).
     QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
     QApplication app(argc, argv);

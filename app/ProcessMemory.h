@@ -1,0 +1,21 @@
+#pragma once
+// Memory settings of the Keelson processes. The solver builds many temporary arrays of a
+// mesh's size each step (fluxes, gradients, interpolates). glibc serves an allocation of
+// 128 KB or more with a fresh mmap and unmaps it on free, so every such array page-faults
+// its memory in again and the kernel zeroes it: on the 36,288-cell dam break that was
+// 470,000 page faults in 28 steps and 60 % of the run time. Keeping freed memory in the
+// heap for reuse removes them (25,000 faults; the run 2.6 times faster).
+#include <malloc.h>
+
+namespace keelson::app {
+
+inline void keepFreedMemoryForReuse()
+{
+    // Largest threshold glibc accepts on 64-bit systems (32 MB): arrays below it come from
+    // the heap; the heap is trimmed only when 1 GB lies free at its top.
+    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+    mallopt(M_TOP_PAD, 64 * 1024 * 1024);
+}
+
+}  // namespace keelson::app
