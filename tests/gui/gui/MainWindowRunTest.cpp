@@ -6,7 +6,8 @@
 // stayed responsive during the run (its latency is printed).
 //
 // KEELSON_GUI_TEST_STEPS sets the number of steps (default 40) and KEELSON_SCREENSHOT the
-// file name, to make the README's screenshot from a later moment of the same run.
+// file name, to make the README's screenshot from a later moment of the same run;
+// KEELSON_GUI_TEST_CASE runs another case (KEELSON_GUI_TEST_PATCH: the patch to select).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,7 +108,12 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
                                (shotName != nullptr ? shotName : "keelson-main-window.png");
 
     MainWindow window;
-    window.newCase(false);
+    // KEELSON_GUI_TEST_CASE opens another case instead of the default one (by hand, e.g. to
+    // look at a moving body's live plots).
+    const char* caseFile = std::getenv("KEELSON_GUI_TEST_CASE");
+    if (caseFile == nullptr || !window.openCase(QString::fromLocal8Bit(caseFile), false)) {
+        window.newCase(false);
+    }
     window.resize(1600, 1000);
     window.show();
     // Before a run the view shows the case as it will start: the mesh and the initial water.
@@ -118,8 +124,10 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
 
     // Choosing a patch in the tree shows it in the 3D view; the boundary-condition table is
     // on show during the run (and in the screenshot).
-    ASSERT_TRUE(window.caseTree()->selectPatch("lowerWall"));
-    EXPECT_EQ(window.sceneView()->highlightedPatch(), "lowerWall");
+    const char* patchEnv = std::getenv("KEELSON_GUI_TEST_PATCH");
+    const std::string patch = patchEnv != nullptr ? patchEnv : "lowerWall";
+    ASSERT_TRUE(window.caseTree()->selectPatch(patch));
+    EXPECT_EQ(window.sceneView()->highlightedPatch().toStdString(), patch);
     ASSERT_TRUE(window.caseTree()->selectPointer("/boundaryConditions"));
     QStringList log;
     QObject::connect(&window.runController(), &RunController::logLine, [&](const QString& l) { log << l; });
