@@ -6,6 +6,7 @@
 #include "io/openfoam/PolyMeshReader.h"
 #include "io/setup/CaseRun.h"
 #include "solver/mesh/BlockMesher.h"
+#include "solver/mesh/BodyInTankMesh.h"
 
 namespace keelson {
 
@@ -46,6 +47,43 @@ BlockMeshDescription blockDescription(const nlohmann::json& mesh)
     return d;
 }
 
+Vec3 vec3(const nlohmann::json& j)
+{
+    return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>());
+}
+
+SphereInTankSettings sphereInTank(const nlohmann::json& mesh)
+{
+    SphereInTankSettings s;
+    s.radius = mesh.at("radius").get<double>();
+    s.centre = vec3(mesh.at("centre"));
+    s.cubeHalfWidth = mesh.value("cubeHalfWidth", 1.6 * s.radius);
+    s.tankMin = vec3(mesh.at("tankMin"));
+    s.tankMax = vec3(mesh.at("tankMax"));
+    s.nTangential = mesh.value("tangentialCells", s.nTangential);
+    s.nRadial = mesh.value("radialCells", s.nRadial);
+    s.radialExpansion = mesh.value("radialExpansion", s.radialExpansion);
+    const std::string domain = mesh.value("domain", "full");
+    s.domain = domain == "quarter" ? SphereInTankSettings::Domain::Quarter
+               : domain == "half"  ? SphereInTankSettings::Domain::Half
+                                   : SphereInTankSettings::Domain::Full;
+    s.bodyPatchName = mesh.value("bodyPatch", s.bodyPatchName);
+    const char* sides[] = {"xMin", "xMax", "yMin", "yMax", "zMin", "zMax"};
+    const nlohmann::json walls = mesh.value("walls", nlohmann::json::object());
+    for (int i = 0; i < 6; ++i) {
+        if (!walls.contains(sides[i])) continue;
+        const nlohmann::json& w = walls.at(sides[i]);
+        TankWall& wall = s.walls[i];
+        wall.patchName = w.value("patch", wall.patchName);
+        if (w.contains("type")) {
+            wall.patchType = w.at("type") == "patch" ? PatchType::Patch : PatchType::Wall;
+        }
+        wall.cells = w.value("cells", wall.cells);
+        wall.expansion = w.value("expansion", wall.expansion);
+    }
+    return s;
+}
+
 }  // namespace
 
 PolyMesh meshFromCase(const nlohmann::json& mesh, const std::filesystem::path& caseFile)
@@ -53,6 +91,7 @@ PolyMesh meshFromCase(const nlohmann::json& mesh, const std::filesystem::path& c
     const std::string type = mesh.value("type", "blocks");
     try {
         if (type == "blocks") return generateBlockMesh(blockDescription(mesh));
+        if (type == "sphereInTank") return generateSphereInTankMesh(sphereInTank(mesh));
         if (type == "openfoam") {
             const std::filesystem::path dir =
                 resolveCasePath(caseFile, mesh.at("path").get<std::string>());
