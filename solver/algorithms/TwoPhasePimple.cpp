@@ -387,11 +387,20 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     VectorList HbyA(mesh_.nCells());
     for (Label c = 0; c < mesh_.nCells(); ++c) HbyA[c] = rAU[c] * H[c];
     VectorList HbyAFaces = interpolateCells(mesh_, HbyA);
+    // On slip and symmetry patches only the normal component is prescribed (zero): HbyA
+    // loses it there, so no flux crosses them whatever the pressure condition is.
     for (std::size_t pi = 0; pi < mesh_.patches().size(); ++pi) {
         const Patch& patch = mesh_.patches()[pi];
-        const bool fixed = U_.condition(static_cast<Label>(pi))->fixesValue();
+        const BoundaryCondition<Vec3>* condition = U_.condition(static_cast<Label>(pi));
+        const bool fixed = condition->fixesValue();
+        const bool slip = dynamic_cast<const SlipCondition*>(condition) != nullptr;
         for (Label f = patch.start; f < patch.start + patch.size; ++f) {
-            if (fixed) HbyAFaces[f] = U_.boundaryValue(f);
+            if (fixed) {
+                HbyAFaces[f] = U_.boundaryValue(f);
+            } else if (slip) {
+                const Vec3 n = S[f] / magS[f];
+                HbyAFaces[f] -= n * n.dot(HbyAFaces[f]);
+            }
         }
     }
     ScalarList phiHbyA = faceFlux(mesh_, HbyAFaces);

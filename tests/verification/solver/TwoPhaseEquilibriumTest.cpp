@@ -132,3 +132,54 @@ TEST(TwoPhaseEquilibrium, UniformFlowStaysUniform)
     // Exact in exact arithmetic; 1e-10 m/s allows round-off and solver tolerances.
     EXPECT_LT(deviation, 1e-10);
 }
+
+TEST(TwoPhaseEquilibrium, NoFluxCrossesASymmetryPlaneWithAZeroGradientPressure)
+{
+    // Water enters on the left at 1 m/s and leaves through the top; the right side is a
+    // symmetry plane with p_rgh zeroGradient (as the case file's "symmetry" sets it). The
+    // flow turns against that plane, which must let nothing through.
+    BlockMeshDescription d;
+    d.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0),
+                  Vec3(0, 0, 0.1), Vec3(1, 0, 0.1), Vec3(1, 1, 0.1), Vec3(0, 1, 0.1)};
+    d.blocks = {{{0, 1, 2, 3, 4, 5, 6, 7}, {12, 12, 1}, {1, 1, 1}}};
+    d.patches = {{"inlet", PatchType::Patch, {{0, 4, 7, 3}}},
+                 {"top", PatchType::Patch, {{3, 7, 6, 2}}},
+                 {"symmetryPlane", PatchType::Symmetry, {{1, 2, 6, 5}}},
+                 {"bottom", PatchType::Wall, {{0, 1, 5, 4}}}};
+    d.defaultPatchName = "frontAndBack";
+    PolyMesh box = generateBlockMesh(d);
+    VolScalarField a("alpha", box, 1.0);
+    VolVectorField u("U", box, Vec3::Zero());
+    VolScalarField pr("p_rgh", box, 0.0);
+    const Label inlet = box.findPatch("inlet"), top = box.findPatch("top"),
+                sym = box.findPatch("symmetryPlane"), bottom = box.findPatch("bottom");
+    for (Label patch : {inlet, top, sym, bottom}) {
+        a.setCondition(patch, std::make_unique<ZeroGradientCondition<Scalar>>());
+    }
+    u.setCondition(inlet, std::make_unique<FixedValueCondition<Vec3>>(Vec3(1, 0, 0)));
+    pr.setCondition(inlet, std::make_unique<FixedGradientCondition>("fixedFluxPressure"));
+    u.setCondition(top, std::make_unique<ZeroGradientCondition<Vec3>>());
+    pr.setCondition(top, std::make_unique<FixedValueCondition<Scalar>>(0.0));
+    u.setCondition(sym, std::make_unique<SlipCondition>("symmetry"));
+    pr.setCondition(sym, std::make_unique<ZeroGradientCondition<Scalar>>());
+    u.setCondition(bottom, std::make_unique<SlipCondition>("slip"));
+    pr.setCondition(bottom, std::make_unique<ZeroGradientCondition<Scalar>>());
+    setEmpty(a, u, pr, box.findPatch("frontAndBack"));
+    PimpleSettings settings;
+    settings.momentumPredictor = true;
+    TwoPhasePimple model(box, TwoPhaseMixture({1000, 1e-6}, {1, 1.48e-5}, 0.0), Vec3::Zero(),
+                         settings, std::move(a), std::move(u), std::move(pr));
+    for (int step = 0; step < 10; ++step) model.advance(0.01);
+    double leak = 0, throughTop = 0;
+    for (Label patch : {sym, bottom}) {
+        const Patch& pp = box.patches()[patch];
+        for (Label f = pp.start; f < pp.start + pp.size; ++f) leak += std::abs(model.phi()[f]);
+    }
+    const Patch& pt = box.patches()[top];
+    for (Label f = pt.start; f < pt.start + pt.size; ++f) throughTop += model.phi()[f];
+    std::printf("flux through the symmetry and slip planes %.3e m3/s; out of the top %.6f m3/s "
+                "(in: 0.1)\n",
+                leak, throughTop);
+    EXPECT_LT(leak, 1e-14);                      // exactly none, up to round-off
+    EXPECT_NEAR(throughTop, 0.1, 1e-9);          // all of it leaves through the top
+}
