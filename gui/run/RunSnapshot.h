@@ -48,12 +48,15 @@ struct MeshSnapshot {
 };
 using MeshSnapshotPtr = std::shared_ptr<const MeshSnapshot>;
 
-// The cell fields at one time.
+// The cell fields at one time; on a moving mesh also where its points are then and the
+// patches at that place (empty / null on a fixed mesh, whose MeshSnapshot stays valid).
 struct FieldSnapshot {
     long step = 0;
     double time = 0;  // [s]
     ScalarList alpha, p, pRgh;
     VectorList U;
+    VectorList points;
+    vtkSmartPointer<vtkPolyData> boundary;
 };
 using FieldSnapshotPtr = std::shared_ptr<const FieldSnapshot>;
 

@@ -114,6 +114,11 @@ void RunWorker::sendSnapshot(CaseRun& run)
     snapshot->pRgh = model.pRgh().internal();
     snapshot->p = model.p();
     snapshot->U = model.U().internal();
+    if (run.bodyCoupling() != nullptr) {
+        // The mesh follows a body: the view needs the points and patches of this moment.
+        snapshot->points = run.mesh().points();
+        snapshot->boundary = results::boundaryToVtk(run.mesh());
+    }
     emit fieldsReady(std::move(snapshot));
     lastSnapshot_ = Clock::now();
     snapshotDue_ = false;

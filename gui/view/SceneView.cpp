@@ -168,7 +168,7 @@ void SceneView::showPendingFields()
         lastError_ = QString::fromStdString(e.what());
         return;
     }
-    boundary_ = mesh_->boundary;
+    boundary_ = fields->boundary ? fields->boundary : mesh_->boundary;
     hasFields_ = true;
     shownTime_ = fields->time;
     timeLabel_->setText(tr("t = %1 s").arg(fields->time, 0, 'g', 4));

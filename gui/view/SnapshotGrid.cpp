@@ -6,6 +6,7 @@
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
 
 #include "io/results/ResultsLayout.h"
@@ -52,6 +53,22 @@ vtkSmartPointer<vtkUnstructuredGrid> gridWithFields(const MeshSnapshot& mesh, co
 {
     auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
     grid->ShallowCopy(mesh.cells);
+    if (!fields.points.empty()) {
+        // A moving mesh: the same cells on the points of this moment (the snapshot's own
+        // vtkPoints, so the shared mesh keeps its own).
+        if (static_cast<vtkIdType>(fields.points.size()) != mesh.cells->GetNumberOfPoints()) {
+            throw std::invalid_argument("snapshot has " + std::to_string(fields.points.size()) +
+                                        " points for a mesh of " +
+                                        std::to_string(mesh.cells->GetNumberOfPoints()));
+        }
+        vtkNew<vtkPoints> points;
+        points->SetNumberOfPoints(static_cast<vtkIdType>(fields.points.size()));
+        for (std::size_t i = 0; i < fields.points.size(); ++i) {
+            const Vec3& x = fields.points[i];
+            points->SetPoint(static_cast<vtkIdType>(i), x.x(), x.y(), x.z());
+        }
+        grid->SetPoints(points);
+    }
     addScalars(grid, results::fieldNames::alpha, fields.alpha);
     addScalars(grid, results::fieldNames::pressure, fields.p);
     addScalars(grid, results::fieldNames::pressureRgh, fields.pRgh);
