@@ -12,6 +12,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include "io/render/DiskOutline.h"
 #include "solver/core/Types.h"
 
 class vtkPolyData;
@@ -45,6 +46,7 @@ struct MeshSnapshot {
     Vec3 gravity = Vec3(0, 0, -9.81);
     std::string caseName;
     std::string resultsDirectory;
+    std::vector<render::DiskOutline> disks;  // actuator disks to draw
 };
 using MeshSnapshotPtr = std::shared_ptr<const MeshSnapshot>;
 

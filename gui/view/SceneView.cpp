@@ -240,7 +240,10 @@ void SceneView::rebuild()
     options.sliceField = hasFields_ ? field_->currentData().toString().toStdString() : std::string();
     options.vectors = hasFields_ && vectors_->isChecked() && !options.sliceField.empty();
     options.patches = true;
-    if (mesh_) options.gravity = mesh_->gravity;
+    if (mesh_) {
+        options.gravity = mesh_->gravity;
+        options.disks = mesh_->disks;
+    }
     options.title = hasFields_ ? tr("%1 \u2014 t = %2 s").arg(caseName_).arg(shownTime_, 0, 'f', 3).toStdString()
                                : caseName_.toStdString();
     try {

@@ -1,13 +1,17 @@
 #include "io/render/RenderFigure.h"
 
+#include <fstream>
 #include <memory>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <vtkUnstructuredGrid.h>
 
 #include "io/render/Annotation.h"
+#include "io/render/CaseDisks.h"
 #include "io/render/Charts.h"
 #include "io/render/OffscreenRenderer.h"
 #include "io/render/PlotFigures.h"
@@ -19,6 +23,17 @@
 namespace keelson::render {
 
 namespace {
+
+// The actuator disks of the case the results came from (its copy in the results folder);
+// none when the copy is missing.
+std::vector<DiskOutline> caseDisks(const std::filesystem::path& resultsDir,
+                                   const std::string& caseName)
+{
+    std::ifstream in(resultsDir / (caseName + ".json"));
+    if (!in) return {};
+    const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+    return doc.is_discarded() ? std::vector<DiskOutline>{} : caseDiskOutlines(doc);
+}
 
 // The scene removes its actors when destroyed, so it must outlive the rendering.
 std::unique_ptr<Scene> drawScene(vtkRenderer* renderer, const std::filesystem::path& resultsDir,
@@ -42,6 +57,7 @@ std::unique_ptr<Scene> drawScene(vtkRenderer* renderer, const std::filesystem::p
     options.title = spec.title.empty()
                         ? reader.caseName() + " \u2014 t = " + formatTime(reader.time(index)) + " s"
                         : spec.title;
+    options.disks = caseDisks(resultsDir, reader.caseName());
     scene->setOptions(options);
     scene->build();
     CameraPreset camera = CameraPreset::Side;

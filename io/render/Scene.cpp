@@ -92,6 +92,7 @@ struct Scene::Impl {
     std::vector<vtkSmartPointer<vtkProp>> props;
     vtkSmartPointer<vtkPolyData> freeSurface;
     vtkSmartPointer<vtkPolyData> slice;
+    vtkSmartPointer<vtkPolyData> disks;
     CameraFrame frame;
     bool twoDimensional = false;
     bool hasColourBar = false;
@@ -111,6 +112,7 @@ struct Scene::Impl {
         props.clear();
         freeSurface = nullptr;
         slice = nullptr;
+        disks = nullptr;
         hasColourBar = false;
         barTitle.clear();
         barRange = {0, 0};
@@ -320,6 +322,16 @@ void Scene::build()
     }
     if (s.options.freeSurface) s.buildFreeSurface(pointAlpha, alphaName, origin, normal);
     if (s.options.patches) s.buildContext(origin, normal);
+    if (!s.options.disks.empty()) {
+        s.disks = layers::diskAnnuli(s.options.disks);
+        vtkNew<vtkPolyDataMapper> mapper;
+        mapper->SetInputData(s.disks);
+        vtkNew<vtkActor> actor;
+        actor->SetMapper(mapper);
+        actor->GetProperty()->SetColor(0.93, 0.49, 0.13);
+        actor->GetProperty()->SetOpacity(0.8);
+        s.add(actor);
+    }
     if (!s.options.title.empty()) s.add(makeTitle(s.options.title, s.imageHeight));
 }
 
@@ -350,6 +362,10 @@ vtkPolyData* Scene::freeSurface() const
 vtkPolyData* Scene::slice() const
 {
     return impl_->slice;
+}
+vtkPolyData* Scene::disks() const
+{
+    return impl_->disks;
 }
 const std::string& Scene::colourBarTitle() const
 {

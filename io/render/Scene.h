@@ -11,6 +11,7 @@
 //    arrows on a regular grid;
 //  - context: walls of the domain translucent grey, other walls (hull) opaque grey, the
 //    domain's outline; on a 2D mesh the patches' traces as lines;
+//  - propellers: each actuator disk as an orange annulus R_H <= r <= R_P in its plane;
 //  - annotations: a title, a colour bar with the field's name and unit.
 // The scene never creates a render window and includes no OpenGL context code.
 //
@@ -26,7 +27,9 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "io/render/DiskOutline.h"
 #include "io/render/SceneCamera.h"
 
 class vtkPolyData;
@@ -44,6 +47,7 @@ struct SceneOptions {
     std::optional<Vec3> sliceNormal;  // default: a 2D mesh's thickness direction, else transverse
     std::optional<Vec3> gravity;      // default: the results' "gravity", else (0, 0, -9.81)
     std::string title;
+    std::vector<DiskOutline> disks;
 };
 
 class Scene {
@@ -72,6 +76,7 @@ public:
     const CameraFrame& frame() const;
     vtkPolyData* freeSurface() const;  // null when not drawn
     vtkPolyData* slice() const;        // null when not drawn
+    vtkPolyData* disks() const;        // the annuli of all disks; null when there are none
     const std::string& colourBarTitle() const;
     std::pair<double, double> colourRange() const;
 

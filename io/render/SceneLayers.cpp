@@ -310,4 +310,37 @@ vtkSmartPointer<vtkPolyData> selectPatches(vtkPolyData* boundary, const std::vec
     return selected;
 }
 
+vtkSmartPointer<vtkPolyData> diskAnnuli(const std::vector<DiskOutline>& disks)
+{
+    constexpr int segments = 64;
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> quads;
+    for (const DiskOutline& d : disks) {
+        const Vec3 n = d.axis.normalized();
+        // Two unit vectors spanning the disk's plane.
+        const Vec3 helper = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+        const Vec3 e1 = n.cross(helper).normalized();
+        const Vec3 e2 = n.cross(e1);
+        const vtkIdType first = points->GetNumberOfPoints();
+        for (int i = 0; i < segments; ++i) {
+            const double angle = 2 * 3.14159265358979323846 * i / segments;
+            const Vec3 radial = std::cos(angle) * e1 + std::sin(angle) * e2;
+            const Vec3 inner = d.centre + d.hubRadius * radial;
+            const Vec3 outer = d.centre + d.tipRadius * radial;
+            points->InsertNextPoint(inner.x(), inner.y(), inner.z());
+            points->InsertNextPoint(outer.x(), outer.y(), outer.z());
+        }
+        for (int i = 0; i < segments; ++i) {
+            const vtkIdType a = first + 2 * i, b = first + 2 * ((i + 1) % segments);
+            const vtkIdType quad[4] = {a, a + 1, b + 1, b};
+            quads->InsertNextCell(4, quad);
+        }
+    }
+    auto annuli = vtkSmartPointer<vtkPolyData>::New();
+    annuli->SetPoints(points);
+    annuli->SetPolys(quads);
+    return annuli;
+}
+
 }  // namespace keelson::render::layers

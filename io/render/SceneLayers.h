@@ -9,6 +9,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include "io/render/DiskOutline.h"
 #include "io/render/FieldAppearance.h"
 #include "solver/core/Types.h"
 
@@ -57,6 +58,9 @@ struct PatchInfo {
     std::string name;
     std::string type;  // "wall", "patch", "symmetry", "empty", "wedge"
 };
+// The annuli of actuator disks as polygons (64 quads around each), for the scene.
+vtkSmartPointer<vtkPolyData> diskAnnuli(const std::vector<DiskOutline>& disks);
+
 std::vector<PatchInfo> patchInfo(vtkPolyData* boundary);
 
 // Which faces of the chosen patches selectPatches keeps: all, only those lying in a plane

@@ -11,7 +11,9 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkMatrix4x4.h>
+#include <vtkMassProperties.h>
 #include <vtkNew.h>
+#include <vtkTriangleFilter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
@@ -225,6 +227,45 @@ TEST(RenderScene, TankWallsAreToldApartFromWallsInsideTheDomain)
     EXPECT_EQ(layers::selectPatches(boundary, all, layers::FacePlacement::InsideDomain, larger)
                   ->GetNumberOfCells(),
               boundary->GetNumberOfCells());
+}
+
+}  // namespace
+}  // namespace keelson::render
+
+namespace keelson::render {
+namespace {
+
+TEST(RenderScene, ActuatorDisksAreDrawnAsTheirAnnuli)
+{
+    const Result r = damBreak();
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    scene.setData(r.cells, r.boundary);
+    SceneOptions options;
+    const DiskOutline disk{Vec3(0.2, 0.3, 0.0), Vec3(1, 1, 0), 0.02, 0.1};
+    options.disks = {disk};
+    scene.setOptions(options);
+    scene.build();
+    ASSERT_NE(scene.disks(), nullptr);
+    vtkNew<vtkMassProperties> mass;
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputData(scene.disks());
+    mass->SetInputConnection(triangles->GetOutputPort());
+    mass->Update();
+    // A 64-gon annulus: π (R_P² − R_H²) times (64 / 2π) sin(2π / 64).
+    const double pi = std::acos(-1.0);
+    const double exact = pi * (0.1 * 0.1 - 0.02 * 0.02) * 64 / (2 * pi) * std::sin(2 * pi / 64);
+    EXPECT_NEAR(mass->GetSurfaceArea(), exact, 1e-12);
+    // Every point lies in the disk's plane.
+    const Vec3 n = disk.axis.normalized();
+    for (vtkIdType i = 0; i < scene.disks()->GetNumberOfPoints(); ++i) {
+        const Vec3 x(scene.disks()->GetPoint(i));
+        EXPECT_NEAR((x - disk.centre).dot(n), 0.0, 1e-15);
+    }
+    SceneOptions none;
+    scene.setOptions(none);
+    scene.build();
+    EXPECT_EQ(scene.disks(), nullptr);
 }
 
 }  // namespace
