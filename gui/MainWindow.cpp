@@ -15,10 +15,12 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTimer>
+#include <QVBoxLayout>
 
 #include "gui/document/JsonPointerEdit.h"
 #include "gui/document/SchemaProperty.h"
 #include "gui/editors/BoundaryConditionEditor.h"
+#include "gui/editors/DiskPreview.h"
 #include "gui/editors/PropertyEditor.h"
 #include "gui/plots/LivePlots.h"
 #include "gui/run/LiveSettings.h"
@@ -73,8 +75,23 @@ void MainWindow::createDocks()
 
     properties_ = new PropertyEditor(document_, this);
     conditions_ = new BoundaryConditionEditor(document_, this);
+    // The property page: the editor, with the disks' force distributions under it while
+    // the propulsion part of the case is open.
+    propertyPage_ = new QWidget(this);
+    auto* pageLayout = new QVBoxLayout(propertyPage_);
+    pageLayout->setContentsMargins(0, 0, 0, 0);
+    diskPreview_ = new DiskPreview(propertyPage_);
+    diskPreview_->setVisible(false);
+    pageLayout->addWidget(properties_, 3);
+    pageLayout->addWidget(diskPreview_, 2);
+    connect(&document_, &CaseDocument::changed, this, [this](const QString& pointer) {
+        if (diskPreview_->isVisible() &&
+            (pointer.startsWith("/propulsion") || pointer.startsWith("/fluids") || pointer.isEmpty())) {
+            diskPreview_->showCase(document_.caseJson());
+        }
+    });
     editors_ = new QStackedWidget(this);
-    editors_->addWidget(properties_);
+    editors_->addWidget(propertyPage_);
     editors_->addWidget(conditions_);
     auto* editorDock = new QDockWidget(tr("Properties"), this);
     editorDock->setObjectName("propertiesDock");
@@ -204,9 +221,12 @@ void MainWindow::showSelection(const CaseTreeSelection& selection)
         view_->highlightPatch(QString::fromStdString(selection.patch));
         return;
     }
-    editors_->setCurrentWidget(properties_);
+    editors_->setCurrentWidget(propertyPage_);
     view_->highlightPatch(QString());
     properties_->showPointer(selection.pointer, selection.title);
+    const bool propulsion = selection.pointer.rfind("/propulsion", 0) == 0;
+    diskPreview_->setVisible(propulsion);
+    if (propulsion) diskPreview_->showCase(document_.caseJson());
     if (selection.section == CaseSection::Results && !run_.isActive()) {
         const QString dir = resultsDirectory_.isEmpty() ? runResultsDirectory() : resultsDirectory_;
         if (!dir.isEmpty() && view_->showResults(dir)) resultsDirectory_ = dir;

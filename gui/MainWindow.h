@@ -23,6 +23,7 @@ class QStackedWidget;
 namespace keelson::gui {
 
 class BoundaryConditionEditor;
+class DiskPreview;
 class LivePlots;
 class PropertyEditor;
 class RunProgress;
@@ -46,6 +47,7 @@ public:
     CaseTree* caseTree() const { return tree_; }
     PropertyEditor* propertyEditor() const { return properties_; }
     BoundaryConditionEditor* boundaryConditionEditor() const { return conditions_; }
+    DiskPreview* diskPreview() const { return diskPreview_; }
     const EventLoopLatency& latency() const { return latency_; }
     QString resultsDirectory() const { return resultsDirectory_; }
 
@@ -90,6 +92,8 @@ private:
     CaseTree* tree_ = nullptr;
     QStackedWidget* editors_ = nullptr;
     PropertyEditor* properties_ = nullptr;
+    QWidget* propertyPage_ = nullptr;
+    DiskPreview* diskPreview_ = nullptr;
     BoundaryConditionEditor* conditions_ = nullptr;
     SceneView* view_ = nullptr;
     LivePlots* plots_ = nullptr;
