@@ -2,9 +2,9 @@
 // Memory settings of the Keelson processes. The solver builds many temporary arrays of a
 // mesh's size each step (fluxes, gradients, interpolates). glibc serves an allocation of
 // 128 KB or more with a fresh mmap and unmaps it on free, so every such array page-faults
-// its memory in again and the kernel zeroes it: on the 36,288-cell dam break that was
-// 470,000 page faults in 28 steps and 60 % of the run time. Keeping freed memory in the
-// heap for reuse removes them (25,000 faults; the run 2.6 times faster).
+// its memory in again and the kernel zeroes it. Measured on the 36,288-cell dam break, 28
+// steps on one thread: 470,287 minor page faults and 11.6 s; with freed memory kept in the
+// heap for reuse, 24,943 faults and 5.7–6.2 s.
 #include <malloc.h>
 
 namespace keelson::app {

@@ -27,6 +27,7 @@
 #include "gui/run/RunProgress.h"
 #include "gui/view/SceneView.h"
 #include "io/case/CaseFile.h"
+#include "io/render/CaseDisks.h"
 #include "io/results/ResultsLayout.h"
 
 namespace keelson::gui {
@@ -87,7 +88,7 @@ void MainWindow::createDocks()
     connect(&document_, &CaseDocument::changed, this, [this](const QString& pointer) {
         if (diskPreview_->isVisible() &&
             (pointer.startsWith("/propulsion") || pointer.startsWith("/fluids") || pointer.isEmpty())) {
-            diskPreview_->showCase(document_.caseJson());
+            diskPreview_->showCase(document_.caseJson(), document_.filePath().toStdString());
         }
     });
     editors_ = new QStackedWidget(this);
@@ -144,6 +145,10 @@ void MainWindow::connectDocument()
                 if (!value) value = describeProperty(document_.caseJson(), p).defaultValue;
                 if (value) run_.applyLiveSetting(p, *value);
             }
+        }
+        // Disks are drawn over the mesh on show: no new mesh for them.
+        if (!run_.isActive() && (pointer.startsWith("/propulsion") || pointer.isEmpty())) {
+            view_->setDisks(render::caseDiskOutlines(document_.caseJson()));
         }
         for (const char* part : {"/mesh", "/name", "/initialConditions", "/fluids", "/boundaryConditions"}) {
             if (pointer.startsWith(part) || pointer.isEmpty()) {
@@ -226,7 +231,7 @@ void MainWindow::showSelection(const CaseTreeSelection& selection)
     properties_->showPointer(selection.pointer, selection.title);
     const bool propulsion = selection.pointer.rfind("/propulsion", 0) == 0;
     diskPreview_->setVisible(propulsion);
-    if (propulsion) diskPreview_->showCase(document_.caseJson());
+    if (propulsion) diskPreview_->showCase(document_.caseJson(), document_.filePath().toStdString());
     if (selection.section == CaseSection::Results && !run_.isActive()) {
         const QString dir = resultsDirectory_.isEmpty() ? runResultsDirectory() : resultsDirectory_;
         if (!dir.isEmpty() && view_->showResults(dir)) resultsDirectory_ = dir;
@@ -300,6 +305,7 @@ QString MainWindow::caseFileForRun() const
 void MainWindow::requestPreview()
 {
     if (run_.isActive()) return;
+    view_->setDisks(render::caseDiskOutlines(document_.caseJson()));
     if (document_.problems().empty()) {
         const json runnable = document_.runnableCase();
         preview_.request(document_.caseJson(), &runnable, caseFileForRun());

@@ -4,6 +4,8 @@
 // at its operating point (prescribed T and Q, or the open-water table at the middle of its
 // J range), shown under the property editor while the Propulsion part of the case is open.
 
+#include <filesystem>
+
 #include <QWidget>
 
 #include <nlohmann/json_fwd.hpp>
@@ -18,12 +20,14 @@ class DiskPreview : public QWidget {
 public:
     explicit DiskPreview(QWidget* parent = nullptr);
 
-    // Redraws from the case; disks that cannot be built yet (being edited) are listed in the
-    // note with the reason.
-    void showCase(const nlohmann::json& caseDocument);
+    // Redraws from the case, read as the run reads it (io/setup/PropulsionFromCase.h); when
+    // that refuses the disks the note gives the reason (naming `caseFile`).
+    void showCase(const nlohmann::json& caseDocument,
+                  const std::filesystem::path& caseFile = "case.json");
     // Number of disks drawn by the last showCase.
     int diskCount() const { return diskCount_; }
     QCustomPlot* plot() const { return plot_; }
+    QString note() const;
 
 private:
     QCustomPlot* plot_ = nullptr;

@@ -12,7 +12,6 @@
 
 #include <vtkSmartPointer.h>
 
-#include "io/render/DiskOutline.h"
 #include "solver/core/Types.h"
 
 class vtkPolyData;
@@ -46,7 +45,6 @@ struct MeshSnapshot {
     Vec3 gravity = Vec3(0, 0, -9.81);
     std::string caseName;
     std::string resultsDirectory;
-    std::vector<render::DiskOutline> disks;  // actuator disks to draw
 };
 using MeshSnapshotPtr = std::shared_ptr<const MeshSnapshot>;
 

@@ -16,7 +16,6 @@
 
 #include "gui/run/LiveSettings.h"
 #include "io/case/CaseProblem.h"
-#include "io/render/CaseDisks.h"
 #include "io/results/MeshToVtk.h"
 #include "io/setup/CaseRun.h"
 
@@ -164,7 +163,6 @@ void RunWorker::run()
         mesh->gravity = run.model().gravity();
         mesh->caseName = run.name();
         mesh->resultsDirectory = run.resultsDirectory().string();
-        mesh->disks = render::caseDiskOutlines(case_);
         emit meshReady(std::move(mesh));
         emit logLine(tr("results in %1").arg(QString::fromStdString(run.resultsDirectory().string())));
 

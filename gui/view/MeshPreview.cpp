@@ -7,7 +7,6 @@
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
 
-#include "io/render/CaseDisks.h"
 #include "io/results/MeshToVtk.h"
 #include "io/setup/CaseRun.h"
 #include "io/setup/MeshFromCase.h"
@@ -45,9 +44,7 @@ void MeshPreview::request(const nlohmann::json& document, const nlohmann::json* 
     }
     r.caseName = document.value("name", std::string("case"));
     r.caseFile = caseFile;
-    r.propulsion = document.value("propulsion", nlohmann::json());
-    r.disks = render::caseDiskOutlines(document);
-    if (nlohmann::json{r.mesh, r.runnable, r.propulsion} == lastBuilt_ && thread_ == nullptr) return;
+    if (nlohmann::json{r.mesh, r.runnable} == lastBuilt_ && thread_ == nullptr) return;
     pending_ = std::move(r);
     if (thread_ == nullptr) startNext();
 }
@@ -57,8 +54,7 @@ void MeshPreview::startNext()
     if (!pending_) return;
     Request r = std::move(*pending_);
     pending_.reset();
-    // The propulsion is part of the key: a disk edited on a valid mesh is drawn again.
-    lastBuilt_ = nlohmann::json{r.mesh, r.runnable, r.propulsion};
+    lastBuilt_ = nlohmann::json{r.mesh, r.runnable};
     QPointer<MeshPreview> self(this);
     thread_ = QThread::create([self, r] {
         MeshSnapshotPtr snapshot;
@@ -71,7 +67,6 @@ void MeshPreview::startNext()
             s->boundary = results::boundaryToVtk(mesh);
             s->gravity = r.gravity;
             s->caseName = r.caseName;
-            s->disks = r.disks;
             patches = mesh.patches();
             snapshot = std::move(s);
         };

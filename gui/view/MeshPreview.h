@@ -44,8 +44,6 @@ private:
         Vec3 gravity;
         std::string caseName;
         QString caseFile;
-        nlohmann::json propulsion;
-        std::vector<render::DiskOutline> disks;
     };
     void startNext();
 

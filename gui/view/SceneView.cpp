@@ -1,5 +1,7 @@
 #include "gui/view/SceneView.h"
 
+#include <algorithm>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -227,6 +229,17 @@ void SceneView::setSliceField(const QString& field)
     if (index >= 0) field_->setCurrentIndex(index);
 }
 
+void SceneView::setDisks(std::vector<render::DiskOutline> disks)
+{
+    const auto same = [](const render::DiskOutline& a, const render::DiskOutline& b) {
+        return a.centre == b.centre && a.axis == b.axis && a.hubRadius == b.hubRadius &&
+               a.tipRadius == b.tipRadius;
+    };
+    if (std::equal(disks.begin(), disks.end(), disks_.begin(), disks_.end(), same)) return;
+    disks_ = std::move(disks);
+    if (cells_) rebuild();
+}
+
 void SceneView::setVectorsShown(bool shown) { vectors_->setChecked(shown); }
 
 void SceneView::rebuild()
@@ -240,10 +253,8 @@ void SceneView::rebuild()
     options.sliceField = hasFields_ ? field_->currentData().toString().toStdString() : std::string();
     options.vectors = hasFields_ && vectors_->isChecked() && !options.sliceField.empty();
     options.patches = true;
-    if (mesh_) {
-        options.gravity = mesh_->gravity;
-        options.disks = mesh_->disks;
-    }
+    if (mesh_) options.gravity = mesh_->gravity;
+    options.disks = disks_;
     options.title = hasFields_ ? tr("%1 \u2014 t = %2 s").arg(caseName_).arg(shownTime_, 0, 'f', 3).toStdString()
                                : caseName_.toStdString();
     try {

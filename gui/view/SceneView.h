@@ -18,6 +18,7 @@
 #include <vtkSmartPointer.h>
 
 #include "gui/run/RunSnapshot.h"
+#include "io/render/DiskOutline.h"
 #include "io/render/SceneCamera.h"
 
 class QCheckBox;
@@ -66,6 +67,8 @@ public:
     QString highlightedPatch() const { return highlighted_; }
     void setSliceField(const QString& field);  // "alpha", "U", "p", "p_rgh" or "" for none
     void setVectorsShown(bool shown);           // velocity arrows on the slice
+    // The case's actuator disks, drawn over whatever is on show.
+    void setDisks(std::vector<render::DiskOutline> disks);
 
     // For tests: how many scenes were drawn, and the time shown.
     long buildCount() const { return builds_; }
@@ -123,6 +126,7 @@ private:
 
     vtkSmartPointer<vtkActor> highlight_;  // the picked patch, drawn over the scene
     QString highlighted_;
+    std::vector<render::DiskOutline> disks_;
 };
 
 }  // namespace keelson::gui

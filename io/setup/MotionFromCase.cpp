@@ -186,7 +186,7 @@ std::vector<std::pair<std::string, Scalar>> bodyMonitorValues(const RigidBodyCou
     for (const auto& [name, value] : coupling.body().monitorValues()) {
         // The body's own load columns are the estimate it was last handed; the monitors
         // show the load of the flow as it stands.
-        if (name.front() == 'F' || name.front() == 'M') continue;
+        if (name.ends_with(" [N]") || name.ends_with(" [N m]")) continue;
         values.emplace_back("motion:" + name, value);
     }
     const PatchForces load = coupling.fluidLoad();

@@ -19,9 +19,9 @@
 // moves and turns with the hull. An "earth" disk stays where it is. On a moving mesh the
 // cell distribution is rebuilt in every outer corrector, on a fixed one once.
 //
-// Not done here: the propeller's reaction on the body (thrust and reaction torque,
-// ActuatorDisk::reactionOnBody) is not added to the body's load; RigidBodyCoupling takes
-// only the load of its patches.
+// The propeller's reaction on the body (thrust and reaction torque,
+// ActuatorDisk::reactionOnBody) is handed to the body by CaseRun through
+// RigidBodyCoupling::addLoad.
 //
 // Monitors (one group per disk, in the order of the case): disk:<name>.T [N] and
 // disk:<name>.Q [N m] for every disk, and before them disk:<name>.J [-] and

@@ -235,45 +235,35 @@ Scalar TwoPhasePimple::waterVolume() const
     return v;
 }
 
-Scalar TwoPhasePimple::courantNumber(Scalar deltaT) const
+Scalar TwoPhasePimple::courantNumber(Scalar deltaT, bool interfaceOnly) const
 {
-    const ScalarList phi = relativeFlux();
-    const ScalarList sumPhi = [&] {
-        ScalarList s(mesh_.nCells(), 0.0);
-        for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
-            s[mesh_.owner()[f]] += std::abs(phi[f]);
-            s[mesh_.neighbour()[f]] += std::abs(phi[f]);
-        }
-        for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
-            s[mesh_.owner()[f]] += std::abs(phi[f]);
-        }
-        return s;
-    }();
+    // Co = ½ Δt Σ|φ_rel| / V per cell, with the flux relative to moving faces.
+    const bool moving = !meshFlux_.empty();
+    const auto magRelative = [&](Label f) {
+        return std::abs(moving ? phi_[f] - meshFlux_[f] : phi_[f]);
+    };
+    ScalarList s(mesh_.nCells(), 0.0);
+    for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
+        const Scalar m = magRelative(f);
+        s[mesh_.owner()[f]] += m;
+        s[mesh_.neighbour()[f]] += m;
+    }
+    for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
+        s[mesh_.owner()[f]] += magRelative(f);
+    }
     Scalar co = 0;
     for (Label c = 0; c < mesh_.nCells(); ++c) {
-        co = std::max(co, 0.5 * sumPhi[c] / mesh_.cellVolumes()[c] * deltaT);
+        if (interfaceOnly && !(alpha_[c] > 0.01 && alpha_[c] < 0.99)) continue;
+        co = std::max(co, 0.5 * s[c] / mesh_.cellVolumes()[c] * deltaT);
     }
     return co;
 }
 
+Scalar TwoPhasePimple::courantNumber(Scalar deltaT) const { return courantNumber(deltaT, false); }
+
 Scalar TwoPhasePimple::interfaceCourantNumber(Scalar deltaT) const
 {
-    const ScalarList phi = relativeFlux();
-    ScalarList s(mesh_.nCells(), 0.0);
-    for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
-        s[mesh_.owner()[f]] += std::abs(phi[f]);
-        s[mesh_.neighbour()[f]] += std::abs(phi[f]);
-    }
-    for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
-        s[mesh_.owner()[f]] += std::abs(phi[f]);
-    }
-    Scalar co = 0;
-    for (Label c = 0; c < mesh_.nCells(); ++c) {
-        if (alpha_[c] > 0.01 && alpha_[c] < 0.99) {
-            co = std::max(co, 0.5 * s[c] / mesh_.cellVolumes()[c] * deltaT);
-        }
-    }
-    return co;
+    return courantNumber(deltaT, true);
 }
 
 void TwoPhasePimple::updateMomentumSource()

@@ -121,6 +121,7 @@ public:
     void setWallVelocity(Label patch, const VectorList& faceVelocities);
 
 private:
+    Scalar courantNumber(Scalar deltaT, bool interfaceOnly) const;
     void updateMixture();
     void updateVelocityBoundary();
     void updatePressureBoundary();

@@ -30,7 +30,7 @@ double integrate(QCPGraph* graph, double thickness, bool moment)
 
 }  // namespace
 
-TEST(DiskPreview, DrawsEachDiskAtItsOperatingPointAndNamesTheOnesItCannot)
+TEST(DiskPreview, DrawsEachDiskAtItsOperatingPointAndSaysWhyWhenItCannot)
 {
     test::application();
     const nlohmann::json prescribed = {
@@ -44,11 +44,8 @@ TEST(DiskPreview, DrawsEachDiskAtItsOperatingPointAndNamesTheOnesItCannot)
          {{"openWaterTable", {{"J", {0.2, 0.6}}, {"KT", {0.4, 0.2}}, {"KQ", {0.05, 0.03}}}},
           {"diameter", 0.1}, {"revolutionsPerSecond", 10.0},
           {"inflow", {{"upstreamDistance", 0.05}, {"length", 0.05}}}}}};
-    nlohmann::json broken = prescribed;
-    broken["name"] = "draft";
-    broken.erase("thickness");
     const nlohmann::json doc = {{"fluids", {{"water", {{"density", 1000.0}}}}},
-                                {"propulsion", {{"actuatorDisks", {prescribed, openWater, broken}}}}};
+                                {"propulsion", {{"actuatorDisks", {prescribed, openWater}}}}};
     DiskPreview preview;
     preview.showCase(doc);
     ASSERT_EQ(preview.diskCount(), 2);
@@ -66,4 +63,11 @@ TEST(DiskPreview, DrawsEachDiskAtItsOperatingPointAndNamesTheOnesItCannot)
     preview.grab().save(QStringLiteral(KEELSON_BINARY_DIR "/disk-preview.png"));
     preview.showCase(nlohmann::json::object());
     EXPECT_EQ(preview.diskCount(), 0);
+
+    // A disk the run would refuse (hub beyond tip): nothing drawn, the run's reason shown.
+    nlohmann::json broken = doc;
+    broken["propulsion"]["actuatorDisks"][1]["hubRadius"] = 0.06;
+    preview.showCase(broken, "ship.json");
+    EXPECT_EQ(preview.diskCount(), 0);
+    EXPECT_TRUE(preview.note().contains("ship.json: /propulsion/actuatorDisks/1")) << preview.note().toStdString();
 }

@@ -8,7 +8,7 @@
 
 #include "solver/algorithms/TwoPhasePimple.h"
 #include "solver/mesh/BlockMesher.h"
-#include "tests/support/EmptyConditions.h"
+#include "tests/support/TwoPhaseConditions.h"
 
 using namespace keelson;
 

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/algorithms/TwoPhasePimple.h"
-#include "tests/support/EmptyConditions.h"
+#include "tests/support/TwoPhaseConditions.h"
 #include "tests/support/UnitSquareMesh.h"
 
 using namespace keelson;
@@ -49,9 +49,7 @@ void uniformStateOnDeformingMesh(const std::string& ddtScheme, bool trialMoves =
     VolVectorField U("U", mesh, Vec3::Zero());
     VolScalarField p("p_rgh", mesh, 0.0);
     const Label sides = mesh.findPatch("sides");
-    alpha.setCondition(sides, std::make_unique<ZeroGradientCondition<Scalar>>());
-    U.setCondition(sides, std::make_unique<FixedValueCondition<Vec3>>(Vec3::Zero()));
-    p.setCondition(sides, std::make_unique<FixedGradientCondition>("fixedFluxPressure"));
+    test::setWallAtRest(alpha, U, p, sides);
     setEmpty(alpha, U, p, mesh.findPatch("frontAndBack"));
     PimpleSettings settings;
     settings.ddtScheme = ddtScheme;

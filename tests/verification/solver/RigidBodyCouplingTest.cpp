@@ -8,7 +8,7 @@
 
 #include "solver/coupling/RigidBodyCoupling.h"
 #include "tests/support/BoxInTankMesh.h"
-#include "tests/support/EmptyConditions.h"
+#include "tests/support/TwoPhaseConditions.h"
 
 using namespace keelson;
 
@@ -51,9 +51,7 @@ TwoPhasePimple makeFlow(const PolyMesh& mesh, Scalar waterline)
     alpha.setCondition(body, std::make_unique<ZeroGradientCondition<Scalar>>());
     U.setCondition(body, std::make_unique<MovingWallVelocityCondition>());
     p.setCondition(body, std::make_unique<FixedGradientCondition>("fixedFluxPressure"));
-    alpha.setCondition(walls, std::make_unique<ZeroGradientCondition<Scalar>>());
-    U.setCondition(walls, std::make_unique<FixedValueCondition<Vec3>>(Vec3::Zero()));
-    p.setCondition(walls, std::make_unique<FixedGradientCondition>("fixedFluxPressure"));
+    test::setWallAtRest(alpha, U, p, walls);
     alpha.setCondition(top, std::make_unique<InletOutletCondition<Scalar>>(0.0));
     U.setCondition(top, std::make_unique<PressureInletOutletVelocityCondition>());
     p.setCondition(top, std::make_unique<TotalPressureCondition>(0.0));

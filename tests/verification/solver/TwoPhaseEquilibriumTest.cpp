@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/algorithms/TwoPhasePimple.h"
-#include "tests/support/EmptyConditions.h"
+#include "tests/support/TwoPhaseConditions.h"
 #include "tests/support/UnitSquareMesh.h"
 
 using namespace keelson;
@@ -33,9 +33,7 @@ TEST(TwoPhaseEquilibrium, HydrostaticColumnStaysAtRest)
     VolScalarField p("p_rgh", mesh, 0.0);
     for (Label c = 0; c < mesh.nCells(); ++c) alpha[c] = mesh.cellCentres()[c].y() < 0.5 ? 1 : 0;
     const Label sides = mesh.findPatch("sides");
-    alpha.setCondition(sides, std::make_unique<ZeroGradientCondition<Scalar>>());
-    U.setCondition(sides, std::make_unique<FixedValueCondition<Vec3>>(Vec3::Zero()));
-    p.setCondition(sides, std::make_unique<FixedGradientCondition>("fixedFluxPressure"));
+    test::setWallAtRest(alpha, U, p, sides);
     setEmpty(alpha, U, p, mesh.findPatch("frontAndBack"));
     PimpleSettings settings;
     settings.pressureFinal.tolerance = 1e-12;
@@ -56,17 +54,15 @@ TEST(TwoPhaseEquilibrium, HydrostaticColumnStaysAtRest)
 TEST(TwoPhaseEquilibrium, HydrostaticInitialisationHoldsTheWaterAtRest)
 {
     // The same column started from p_rgh = 0 everywhere: the initialisation must find the
-    // hydrostatic p_rgh, piecewise constant: g·h_surface (ρ_w − ρ_a) in the water, 0 in the
-    // air under the open top's total pressure 0.
+    // hydrostatic p_rgh, piecewise constant with the jump g·h_surface (ρ_w − ρ_a) across the
+    // interface; the level is that of the reference cell (the box is closed).
     PolyMesh mesh = test::unitSquareMesh(20);
     VolScalarField alpha("alpha", mesh, 0.0);
     VolVectorField U("U", mesh, Vec3::Zero());
     VolScalarField p("p_rgh", mesh, 0.0);
     for (Label c = 0; c < mesh.nCells(); ++c) alpha[c] = mesh.cellCentres()[c].y() < 0.5 ? 1 : 0;
     const Label sides = mesh.findPatch("sides");
-    alpha.setCondition(sides, std::make_unique<ZeroGradientCondition<Scalar>>());
-    U.setCondition(sides, std::make_unique<FixedValueCondition<Vec3>>(Vec3::Zero()));
-    p.setCondition(sides, std::make_unique<FixedGradientCondition>("fixedFluxPressure"));
+    test::setWallAtRest(alpha, U, p, sides);
     setEmpty(alpha, U, p, mesh.findPatch("frontAndBack"));
     PimpleSettings settings;
     settings.pressureFinal.tolerance = settings.pressure.tolerance = 1e-12;
