@@ -2,7 +2,7 @@
 if(KEELSON_BUILD_IO)
   include(KeelsonOsmesa)
   add_executable(keelson-batch batch/main.cpp batch/BatchCommands.cpp
-                              batch/HydrostaticsCommand.cpp)
+                              batch/HydrostaticsCommand.cpp batch/DomainCommand.cpp)
   target_link_libraries(keelson-batch PRIVATE keelson_io keelson_warnings)
   # Off-screen rendering: GLX stand-ins exported, libOSMesa first (DESIGN.md).
   keelson_link_osmesa(keelson-batch)

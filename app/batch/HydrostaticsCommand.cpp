@@ -13,7 +13,8 @@
 
 #include "app/batch/BatchCommands.h"
 #include "io/case/CaseFile.h"
-#include "io/geometry/GeometryImport.h"
+#include "io/ship/HullFromCase.h"
+#include "io/ship/HydrostaticsTable.h"
 #include "solver/geometry/FloatingEquilibrium.h"
 #include "solver/geometry/HydrostaticHull.h"
 
@@ -45,8 +46,7 @@ struct Options {
     fs::path output;
     std::string drafts;  // FROM:TO:STEP as given
     std::string hull;
-    Scalar trim = 0.0;  // deg
-    Scalar heel = 0.0;  // deg
+    std::optional<Scalar> trim, heel;  // deg
     std::optional<Scalar> mass, lcg, kg;
 };
 
@@ -89,58 +89,10 @@ Options parseOptions(const std::vector<std::string>& args)
         else throw UsageError("more than one case file given");
     }
     if (o.caseFile.empty()) throw UsageError("no case file given");
-    if (o.mass.has_value() != o.lcg.has_value() || (o.mass && !o.kg)) {
-        throw UsageError("the free-floating equilibrium needs --mass, --lcg and --kg together");
-    }
-    if (!(std::abs(o.trim) < 90.0) || !(std::abs(o.heel) < 90.0)) {
+    if ((o.trim && !(std::abs(*o.trim) < 90.0)) || (o.heel && !(std::abs(*o.heel) < 90.0))) {
         throw UsageError("--trim and --heel must lie between -90 and 90 degrees");
     }
     return o;
-}
-
-std::string pointer(std::size_t surface, const std::string& key = "")
-{
-    return "/geometry/surfaces/" + std::to_string(surface) + (key.empty() ? "" : "/" + key);
-}
-
-Vec3 vec3(const Json& a) { return {a[0].get<Scalar>(), a[1].get<Scalar>(), a[2].get<Scalar>()}; }
-
-// The schema's surface entry (validated by loadCase, defaults filled) as import options.
-GeometryImportOptions importOptions(const Json& entry)
-{
-    GeometryImportOptions options;
-    options.name = entry.at("name").get<std::string>();
-    options.unit = lengthUnitFromString(entry.value("lengthUnit", "m")).value();
-    options.axes.forward = axisFromString(entry.value("forwardAxis", "+x")).value();
-    options.axes.up = axisFromString(entry.value("upAxis", "+z")).value();
-    const Json transform = entry.value("transform", Json::object());
-    if (transform.contains("scale")) {
-        const Json& s = transform["scale"];
-        options.transform.scale = s.is_array() ? vec3(s) : Vec3::Constant(s.get<Scalar>());
-    }
-    if (transform.contains("rotation")) {
-        options.transform.rotation = rotationFromDegrees(vec3(transform["rotation"]));
-    }
-    if (transform.contains("translation")) {
-        options.transform.translation = vec3(transform["translation"]);
-    }
-    return options;
-}
-
-std::size_t selectHull(const Json& surfaces, const std::string& wanted, const std::string& where)
-{
-    std::string names;
-    for (std::size_t i = 0; i < surfaces.size(); ++i) {
-        const std::string name = surfaces[i].at("name").get<std::string>();
-        if (name == (wanted.empty() ? "hull" : wanted)) return i;
-        names += (i ? ", " : "") + name;
-    }
-    if (wanted.empty() && surfaces.size() == 1) return 0;
-    throw CommandFailure(kExitInvalidValue,
-                         where + ": /geometry/surfaces: " +
-                             (wanted.empty() ? std::string("several surfaces and none named 'hull'")
-                                             : "no surface named '" + wanted + "'") +
-                             " (surfaces: " + names + "); choose the hull with --hull NAME");
 }
 
 // FROM:TO:STEP, or by default ten drafts from a tenth of the hull's depth to the full
@@ -178,127 +130,80 @@ ScalarList parseDrafts(const std::string& text, Scalar depth, const std::string&
     return drafts;
 }
 
-struct Column {
-    const char* header;  // name [unit], as in the monitors CSV
-    const char* label;   // the short heading of the stdout table; empty: not printed
-    Scalar (*value)(const HydrostaticProperties&);
-};
-
-const std::vector<Column>& columns()
-{
-    using P = HydrostaticProperties;
-    static const std::vector<Column> c = {
-        {"draft [m]", "T [m]", [](const P& p) { return p.position.draft; }},
-        {"trim [deg]", "", [](const P& p) { return p.position.trim / kDegree; }},
-        {"heel [deg]", "", [](const P& p) { return p.position.heel / kDegree; }},
-        {"volume [m^3]", "V [m^3]", [](const P& p) { return p.volume; }},
-        {"mass [kg]", "mass [kg]", [](const P& p) { return p.displacement; }},
-        {"LCB [m]", "LCB [m]", [](const P& p) { return p.centreOfBuoyancy.x(); }},
-        {"TCB [m]", "", [](const P& p) { return p.centreOfBuoyancy.y(); }},
-        {"VCB [m]", "VCB [m]", [](const P& p) { return p.centreOfBuoyancy.z(); }},
-        {"KB [m]", "", [](const P& p) { return p.keelToBuoyancy; }},
-        {"waterplane area [m^2]", "A_wp [m^2]", [](const P& p) { return p.waterplaneArea; }},
-        {"LCF [m]", "LCF [m]", [](const P& p) { return p.centreOfFlotation.x(); }},
-        {"wetted surface [m^2]", "S [m^2]", [](const P& p) { return p.wettedSurface; }},
-        {"L_wl [m]", "", [](const P& p) { return p.waterlineLength; }},
-        {"B_wl [m]", "", [](const P& p) { return p.waterlineBeam; }},
-        {"T_max [m]", "", [](const P& p) { return p.maximumDraft; }},
-        {"midship area [m^2]", "", [](const P& p) { return p.midshipSectionArea; }},
-        {"C_b [-]", "C_b", [](const P& p) { return p.blockCoefficient; }},
-        {"C_p [-]", "C_p", [](const P& p) { return p.prismaticCoefficient; }},
-        {"C_m [-]", "C_m", [](const P& p) { return p.midshipCoefficient; }},
-        {"C_wp [-]", "C_wp", [](const P& p) { return p.waterplaneCoefficient; }},
-        {"BM_T [m]", "BM_T [m]", [](const P& p) { return p.metacentricRadiusTransverse; }},
-        {"BM_L [m]", "BM_L [m]", [](const P& p) { return p.metacentricRadiusLongitudinal; }},
-        {"KM_T [m]", "KM_T [m]", [](const P& p) { return p.keelToMetacentreTransverse; }},
-        {"KM_L [m]", "", [](const P& p) { return p.keelToMetacentreLongitudinal; }},
-        {"GM_T [m]", "", [](const P& p) { return p.metacentricHeightTransverse.value_or(NAN); }},
-        {"GM_L [m]", "", [](const P& p) { return p.metacentricHeightLongitudinal.value_or(NAN); }},
-    };
-    return c;
-}
-
-// Round-off residues of exact zeros (an LCB of 1e-17 m on a symmetric hull) print as 0.
-Scalar clean(Scalar value, Scalar scale) { return std::abs(value) < 1e-12 * scale ? 0.0 : value; }
-
-void writeCsv(const fs::path& file, const std::vector<HydrostaticProperties>& rows, bool withGm,
-              Scalar scale)
-{
-    std::ofstream out(file);
-    if (!out) throw CommandFailure(static_cast<int>(CaseErrorKind::FileAccess),
-                                   file.string() + ": cannot be written");
-    const auto& cs = columns();
-    const std::size_t n = withGm ? cs.size() : cs.size() - 2;
-    for (std::size_t c = 0; c < n; ++c) out << (c ? "," : "") << cs[c].header;
-    out << '\n';
-    char buffer[32];
-    for (const HydrostaticProperties& row : rows) {
-        for (std::size_t c = 0; c < n; ++c) {
-            std::snprintf(buffer, sizeof buffer, "%.12g", clean(cs[c].value(row), scale));
-            out << (c ? "," : "") << buffer;
-        }
-        out << '\n';
-    }
-    if (!out.flush()) throw CommandFailure(static_cast<int>(CaseErrorKind::FileAccess),
-                                           file.string() + ": cannot be written");
-}
-
 void printTable(const std::vector<HydrostaticProperties>& rows, Scalar scale)
 {
-    for (const Column& c : columns()) {
+    for (const HydrostaticsColumn& c : hydrostaticsColumns()) {
         if (*c.label) std::printf(" %11s", c.label);
     }
     std::printf("\n");
     for (const HydrostaticProperties& row : rows) {
-        for (const Column& c : columns()) {
-            if (*c.label) std::printf(" %11.6g", clean(c.value(row), scale));
+        for (const HydrostaticsColumn& c : hydrostaticsColumns()) {
+            if (*c.label) std::printf(" %11.6g", tableValue(c.value(row), scale));
         }
         std::printf("\n");
     }
 }
 
-HydrostaticHull buildHull(const Options& o, const Json& doc, std::size_t& hullIndex,
-                          Scalar density)
+}  // namespace
+
+int hullSetupExitStatus(HullSetupError::Reason reason)
 {
-    const std::string where = o.caseFile.string();
-    if (!doc.contains("geometry")) {
-        throw CommandFailure(static_cast<int>(CaseErrorKind::MissingKey),
-                             where + ": /geometry: no geometry section; hydrostatics need "
-                                     "the hull surface in /geometry/surfaces");
+    switch (reason) {
+    case HullSetupError::Reason::NoGeometry: return static_cast<int>(CaseErrorKind::MissingKey);
+    case HullSetupError::Reason::NoSuchSurface: return kExitInvalidValue;
+    case HullSetupError::Reason::MissingFile: return static_cast<int>(CaseErrorKind::FileAccess);
+    case HullSetupError::Reason::ImportFailed: return kExitImport;
+    case HullSetupError::Reason::NotClosed: return kExitNotClosed;
     }
-    const Json& surfaces = doc["geometry"].at("surfaces");
-    hullIndex = selectHull(surfaces, o.hull, where);
-    const Json& entry = surfaces[hullIndex];
-    const fs::path file = resolveCasePath(o.caseFile, entry.at("file").get<std::string>());
-    if (!fs::is_regular_file(file)) {
-        throw CommandFailure(static_cast<int>(CaseErrorKind::FileAccess),
-                             where + ": " + pointer(hullIndex, "file") + ": surface file " +
-                                 file.string() + " does not exist");
-    }
-    ImportedSurface imported;
+    return static_cast<int>(CaseErrorKind::Other);
+}
+
+namespace {
+
+HydrostaticHull buildHull(const Options& o, const Json& doc)
+{
     try {
-        imported = importGeometry(file, importOptions(entry));
-    } catch (const std::exception& e) {
-        throw CommandFailure(kExitImport, where + ": " + pointer(hullIndex, "file") +
-                                              ": cannot be imported: " + e.what());
+        const std::size_t index = hullSurfaceIndex(doc, o.hull, o.caseFile);
+        const ImportedSurface imported = importCaseSurface(doc, index, o.caseFile);
+        std::fprintf(stderr, "%s\n", imported.report.summary().c_str());
+        return hydrostaticHullFromCase(doc, index, imported, o.caseFile);
+    } catch (const HullSetupError& e) {
+        throw CommandFailure(hullSetupExitStatus(e.reason()), e.what());
     }
-    std::fprintf(stderr, "%s\n", imported.report.summary().c_str());
-    HydrostaticHullOptions options;
-    options.name = imported.name;
-    options.waterDensity = density;
-    try {
-        return HydrostaticHull(imported.surface, options);
-    } catch (const std::invalid_argument& e) {
-        throw CommandFailure(kExitNotClosed, where + ": " + pointer(hullIndex) + " (" +
-                                                 file.filename().string() + "): " + e.what());
+}
+
+// Options the command line leaves out, from the case's /hydrostatics.
+Options withCaseDefaults(Options o, const Json& doc)
+{
+    const Json h = doc.value("hydrostatics", Json::object());
+    auto fill = [&](std::optional<Scalar>& option, const char* key) {
+        if (!option && h.contains(key)) option = h[key].get<Scalar>();
+    };
+    fill(o.trim, "trim");
+    fill(o.heel, "heel");
+    fill(o.kg, "kg");
+    fill(o.mass, "mass");
+    fill(o.lcg, "lcg");
+    if (o.drafts.empty() && h.contains("drafts")) {
+        const Json& d = h["drafts"];
+        std::ostringstream range;
+        range.precision(17);
+        range << d.at("from").get<Scalar>() << ':' << d.at("to").get<Scalar>() << ':'
+              << d.at("step").get<Scalar>();
+        o.drafts = range.str();
     }
+    if (o.mass.has_value() != o.lcg.has_value() || (o.mass && !o.kg)) {
+        throw UsageError("the free-floating equilibrium needs mass, LCG and KG together "
+                         "(--mass, --lcg, --kg or /hydrostatics/mass, lcg, kg)");
+    }
+    return o;
 }
 
 void printEquilibrium(const Options& o, const HydrostaticHull& hull)
 {
     const Vec3 g(*o.lcg, 0.0, hull.keelHeight() + *o.kg);
     FloatingEquilibriumOptions options;
-    options.heel = o.heel * kDegree;
+    options.heel = o.heel.value_or(0.0) * kDegree;
     FloatingEquilibrium eq;
     try {
         eq = findFloatingEquilibrium(hull, *o.mass, g, options);
@@ -311,29 +216,30 @@ void printEquilibrium(const Options& o, const HydrostaticHull& hull)
     std::printf("equilibrium for mass %.6g kg, LCG %.6g m, KG %.6g m, heel %.6g deg: draft %.6g m "
                 "at x = %.6g m, trim %.6g deg (bow down +); LCB %.6g m, GM_T %.6g m, GM_L %.6g m "
                 "(%d iterations)\n",
-                *o.mass, *o.lcg, *o.kg, o.heel, eq.position.draft, hull.referenceX(),
+                *o.mass, *o.lcg, *o.kg, o.heel.value_or(0.0), eq.position.draft, hull.referenceX(),
                 eq.position.trim / kDegree, p.centreOfBuoyancy.x(),
                 p.metacentricHeightTransverse.value_or(NAN),
                 p.metacentricHeightLongitudinal.value_or(NAN), eq.iterations);
 }
 
-int run(const Options& o)
+int run(const Options& given)
 {
     Json doc;
     try {
-        doc = loadCase(o.caseFile);
+        doc = loadCase(given.caseFile);
     } catch (const CaseError& e) {
         throw CommandFailure(e.exitCode(), e.what());
     }
-    const Scalar density = doc.at("fluids").at("water").at("density").get<Scalar>();
-    std::size_t hullIndex = 0;
-    const HydrostaticHull hull = buildHull(o, doc, hullIndex, density);
+    const Options o = withCaseDefaults(given, doc);
+    const Scalar trim = o.trim.value_or(0.0), heel = o.heel.value_or(0.0);
+    const HydrostaticHull hull = buildHull(o, doc);
+    const Scalar density = hull.options().waterDensity;
     const Scalar depth = hull.boundingBox().max.z() - hull.keelHeight();
     const ScalarList drafts = parseDrafts(o.drafts, depth, o.caseFile.string());
     const Scalar scale = hull.boundingBox().diagonal();
     std::vector<HydrostaticProperties> rows;
     try {
-        rows = hull.curves(drafts, o.trim * kDegree, o.heel * kDegree, o.kg);
+        rows = hull.curves(drafts, trim * kDegree, heel * kDegree, o.kg);
     } catch (const std::exception& e) {
         throw CommandFailure(kExitOutOfRange, o.caseFile.string() + ": hydrostatics of '" +
                                                   hull.options().name + "': " + e.what());
@@ -342,13 +248,17 @@ int run(const Options& o)
         o.output.empty() ? o.caseFile.parent_path() /
                                (doc.at("name").get<std::string>() + "-hydrostatics.csv")
                          : o.output;
-    writeCsv(output, rows, o.kg.has_value(), scale);
+    try {
+        writeHydrostaticsCsv(output, rows, o.kg.has_value(), scale);
+    } catch (const std::runtime_error& e) {
+        throw CommandFailure(static_cast<int>(CaseErrorKind::FileAccess), e.what());
+    }
 
     std::printf("hull '%s'%s: keel at z = %.6g m, depth %.6g m, draft station x = %.6g m, "
                 "water density %.6g kg/m^3, trim %.6g deg, heel %.6g deg\n",
                 hull.options().name.c_str(),
                 hull.mirroredHalfModel() ? " (half model, mirrored)" : "",
-                hull.keelHeight(), depth, hull.referenceX(), density, o.trim, o.heel);
+                hull.keelHeight(), depth, hull.referenceX(), density, trim, heel);
     printTable(rows, scale);
     if (o.mass) printEquilibrium(o, hull);
     std::printf("hydrostatics: %s\n", fs::absolute(output).string().c_str());

@@ -10,6 +10,7 @@
 
 #include "app/ProcessMemory.h"
 #include "app/batch/BatchCommands.h"
+#include "app/batch/DomainCommand.h"
 #include "app/batch/HydrostaticsCommand.h"
 
 namespace {
@@ -87,6 +88,7 @@ int main(int argc, char** argv)
         if (command == "render") return keelson::batch::renderCommand(args);
         if (command == "check") return keelson::batch::checkCommand(args);
         if (command == "hydrostatics") return keelson::batch::hydrostaticsCommand(args);
+        if (command == "domain") return keelson::batch::domainCommand(args);
     } catch (const keelson::batch::UsageError& e) {
         std::fprintf(stderr, "keelson-batch %s: %s\n(keelson-batch --help lists the options)\n",
                      command.c_str(), e.what());

@@ -34,8 +34,17 @@ keelson_cli_test(actuatorDiskChannelShortRun 0 "actuator disk propeller: prescri
 # LCG = t (BM_L + T/2 - KG) + t^3 BM_L/2 (x_B = t BM_L, z_B = T/2 + t^2 BM_L/2): trim 9.08749 deg.
 keelson_cli_test(hydrostaticsBox 0 " 0\\.5 +1 +1000 +0 +0\\.25 +2 +0 +5 +1 +1 +1 +1 +0\\.166667 +0\\.666667 +0\\.416667 *.*equilibrium for mass 1000 kg.*: draft 0\\.5 m at x = 0 m, trim 9\\.08749 deg.*hydrostatics: .*hydrostaticsBox\\.csv" ${batch} hydrostatics ${cases}/hydrostaticsBox.json --drafts 0.25:1:0.25 --mass 1000 --lcg 0.1 --kg 0.3 --output ${work}/hydrostaticsBox.csv)
 keelson_cli_test(hydrostaticsOpenHull 16 "hydrostaticsOpenHull.json: /geometry/surfaces/0 \\(boxOpenTop.stl\\): hydrostatics of 'hull' need a closed surface \\(a volume\\), but it has 4 open edges" ${batch} hydrostatics ${cases}/hydrostaticsOpenHull.json --output ${work}/hydrostaticsOpenHull.csv)
-keelson_cli_test(hydrostaticsNoGeometry 5 "hydrostaticsNoGeometry.json: /geometry: no geometry section" ${batch} hydrostatics ${cases}/hydrostaticsNoGeometry.json)
+keelson_cli_test(hydrostaticsNoGeometry 5 "hydrostaticsNoGeometry.json: /geometry/surfaces: the case has no surfaces" ${batch} hydrostatics ${cases}/hydrostaticsNoGeometry.json)
 keelson_cli_test(hydrostaticsDraftAboveHull 8 "hydrostaticsBox.json: --drafts 0.5:2:0.5: the drafts must lie above the keel \\(> 0 m\\) and within the hull's depth 1 m" ${batch} hydrostatics ${cases}/hydrostaticsBox.json --drafts 0.5:2:0.5 --output ${work}/hydrostaticsDraftAboveHull.csv)
 keelson_cli_test(hydrostaticsMissingSurface 2 "hydrostaticsMissingSurface.json: /geometry/surfaces/1/file: surface file .*no-such-hull.stl does not exist" ${batch} hydrostatics ${cases}/hydrostaticsMissingSurface.json)
 keelson_cli_test(hydrostaticsBoxSinks 17 "hydrostaticsBox.json: free-floating equilibrium: .*the mass 3000 kg is not less than the buoyancy of the fully submerged hull \\(2000 kg" ${batch} hydrostatics ${cases}/hydrostaticsBox.json --mass 3000 --lcg 0 --kg 0.3 --output ${work}/hydrostaticsBoxSinks.csv)
 keelson_cli_test(floatingSphereShortRun 0 "case floatingSphere: 7696 cells" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/floatingSphere/floatingSphere.json --end-time 0.003 --results ${work}/floatingSphereShortRun)
+# The same box with trim, KG, mass, LCG and the draft range taken from its /hydrostatics.
+keelson_cli_test(hydrostaticsCaseDefaults 0 " 0\\.5 +1 +1000 +0 +0\\.25 +2 +0 +5 +1 +1 +1 +1 +0\\.166667 +0\\.666667 +0\\.416667 *.*equilibrium for mass 1000 kg.*: draft 0\\.5 m at x = 0 m, trim 9\\.08749 deg" ${batch} hydrostatics ${cases}/hydrostaticsBoxDefaults.json --output ${work}/hydrostaticsCaseDefaults.csv)
+# keelson-batch domain around the box (x -1..1, y -0.5..0.5, keel z = 0) at draft 0.5 m and
+# Fr 0.2: L_pp = 2 m, U = 0.2 sqrt(9.81 x 2) = 0.885889 m/s, Re = U L / 1e-6 = 1.77178e6,
+# lambda = 2 pi Fr^2 L = 0.502655 m; the half box from x = -1 - 3 L to 1 + 1.5 L, y 0..1.5 L,
+# z from 0.5 - 1.5 L to 0.5 + 0.5 L.
+keelson_cli_test(domainBox 0 "L_pp 2 m .*beam at the waterline 1 m, waterline z = 0\\.5 m.*U 0\\.885889 m/s, Fr 0\\.2, Re 1\\.77178e\\+06.*wavelength 0\\.502655 m.*box \\(half domain\\): \\(-7, 0, -2\\.5\\) to \\(4, 3, 1\\.5\\) m" ${batch} domain ${cases}/domainBox.json)
+keelson_cli_test(domainNoWaterline 12 "domainNoWaterline.json: /domain/waterline: no waterline; give /domain/waterline \\[m\\] or the hull's draft in /hydrostatics/draft" ${batch} domain ${cases}/domainNoWaterline.json)
+keelson_cli_test(domainMissing 12 "hydrostaticsBox.json: /domain: the case has no towing-tank domain" ${batch} domain ${cases}/hydrostaticsBox.json)
