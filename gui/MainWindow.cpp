@@ -14,6 +14,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QThread>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -22,11 +23,13 @@
 #include "gui/editors/BoundaryConditionEditor.h"
 #include "gui/editors/DiskPreview.h"
 #include "gui/editors/PropertyEditor.h"
+#include "gui/geometry/HydrostaticsPanel.h"
 #include "gui/plots/LivePlots.h"
 #include "gui/run/LiveSettings.h"
 #include "gui/run/RunProgress.h"
 #include "gui/view/SceneView.h"
 #include "io/case/CaseFile.h"
+#include "io/geometry/GeometryImport.h"
 #include "io/render/CaseDisks.h"
 #include "io/results/ResultsLayout.h"
 
@@ -50,6 +53,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     statusBar()->addPermanentWidget(progress_);
     connectDocument();
     connectRun();
+    connectShipPreview();
 
     QSettings settings;
     resize(1500, 940);
@@ -64,6 +68,10 @@ MainWindow::~MainWindow()
 {
     document_.setEditGuard({});
     run_.stopAndWait();
+    if (geometryReader_ != nullptr) {
+        geometryReader_->wait();
+        delete geometryReader_;
+    }
 }
 
 void MainWindow::createDocks()
@@ -83,8 +91,11 @@ void MainWindow::createDocks()
     pageLayout->setContentsMargins(0, 0, 0, 0);
     diskPreview_ = new DiskPreview(propertyPage_);
     diskPreview_->setVisible(false);
+    hydrostatics_ = new HydrostaticsPanel(propertyPage_);
+    hydrostatics_->setVisible(false);
     pageLayout->addWidget(properties_, 3);
     pageLayout->addWidget(diskPreview_, 2);
+    pageLayout->addWidget(hydrostatics_, 4);
     connect(&document_, &CaseDocument::changed, this, [this](const QString& pointer) {
         if (diskPreview_->isVisible() &&
             (pointer.startsWith("/propulsion") || pointer.startsWith("/fluids") || pointer.isEmpty())) {
@@ -222,6 +233,7 @@ void MainWindow::showSelection(const CaseTreeSelection& selection)
 {
     if (selection.section == CaseSection::BoundaryConditions) {
         editors_->setCurrentWidget(conditions_);
+        view_->setShipFocus(false);
         if (!selection.patch.empty()) conditions_->selectCondition(selection.patch, "U");
         view_->highlightPatch(QString::fromStdString(selection.patch));
         return;
@@ -232,6 +244,9 @@ void MainWindow::showSelection(const CaseTreeSelection& selection)
     const bool propulsion = selection.pointer.rfind("/propulsion", 0) == 0;
     diskPreview_->setVisible(propulsion);
     if (propulsion) diskPreview_->showCase(document_.caseJson(), document_.filePath().toStdString());
+    const bool ship = isCaseSectionWithShip(selection.pointer);
+    hydrostatics_->setVisible(ship);
+    view_->setShipFocus(ship);
     if (selection.section == CaseSection::Results && !run_.isActive()) {
         const QString dir = resultsDirectory_.isEmpty() ? runResultsDirectory() : resultsDirectory_;
         if (!dir.isEmpty() && view_->showResults(dir)) resultsDirectory_ = dir;
@@ -343,7 +358,8 @@ void MainWindow::closeEvent(QCloseEvent* event)
 void MainWindow::dragEnterEvent(QDragEnterEvent* event)
 {
     for (const QUrl& url : event->mimeData()->urls()) {
-        if (url.isLocalFile() && url.toLocalFile().endsWith(".json", Qt::CaseInsensitive)) {
+        if (url.isLocalFile() && (url.toLocalFile().endsWith(".json", Qt::CaseInsensitive) ||
+                                  isSupportedGeometryFile(url.toLocalFile().toStdString()))) {
             event->acceptProposedAction();
             return;
         }
@@ -358,6 +374,12 @@ void MainWindow::dropEvent(QDropEvent* event)
             // After the drop returns: a modal question inside a drop handler upsets some desktops.
             const QString file = url.toLocalFile();
             QTimer::singleShot(0, this, [this, file] { openCase(file); });
+            return;
+        }
+        if (url.isLocalFile() && isSupportedGeometryFile(url.toLocalFile().toStdString())) {
+            event->acceptProposedAction();
+            const QString file = url.toLocalFile();
+            QTimer::singleShot(0, this, [this, file] { importGeometry(file); });
             return;
         }
     }

@@ -3,12 +3,16 @@
 // editors (right), the 3D view (centre), the live plots and the log (bottom), a progress
 // bar and the event-loop latency in the status bar. It owns the case document and the run
 // controller and connects them; the menus and toolbar carry the usual desktop actions
-// (MainWindowActions.cpp). Layout and recent files persist in QSettings.
+// (MainWindowActions.cpp), and File -> Import geometry with the ship's preview and its
+// hydrostatics panel (MainWindowGeometry.cpp). Layout and recent files persist in QSettings.
 
 #include <QMainWindow>
 #include <QStringList>
 
+#include <memory>
+
 #include "gui/document/CaseDocument.h"
+#include "gui/geometry/ShipPreview.h"
 #include "gui/run/EventLoopLatency.h"
 #include "gui/run/RunController.h"
 #include "gui/view/MeshPreview.h"
@@ -19,11 +23,13 @@ class QLabel;
 class QMenu;
 class QPlainTextEdit;
 class QStackedWidget;
+class QThread;
 
 namespace keelson::gui {
 
 class BoundaryConditionEditor;
 class DiskPreview;
+class HydrostaticsPanel;
 class LivePlots;
 class PropertyEditor;
 class RunProgress;
@@ -39,6 +45,12 @@ public:
     // the current case has unsaved changes (unless `ask` is false).
     bool openCase(const QString& path, bool ask = true);
     void newCase(bool ask = true);
+    // Reads a surface file in the background; then asks for its name, unit and axes
+    // (GeometryImportDialog, window-modal) and appends it to /geometry/surfaces as one
+    // undoable edit. A file that cannot be read is reported in a message box, and the case
+    // is left as it was.
+    void importGeometry(const QString& file);
+    bool isReadingGeometry() const { return geometryReader_ != nullptr; }
 
     CaseDocument& document() { return document_; }
     RunController& runController() { return run_; }
@@ -48,6 +60,8 @@ public:
     PropertyEditor* propertyEditor() const { return properties_; }
     BoundaryConditionEditor* boundaryConditionEditor() const { return conditions_; }
     DiskPreview* diskPreview() const { return diskPreview_; }
+    HydrostaticsPanel* hydrostaticsPanel() const { return hydrostatics_; }
+    ShipPreview& shipPreview() { return ship_; }
     const EventLoopLatency& latency() const { return latency_; }
     QString resultsDirectory() const { return resultsDirectory_; }
 
@@ -84,9 +98,19 @@ private:
     QString caseFileForRun() const;
     void requestPreview();
 
+    // MainWindowGeometry.cpp
+    void createGeometryAction();
+    void connectShipPreview();
+    void requestShipPreview();
+    void showImportDialog(const QString& file, const std::shared_ptr<const ImportedSurface>& surface);
+    void showImportError(const QString& file, const QString& reason);
+    static bool isCaseSectionWithShip(const std::string& pointer);
+
     CaseDocument document_;
     RunController run_;
     MeshPreview preview_;
+    ShipPreview ship_;
+    QThread* geometryReader_ = nullptr;
     EventLoopLatency latency_;
 
     CaseTree* tree_ = nullptr;
@@ -94,6 +118,7 @@ private:
     PropertyEditor* properties_ = nullptr;
     QWidget* propertyPage_ = nullptr;
     DiskPreview* diskPreview_ = nullptr;
+    HydrostaticsPanel* hydrostatics_ = nullptr;
     BoundaryConditionEditor* conditions_ = nullptr;
     SceneView* view_ = nullptr;
     LivePlots* plots_ = nullptr;
@@ -107,6 +132,7 @@ private:
     QAction* openAction_ = nullptr;
     QAction* saveAction_ = nullptr;
     QAction* saveAsAction_ = nullptr;
+    QAction* importGeometryAction_ = nullptr;
     QAction* undoAction_ = nullptr;
     QAction* redoAction_ = nullptr;
     QAction* runAction_ = nullptr;

@@ -39,6 +39,8 @@ void MainWindow::createActions()
         if (!file.isEmpty()) openCase(file);
     });
 
+    createGeometryAction();
+
     saveAction_ = new QAction(s->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), this);
     saveAction_->setShortcut(QKeySequence::Save);
     connect(saveAction_, &QAction::triggered, this, [this] { save(); });
@@ -76,7 +78,7 @@ void MainWindow::createActions()
 
     auto* toolbar = addToolBar(tr("Main"));
     toolbar->setObjectName("mainToolBar");
-    toolbar->addActions({newAction_, openAction_, saveAction_});
+    toolbar->addActions({newAction_, openAction_, saveAction_, importGeometryAction_});
     toolbar->addSeparator();
     toolbar->addActions({undoAction_, redoAction_});
     toolbar->addSeparator();
@@ -90,6 +92,8 @@ void MainWindow::createMenus()
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     file->addSeparator();
     file->addActions({saveAction_, saveAsAction_});
+    file->addSeparator();
+    file->addAction(importGeometryAction_);
     file->addSeparator();
     file->addAction(quitAction_);
 
@@ -138,6 +142,7 @@ void MainWindow::updateActions()
     stopAction_->setEnabled(state == S::Running || state == S::Paused);
     newAction_->setEnabled(state == S::Idle);
     openAction_->setEnabled(state == S::Idle);
+    importGeometryAction_->setEnabled(state == S::Idle);
     recentMenu_->setEnabled(state == S::Idle);
 }
 

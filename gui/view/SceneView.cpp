@@ -1,6 +1,7 @@
 #include "gui/view/SceneView.h"
 
 #include <algorithm>
+#include <tuple>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -237,29 +238,54 @@ void SceneView::setDisks(std::vector<render::DiskOutline> disks)
     };
     if (std::equal(disks.begin(), disks.end(), disks_.begin(), disks_.end(), same)) return;
     disks_ = std::move(disks);
-    if (cells_) rebuild();
+    if (cells_ || !ship_.empty()) rebuild();
+}
+
+void SceneView::setShip(render::ShipDrawing ship)
+{
+    const auto layout = [](const render::ShipDrawing& d) {
+        return std::tuple{d.surfaces.size(), d.domain.has_value(), d.empty()};
+    };
+    if (layout(ship) != layout(ship_)) cameraPlaced_ = false;
+    ship_ = std::move(ship);
+    if (cells_ || !ship_.empty()) rebuild();
+}
+
+void SceneView::setShipFocus(bool focus)
+{
+    if (focus == shipFocus_) return;
+    shipFocus_ = focus;
+    cameraPlaced_ = false;
+    if (cells_ || !ship_.empty()) rebuild();
 }
 
 void SceneView::setVectorsShown(bool shown) { vectors_->setChecked(shown); }
 
 void SceneView::rebuild()
 {
-    if (!cells_) return;
+    if (!cells_ && ship_.empty()) return;
     QElapsedTimer clock;
     clock.start();
 
+    // Ship focus draws the ship alone; the mesh stays for when the focus ends.
+    vtkUnstructuredGrid* cells = shipFocus_ && !ship_.empty() ? nullptr : cells_.Get();
+    vtkPolyData* boundary = cells != nullptr ? boundary_.Get() : nullptr;
+    const bool fields = hasFields_ && cells != nullptr;
     render::SceneOptions options;
-    options.freeSurface = hasFields_ && freeSurface_->isChecked();
-    options.sliceField = hasFields_ ? field_->currentData().toString().toStdString() : std::string();
-    options.vectors = hasFields_ && vectors_->isChecked() && !options.sliceField.empty();
+    options.freeSurface = fields && freeSurface_->isChecked();
+    options.sliceField = fields ? field_->currentData().toString().toStdString() : std::string();
+    options.vectors = fields && vectors_->isChecked() && !options.sliceField.empty();
     options.patches = true;
-    if (mesh_) options.gravity = mesh_->gravity;
+    if (mesh_ && cells != nullptr) options.gravity = mesh_->gravity;
+    // Imported surfaces are in ship axes: z up (HydrostaticHull.h).
+    if (cells == nullptr) options.gravity = Vec3(0, 0, -9.81);
     options.disks = disks_;
-    options.title = hasFields_ ? tr("%1 \u2014 t = %2 s").arg(caseName_).arg(shownTime_, 0, 'f', 3).toStdString()
+    options.ship = ship_;
+    options.title = fields ? tr("%1 \u2014 t = %2 s").arg(caseName_).arg(shownTime_, 0, 'f', 3).toStdString()
                                : caseName_.toStdString();
     try {
         scene_->setImageHeight(std::max(200, widget_->height()));
-        scene_->setData(cells_, boundary_);
+        scene_->setData(cells, boundary);
         scene_->setOptions(options);
         scene_->build();
         if (!cameraPlaced_) {
@@ -268,8 +294,14 @@ void SceneView::rebuild()
         }
         ++builds_;
         lastError_.clear();
-        info_->setText(tr("%1 cells%2").arg(cells_->GetNumberOfCells())
-                           .arg(scene_->isTwoDimensional() ? tr(", 2D (one cell thick)") : QString()));
+        QString shown = cells != nullptr ? tr("%1 cells%2").arg(cells->GetNumberOfCells())
+                                     .arg(scene_->isTwoDimensional() ? tr(", 2D (one cell thick)") : QString())
+                               : QString();
+        if (!ship_.surfaces.empty()) {
+            shown += (shown.isEmpty() ? QString() : QStringLiteral(", ")) +
+                     tr("%n surface(s)", nullptr, int(ship_.surfaces.size()));
+        }
+        info_->setText(shown);
     } catch (const std::exception& e) {
         lastError_ = QString::fromStdString(e.what());
         info_->setText(lastError_);
@@ -295,7 +327,7 @@ void SceneView::requestRender()
 void SceneView::setCamera(render::CameraPreset preset)
 {
     if (preset != render::CameraPreset::Fit) lastPreset_ = preset;
-    if (!cells_) return;
+    if (!cells_ && ship_.empty()) return;
     scene_->setCamera(preset);
     cameraPlaced_ = true;
     requestRender();
@@ -312,7 +344,7 @@ bool SceneView::eventFilter(QObject* watched, QEvent* event)
             if (mouse->button() == Qt::LeftButton && (mouse->pos() - pressAt_).manhattanLength() < 4) {
                 pick(mouse->pos().x(), mouse->pos().y());
             }
-        } else if (event->type() == QEvent::Resize && cells_) {
+        } else if (event->type() == QEvent::Resize && (cells_ || !ship_.empty())) {
             scene_->setImageHeight(std::max(200, widget_->height()));
         }
     }

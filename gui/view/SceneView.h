@@ -20,6 +20,7 @@
 #include "gui/run/RunSnapshot.h"
 #include "io/render/DiskOutline.h"
 #include "io/render/SceneCamera.h"
+#include "io/render/ShipDrawing.h"
 
 class QCheckBox;
 class QComboBox;
@@ -69,6 +70,15 @@ public:
     void setVectorsShown(bool shown);           // velocity arrows on the slice
     // The case's actuator disks, drawn over whatever is on show.
     void setDisks(std::vector<render::DiskOutline> disks);
+    // The case's surfaces, the hull's waterplane and the towing-tank box (ShipPreview),
+    // drawn with the mesh, or alone while the case has none to show. The camera fits
+    // again when surfaces or the box appear or go.
+    void setShip(render::ShipDrawing ship);
+    const render::Scene& scene() const { return *scene_; }
+    // The ship alone, in its own axes (z up, as imported), without the mesh: while the
+    // Geometry, Hydrostatics or Towing tank part of the case is open. The camera refits.
+    void setShipFocus(bool focus);
+    bool shipFocus() const { return shipFocus_; }
 
     // For tests: how many scenes were drawn, and the time shown.
     long buildCount() const { return builds_; }
@@ -127,6 +137,8 @@ private:
     vtkSmartPointer<vtkActor> highlight_;  // the picked patch, drawn over the scene
     QString highlighted_;
     std::vector<render::DiskOutline> disks_;
+    render::ShipDrawing ship_;
+    bool shipFocus_ = false;
 };
 
 }  // namespace keelson::gui

@@ -42,6 +42,7 @@ CaseTree::CaseTree(CaseDocument& document, QWidget* parent) : QTreeWidget(parent
     connect(&document_, &CaseDocument::changed, this, [later](const QString& pointer) {
         // Only these change the tree's children; other edits leave it as it is.
         if (pointer.isEmpty() || pointer.startsWith("/geometry") || pointer.startsWith("/mesh") ||
+            pointer.startsWith("/hydrostatics") || pointer.startsWith("/domain") ||
             pointer.startsWith("/boundaryConditions") || pointer.startsWith("/motion") ||
             pointer.startsWith("/propulsion")) {
             later();
@@ -84,7 +85,9 @@ void CaseTree::rebuild()
                     jsonPointerChild("/geometry/surfaces", i));
         }
     }
+    addItem(geometry, tr("Hydrostatics"), CaseSection::Properties, "/hydrostatics");
     QTreeWidgetItem* mesh = addItem(nullptr, tr("Domain & Mesh"), CaseSection::Properties, "/mesh");
+    addItem(mesh, tr("Towing tank"), CaseSection::Properties, "/domain");
     if (const auto patches = valueAt(doc, "/mesh/patches"); patches && patches->is_array()) {
         addItem(mesh, tr("Patches"), CaseSection::Properties, "/mesh/patches");
     }

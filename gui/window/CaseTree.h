@@ -1,8 +1,9 @@
 #pragma once
 // The case tree on the left of the workbench: the sections a naval architect works
 // through, each mapped to the part of the case document it edits:
-//   Geometry              /geometry (one child per imported surface)
-//   Domain & Mesh         /mesh (blocks, patches)
+//   Geometry              /geometry (one child per imported surface), Hydrostatics
+//                         (/hydrostatics: the hull, its draft, the curves' range)
+//   Domain & Mesh         /mesh (blocks, patches), Towing tank (/domain)
 //   Fluids & Physics      /fluids, /turbulence, /initialConditions
 //   Boundary Conditions   the patch x field table (one child per patch)
 //   Motion                /motion

@@ -98,7 +98,9 @@ struct Scene::Impl {
     bool hasColourBar = false;
     std::string barTitle;
     std::pair<double, double> barRange{0, 0};
-    std::array<double, 6> bounds{0, 1, 0, 1, 0, 1};
+    std::array<double, 6> bounds{0, 1, 0, 1, 0, 1};      // the cells'
+    std::array<double, 6> viewBounds{0, 1, 0, 1, 0, 1};  // with the ship geometry
+    int shipActors = 0;
 
     void add(vtkProp* prop)
     {
@@ -113,6 +115,7 @@ struct Scene::Impl {
         freeSurface = nullptr;
         slice = nullptr;
         disks = nullptr;
+        shipActors = 0;
         hasColourBar = false;
         barTitle.clear();
         barRange = {0, 0};
@@ -291,15 +294,30 @@ void Scene::build()
 {
     Impl& s = *impl_;
     s.clear();
-    if (!s.cells || s.cells->GetNumberOfCells() == 0) {
+    const bool hasCells = s.cells && s.cells->GetNumberOfCells() > 0;
+    const std::optional<std::array<double, 6>> shipBox = shipBounds(s.options.ship);
+    if (!hasCells && !shipBox) {
         throw std::invalid_argument("Scene: the result has no cells to draw");
     }
-    s.cells->GetBounds(s.bounds.data());
-    const std::optional<Vec3> thickness = layers::thicknessDirection(s.boundary);
+    if (hasCells) {
+        s.cells->GetBounds(s.bounds.data());
+    } else {
+        s.bounds = *shipBox;
+    }
+    s.viewBounds = s.bounds;
+    if (shipBox) {
+        for (int i = 0; i < 3; ++i) {
+            s.viewBounds[2 * i] = std::min(s.viewBounds[2 * i], (*shipBox)[2 * i]);
+            s.viewBounds[2 * i + 1] = std::max(s.viewBounds[2 * i + 1], (*shipBox)[2 * i + 1]);
+        }
+    }
+    const std::optional<Vec3> thickness =
+        hasCells ? layers::thicknessDirection(s.boundary) : std::nullopt;
     s.twoDimensional = thickness.has_value();
-    const Vec3 gravity = s.options.gravity
-                             ? *s.options.gravity
-                             : layers::storedGravity(s.cells).value_or(Vec3(0, 0, -9.81));
+    const Vec3 gravity =
+        s.options.gravity ? *s.options.gravity
+                          : (hasCells ? layers::storedGravity(s.cells) : std::nullopt)
+                                .value_or(Vec3(0, 0, -9.81));
     s.frame = cameraFrame(gravity, thickness);
 
     const Vec3 origin = s.options.sliceOrigin ? *s.options.sliceOrigin
@@ -310,18 +328,25 @@ void Scene::build()
     if (!(normal.norm() > 0)) throw std::invalid_argument("Scene: the slice normal is zero");
     normal.normalize();
 
-    const bool needAlpha = s.options.freeSurface || !s.options.sliceField.empty();
+    const bool needAlpha = hasCells && (s.options.freeSurface || !s.options.sliceField.empty());
     vtkSmartPointer<vtkDataSet> pointAlpha;
     std::string alphaName;
     if (needAlpha) {
         alphaName = layers::requireCellArray(s.cells, fieldAppearance("alpha"))->GetName();
         pointAlpha = layers::withPointData(s.cells, alphaName);
     }
-    if (!s.options.sliceField.empty()) {
+    if (needAlpha && !s.options.sliceField.empty()) {
         s.buildSlice(origin, normal, fieldAppearance(s.options.sliceField), pointAlpha, alphaName);
     }
-    if (s.options.freeSurface) s.buildFreeSurface(pointAlpha, alphaName, origin, normal);
-    if (s.options.patches) s.buildContext(origin, normal);
+    if (needAlpha && s.options.freeSurface) {
+        s.buildFreeSurface(pointAlpha, alphaName, origin, normal);
+    }
+    if (hasCells && s.options.patches) s.buildContext(origin, normal);
+    for (const vtkSmartPointer<vtkProp>& prop :
+         shipActors(s.options.ship, lineWidth(1.5, s.imageHeight))) {
+        s.add(prop);
+        ++s.shipActors;
+    }
     if (!s.options.disks.empty()) {
         s.disks = layers::diskAnnuli(s.options.disks);
         vtkNew<vtkPolyDataMapper> mapper;
@@ -343,7 +368,7 @@ void Scene::setCamera(CameraPreset preset)
         const int* size = s.renderer->GetSize();
         if (size[0] > 0 && size[1] > 0) aspect = double(size[0]) / size[1];
     }
-    placeCamera(s.renderer->GetActiveCamera(), preset, s.frame, s.bounds, aspect,
+    placeCamera(s.renderer->GetActiveCamera(), preset, s.frame, s.viewBounds, aspect,
                 dataRegion(s.hasColourBar));
 }
 
@@ -366,6 +391,14 @@ vtkPolyData* Scene::slice() const
 vtkPolyData* Scene::disks() const
 {
     return impl_->disks;
+}
+const std::array<double, 6>& Scene::viewBounds() const
+{
+    return impl_->viewBounds;
+}
+int Scene::shipActorCount() const
+{
+    return impl_->shipActors;
 }
 const std::string& Scene::colourBarTitle() const
 {

@@ -12,6 +12,9 @@
 //  - context: walls of the domain translucent grey, other walls (hull) opaque grey, the
 //    domain's outline; on a 2D mesh the patches' traces as lines;
 //  - propellers: each actuator disk as an orange annulus R_H <= r <= R_P in its plane;
+//  - ship: the case's imported surfaces (the hull grey-blue, others light grey), the
+//    hull's waterplane section translucent blue with its waterline, the towing-tank box
+//    and its refinement regions as outlines (ShipDrawing.h); drawn with or without cells;
 //  - annotations: a title, a colour bar with the field's name and unit.
 // The scene never creates a render window and includes no OpenGL context code.
 //
@@ -23,6 +26,7 @@
 //   scene.build();
 //   scene.setCamera(CameraPreset::Side);
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +35,7 @@
 
 #include "io/render/DiskOutline.h"
 #include "io/render/SceneCamera.h"
+#include "io/render/ShipDrawing.h"
 
 class vtkPolyData;
 class vtkRenderer;
@@ -48,6 +53,7 @@ struct SceneOptions {
     std::optional<Vec3> gravity;      // default: the results' "gravity", else (0, 0, -9.81)
     std::string title;
     std::vector<DiskOutline> disks;
+    ShipDrawing ship;
 };
 
 class Scene {
@@ -64,8 +70,9 @@ public:
     void setOptions(SceneOptions options);
     // Font sizes follow the image height (Annotation.h); default 1000 px.
     void setImageHeight(int pixels);
-    // (Re)creates the actors. Throws std::invalid_argument when there are no cells, or a
-    // field the options ask for is not in the results (the message lists those that are).
+    // (Re)creates the actors. Throws std::invalid_argument when there is nothing to draw
+    // (no cells and no ship geometry), or a field the options ask for is not in the
+    // results (the message lists those that are). Without cells only the ship is drawn.
     void build();
     // Points the renderer's camera (after build()); uses the renderer's pixel aspect when
     // it has a window, else 16:10.
@@ -77,6 +84,9 @@ public:
     vtkPolyData* freeSurface() const;  // null when not drawn
     vtkPolyData* slice() const;        // null when not drawn
     vtkPolyData* disks() const;        // the annuli of all disks; null when there are none
+    // The bounds the camera fits: the cells' and the ship geometry's together.
+    const std::array<double, 6>& viewBounds() const;
+    int shipActorCount() const;  // surfaces, waterplane and outlines drawn by the last build
     const std::string& colourBarTitle() const;
     std::pair<double, double> colourRange() const;
 
