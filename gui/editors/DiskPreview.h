@@ -1,16 +1,19 @@
 #pragma once
 // The preview of the case's actuator disks (issue 7): the radial distributions of the
 // Hough–Ordway body force, f_bx(r) and f_bθ(r) of reference eqs. (15)–(18), for each disk
-// at its operating point (prescribed T and Q, or the open-water table at the middle of its
-// J range), shown under the property editor while the Propulsion part of the case is open.
+// at its operating point (prescribed T and Q, or the open-water table at an advance ratio J
+// the user picks, clamped to each table's range; at first the middle of the tables' common
+// range), shown under the property editor while the Propulsion part of the case is open.
 
 #include <filesystem>
+#include <optional>
 
 #include <QWidget>
 
-#include <nlohmann/json_fwd.hpp>
+#include <nlohmann/json.hpp>
 
 class QCustomPlot;
+class QDoubleSpinBox;
 class QLabel;
 
 namespace keelson::gui {
@@ -29,10 +32,22 @@ public:
     QCustomPlot* plot() const { return plot_; }
     QString note() const;
 
+    // The advance ratio J [-] the open-water disks are drawn at (null: no open-water disk).
+    std::optional<double> advanceRatio() const;
+    // Picks J (as the spin box does); clamped to each disk's table when drawn.
+    void setAdvanceRatio(double J);
+
 private:
+    void redraw();
+
     QCustomPlot* plot_ = nullptr;
     QLabel* note_ = nullptr;
+    QDoubleSpinBox* advanceRatio_ = nullptr;
+    QWidget* advanceRow_ = nullptr;
+    bool userPickedJ_ = false;
     int diskCount_ = 0;
+    nlohmann::json document_;
+    std::filesystem::path caseFile_;
 };
 
 }  // namespace keelson::gui

@@ -58,11 +58,22 @@ TEST(DiskPreview, DrawsEachDiskAtItsOperatingPointAndSaysWhyWhenItCannot)
     // T = ρ n² D⁴ K_T = 1000 × 10² × 0.1⁴ × 0.3 = 3 N, Q = ρ n² D⁵ K_Q = 0.04 N m.
     EXPECT_NEAR(integrate(preview.plot()->graph(2), 0.005, false), 3.0, 0.005 * 3.0);
     EXPECT_NEAR(integrate(preview.plot()->graph(3), 0.005, true), 0.04, 0.005 * 0.04);
+    ASSERT_TRUE(preview.advanceRatio().has_value());
+    EXPECT_DOUBLE_EQ(*preview.advanceRatio(), 0.4);
+    // At the J the user picks, J = 0.5: K_T 0.25, K_Q 0.035, so T = 2.5 N, Q = 0.035 N m.
+    preview.setAdvanceRatio(0.5);
+    EXPECT_NEAR(integrate(preview.plot()->graph(2), 0.005, false), 2.5, 0.005 * 2.5);
+    EXPECT_NEAR(integrate(preview.plot()->graph(3), 0.005, true), 0.035, 0.005 * 0.035);
+    EXPECT_TRUE(preview.note().contains("open water at J = 0.5")) << preview.note().toStdString();
+    // The pick survives a redraw of the same case (an edit elsewhere in the document).
+    preview.showCase(doc);
+    EXPECT_DOUBLE_EQ(*preview.advanceRatio(), 0.5);
     // For a look by eye: the build folder gets the picture.
     preview.resize(700, 420);
     preview.grab().save(QStringLiteral(KEELSON_BINARY_DIR "/disk-preview.png"));
     preview.showCase(nlohmann::json::object());
     EXPECT_EQ(preview.diskCount(), 0);
+    EXPECT_FALSE(preview.advanceRatio().has_value());
 
     // A disk the run would refuse (hub beyond tip): nothing drawn, the run's reason shown.
     nlohmann::json broken = doc;
