@@ -95,7 +95,7 @@ void MainWindow::createDocks()
     hydrostatics_->setVisible(false);
     pageLayout->addWidget(properties_, 3);
     pageLayout->addWidget(diskPreview_, 2);
-    pageLayout->addWidget(hydrostatics_, 4);
+    pageLayout->addWidget(hydrostatics_, 3);
     connect(&document_, &CaseDocument::changed, this, [this](const QString& pointer) {
         if (diskPreview_->isVisible() &&
             (pointer.startsWith("/propulsion") || pointer.startsWith("/fluids") || pointer.isEmpty())) {

@@ -141,12 +141,28 @@ void addHydrostatics(const json& doc, const std::string& caseFile, ShipPreviewRe
     } catch (const std::exception& e) {
         r.curvesProblem = QString::fromStdString(e.what());
     }
-    if (!caseHasDomain(doc)) return;
+    if (caseHasDomain(doc)) {
+        try {
+            r.domain = towingTankDomainFromCase(doc, hull, caseFile);
+            r.drawing.domain = render::domainOutline(r.domain->domain);
+        } catch (const std::exception& e) {
+            r.domainProblem = QString::fromStdString(e.what());
+        }
+    }
+    if (!r.atDraft) return;
+    // The water over the tank, or a quarter of the hull's length around it without one.
+    const BoundingBox box = hull.boundingBox();
+    const double margin = 0.25 * box.span().x();
+    Vec3 min = box.min - Vec3(margin, margin, 0), max = box.max + Vec3(margin, margin, 0);
+    if (r.domain) {
+        min = r.domain->domain.min;
+        max = r.domain->domain.max;
+    }
     try {
-        r.domain = towingTankDomainFromCase(doc, hull, caseFile);
-        r.drawing.domain = render::domainOutline(r.domain->domain);
-    } catch (const std::exception& e) {
-        r.domainProblem = QString::fromStdString(e.what());
+        r.drawing.water = render::waterRectangle(r.atDraft->waterplanePoint, r.atDraft->waterplaneNormal,
+                                                 min.x(), max.x(), min.y(), max.y());
+    } catch (const std::invalid_argument&) {
+        // A waterplane heeled or trimmed to the vertical has no water to draw.
     }
 }
 

@@ -172,6 +172,7 @@ void SceneView::showPendingFields()
         return;
     }
     boundary_ = fields->boundary ? fields->boundary : mesh_->boundary;
+    if (!fields->disks.empty()) disks_ = fields->disks;  // disks riding on the moving body
     hasFields_ = true;
     shownTime_ = fields->time;
     timeLabel_->setText(tr("t = %1 s").arg(fields->time, 0, 'g', 4));
@@ -289,7 +290,9 @@ void SceneView::rebuild()
         scene_->setOptions(options);
         scene_->build();
         if (!cameraPlaced_) {
-            scene_->setCamera(lastPreset_);
+            // The ship alone is first seen from ahead, to starboard and above, where its
+            // waterplane shows; the mesh in the preset last chosen.
+            scene_->setCamera(cells == nullptr ? render::CameraPreset::Iso : lastPreset_);
             cameraPlaced_ = true;
         }
         ++builds_;

@@ -1,6 +1,9 @@
 #include "io/render/ShipDrawing.h"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
 
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
@@ -24,7 +27,7 @@ namespace keelson::render {
 
 bool ShipDrawing::empty() const
 {
-    return surfaces.empty() && !waterplane && !domain;
+    return surfaces.empty() && !waterplane && !water && !domain;
 }
 
 vtkSmartPointer<vtkPolyData> triSurfaceToVtk(const TriSurface& surface)
@@ -82,6 +85,28 @@ vtkSmartPointer<vtkPolyData> waterplaneSection(vtkPolyData* closedSurface, const
     return section;
 }
 
+vtkSmartPointer<vtkPolyData> waterRectangle(const Vec3& point, const Vec3& normal, double xMin,
+                                            double xMax, double yMin, double yMax)
+{
+    if (!(std::abs(normal.z()) > 0)) throw std::invalid_argument("waterRectangle: the plane is vertical");
+    // z on the plane n.(x - p) = 0.
+    const auto height = [&](double x, double y) {
+        return point.z() - (normal.x() * (x - point.x()) + normal.y() * (y - point.y())) / normal.z();
+    };
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    for (const auto& [x, y] : {std::pair{xMin, yMin}, {xMax, yMin}, {xMax, yMax}, {xMin, yMax}}) {
+        points->InsertNextPoint(x, y, height(x, y));
+    }
+    vtkNew<vtkCellArray> quad;
+    const vtkIdType ids[4] = {0, 1, 2, 3};
+    quad->InsertNextCell(4, ids);
+    auto rectangle = vtkSmartPointer<vtkPolyData>::New();
+    rectangle->SetPoints(points);
+    rectangle->SetPolys(quad);
+    return rectangle;
+}
+
 DomainOutline domainOutline(const TowingTankDomain& domain)
 {
     DomainOutline outline;
@@ -99,7 +124,8 @@ constexpr double hullColour[3] = {0.50, 0.60, 0.74};     // grey-blue
 constexpr double surfaceColour[3] = {0.78, 0.78, 0.80};  // propeller, rudder, appendages
 constexpr double waterColour[3] = {0.16, 0.47, 0.86};
 constexpr double waterlineColour[3] = {0.04, 0.20, 0.55};
-constexpr double waterplaneOpacity = 0.45;  // the hull below the water stays visible
+constexpr double waterplaneOpacity = 0.45;
+constexpr double waterOpacity = 0.3;  // the hull below the water stays visible
 constexpr double domainColour[3] = {0.20, 0.27, 0.38};
 // One colour per refinement region, in the order the domain proposes them.
 constexpr double refinementColours[][3] = {
@@ -152,8 +178,9 @@ std::vector<vtkSmartPointer<vtkProp>> shipActors(const ShipDrawing& ship, float 
         vtkSmartPointer<vtkActor> actor = actorOf(s.surface);
         const double* colour = s.hull ? hullColour : surfaceColour;
         actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
-        actor->GetProperty()->SetAmbient(0.25);
-        actor->GetProperty()->SetDiffuse(0.75);
+        // Ambient enough that faces seen at a grazing angle keep their colour.
+        actor->GetProperty()->SetAmbient(0.4);
+        actor->GetProperty()->SetDiffuse(0.6);
         actor->GetProperty()->SetSpecular(0.2);
         actor->GetProperty()->SetSpecularPower(30);
         // CAD exports are not always oriented; both sides lit alike.
@@ -173,6 +200,14 @@ std::vector<vtkSmartPointer<vtkProp>> shipActors(const ShipDrawing& ship, float 
         line->GetProperty()->SetLighting(false);
         line->PickableOff();
         props.emplace_back(line);
+    }
+    if (ship.water && ship.water->GetNumberOfPoints() > 0) {
+        vtkSmartPointer<vtkActor> water = actorOf(ship.water);
+        water->GetProperty()->SetColor(waterColour[0], waterColour[1], waterColour[2]);
+        water->GetProperty()->SetOpacity(waterOpacity);
+        water->GetProperty()->SetLighting(false);
+        water->PickableOff();
+        props.emplace_back(water);
     }
     if (ship.domain) {
         props.emplace_back(boxOutline(ship.domain->min, ship.domain->max, domainColour,
@@ -202,8 +237,8 @@ std::optional<std::array<double, 6>> shipBounds(const ShipDrawing& ship)
     for (const SceneSurface& s : ship.surfaces) {
         if (s.surface && s.surface->GetNumberOfPoints() > 0) include(s.surface->GetBounds());
     }
-    if (ship.waterplane && ship.waterplane->GetNumberOfPoints() > 0) {
-        include(ship.waterplane->GetBounds());
+    for (vtkPolyData* data : {ship.waterplane.Get(), ship.water.Get()}) {
+        if (data != nullptr && data->GetNumberOfPoints() > 0) include(data->GetBounds());
     }
     if (ship.domain) {
         const double b[6] = {ship.domain->min.x(), ship.domain->max.x(), ship.domain->min.y(),

@@ -56,6 +56,9 @@ struct ShipDrawing {
     std::vector<SceneSurface> surfaces;
     // The waterplane section: its triangles (polys) and the waterline contour (lines).
     vtkSmartPointer<vtkPolyData> waterplane;
+    // The still water around the hull, a translucent rectangle in the waterplane: the
+    // section alone lies inside an opaque hull, the water shows where the hull floats.
+    vtkSmartPointer<vtkPolyData> water;
     std::optional<DomainOutline> domain;
 
     bool empty() const;
@@ -70,6 +73,11 @@ vtkSmartPointer<vtkPolyData> triSurfaceToVtk(const TriSurface& surface);
 // polydata. Empty when the plane misses the surface.
 vtkSmartPointer<vtkPolyData> waterplaneSection(vtkPolyData* closedSurface, const Vec3& point,
                                                const Vec3& normal);
+
+// The rectangle of the plane through `point` with normal `normal` (not horizontal) over
+// x in [xMin, xMax], y in [yMin, yMax].
+vtkSmartPointer<vtkPolyData> waterRectangle(const Vec3& point, const Vec3& normal, double xMin,
+                                            double xMax, double yMin, double yMax);
 
 // The box and the refinement regions of a towing-tank domain.
 DomainOutline domainOutline(const TowingTankDomain& domain);
