@@ -12,6 +12,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include "io/render/DiskOutline.h"
 #include "solver/core/Types.h"
 
 class vtkPolyData;
@@ -49,7 +50,9 @@ struct MeshSnapshot {
 using MeshSnapshotPtr = std::shared_ptr<const MeshSnapshot>;
 
 // The cell fields at one time; on a moving mesh also where its points are then and the
-// patches at that place (empty / null on a fixed mesh, whose MeshSnapshot stays valid).
+// patches at that place (empty / null on a fixed mesh, whose MeshSnapshot stays valid),
+// and where the actuator disks are then (empty when no disk rides on a moving body: the
+// case's own placing holds).
 struct FieldSnapshot {
     long step = 0;
     double time = 0;  // [s]
@@ -57,6 +60,7 @@ struct FieldSnapshot {
     VectorList U;
     VectorList points;
     vtkSmartPointer<vtkPolyData> boundary;
+    std::vector<render::DiskOutline> disks;
 };
 using FieldSnapshotPtr = std::shared_ptr<const FieldSnapshot>;
 

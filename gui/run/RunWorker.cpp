@@ -18,6 +18,7 @@
 #include "io/case/CaseProblem.h"
 #include "io/results/MeshToVtk.h"
 #include "io/setup/CaseRun.h"
+#include "io/setup/PropulsionFromCase.h"
 
 namespace keelson::gui {
 
@@ -118,6 +119,16 @@ void RunWorker::sendSnapshot(CaseRun& run)
         // The mesh follows a body: the view needs the points and patches of this moment.
         snapshot->points = run.mesh().points();
         snapshot->boundary = results::boundaryToVtk(run.mesh());
+        // Body-frame disks ride with the body (earth-frame ones stay where the case put
+        // them, but all are sent so the view draws one consistent set).
+        if (const CasePropulsion* propulsion = run.propulsion()) {
+            for (std::size_t i = 0; i < propulsion->size(); ++i) {
+                const ActuatorDisk& disk = propulsion->disk(i);
+                snapshot->disks.push_back({disk.centre(), disk.axis(),
+                                           disk.geometry().hubRadius,
+                                           disk.geometry().tipRadius});
+            }
+        }
     }
     emit fieldsReady(std::move(snapshot));
     lastSnapshot_ = Clock::now();

@@ -14,6 +14,8 @@
 
 #include "GuiTestSupport.h"
 #include "gui/run/RunController.h"
+#include "io/case/CaseFile.h"
+#include "io/results/CsvTable.h"
 #include "io/results/ResultsReader.h"
 
 #include <vtkCellData.h>
@@ -253,6 +255,45 @@ TEST_F(RunControllerTest, IterationControlsApplyAtTheNextStep)
     const StepSample& after = samples.at(static_cast<std::size_t>(firstStep - 1));
     ASSERT_EQ(after.step, firstStep);
     EXPECT_EQ(after.linearSolves, before.linearSolves - 1);
+    expectNoThreadLeft();
+}
+
+TEST_F(RunControllerTest, SnapshotsCarryTheDisksWhereTheMovingBodyHasTakenThem)
+{
+    // The 2D floating box (x 0.45 to 0.55 m), released above its floating position, with a
+    // weak body-frame disk in the water beside it (well inside the one-cell thickness): the
+    // snapshots place the disk where the body has moved it.
+    const std::filesystem::path boxCase =
+        std::filesystem::path(KEELSON_SOURCE_DIR) / "resources/cases/floatingBox/floatingBox.json";
+    caseJson = loadCase(boxCase);
+    caseJson["solver"]["endTime"] = 0.012;
+    const json com = caseJson["motion"]["centreOfMass"];
+    const json centre = {0.3, com[1], com[2]};
+    caseJson["propulsion"] = {{"actuatorDisks",
+                               {{{"name", "thruster"}, {"centre", centre}, {"axis", {1, 0, 0}},
+                                 {"rotation", "right"}, {"hubRadius", 0.0005},
+                                 {"tipRadius", 0.004}, {"thickness", 0.004}, {"frame", "body"},
+                                 {"operatingPoint", {{"thrust", 1e-6}, {"torque", 0.0}}}}}}};
+    fillCaseDefaults(caseJson);
+    RunController controller;
+    watch(controller);
+    ASSERT_TRUE(controller.start(caseJson, QString::fromStdString(boxCase.string()), options));
+    ASSERT_TRUE(waitFor([&] { return outcome.has_value(); }, 60000));
+    ASSERT_EQ(*outcome, RunOutcome::Completed) << finishMessage.toStdString();
+    ASSERT_GE(snapshots.size(), 2u);
+    const FieldSnapshot& last = *snapshots.back();
+    ASSERT_EQ(last.disks.size(), 1u);
+    // The body's centre of mass at the end, from the monitors the run wrote.
+    const results::CsvTable monitors =
+        results::readCsv(options.resultsDirectory / "monitors.csv");
+    const std::vector<double>& y = monitors.column("motion:y [m]").values;
+    const double travel = y.back() - com[1].get<double>();
+    EXPECT_LT(travel, -1e-4) << "the box should have dropped";  // it starts above its draft
+    // To the digits monitors.csv keeps (10 significant).
+    EXPECT_NEAR(last.disks[0].centre.y() - com[1].get<double>(), travel, 1e-9);
+    EXPECT_NEAR(last.disks[0].centre.x(), 0.3, 1e-12);
+    EXPECT_NEAR(last.disks[0].axis.x(), 1.0, 1e-12);  // heave only: no turn
+    EXPECT_DOUBLE_EQ(last.disks[0].tipRadius, 0.004);
     expectNoThreadLeft();
 }
 
