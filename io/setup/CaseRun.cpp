@@ -36,6 +36,8 @@ void applyCommon(VolField<T>& field, Label patch, const std::string& type, const
 {
     if (type == "empty") {
         field.setCondition(patch, std::make_unique<EmptyCondition<T>>());
+    } else if (type == "wedge") {
+        field.setCondition(patch, std::make_unique<WedgeCondition<T>>());
     } else if (type == "zeroGradient") {
         field.setCondition(patch, std::make_unique<ZeroGradientCondition<T>>());
     } else {

@@ -5,6 +5,7 @@
 #include "io/case/CaseFile.h"
 #include "io/openfoam/PolyMeshReader.h"
 #include "io/setup/CaseRun.h"
+#include "solver/mesh/AxisymmetricSphereInTank.h"
 #include "solver/mesh/BlockMesher.h"
 #include "solver/mesh/BodyInTankMesh.h"
 
@@ -84,6 +85,37 @@ SphereInTankSettings sphereInTank(const nlohmann::json& mesh)
     return s;
 }
 
+TankWall tankWall(const nlohmann::json& w, TankWall wall)
+{
+    wall.patchName = w.value("patch", wall.patchName);
+    if (w.contains("type")) wall.patchType = w.at("type") == "patch" ? PatchType::Patch : PatchType::Wall;
+    wall.cells = w.value("cells", wall.cells);
+    wall.expansion = w.value("expansion", wall.expansion);
+    return wall;
+}
+
+AxisymmetricSphereInTankSettings axisymmetricSphereInTank(const nlohmann::json& mesh)
+{
+    AxisymmetricSphereInTankSettings s;
+    s.radius = mesh.at("radius").get<double>();
+    s.centreHeight = mesh.value("centreHeight", s.centreHeight);
+    s.squareHalfWidth = mesh.value("squareHalfWidth", 1.6 * s.radius);
+    s.tankRadius = mesh.at("tankRadius").get<double>();
+    s.tankBottom = mesh.at("tankBottom").get<double>();
+    s.tankTop = mesh.at("tankTop").get<double>();
+    s.nTangential = mesh.value("tangentialCells", s.nTangential);
+    s.nRadial = mesh.value("radialCells", s.nRadial);
+    s.radialExpansion = mesh.value("radialExpansion", s.radialExpansion);
+    s.bodyPatchName = mesh.value("bodyPatch", s.bodyPatchName);
+    s.wedge.angleDegrees = mesh.value("wedgeAngle", s.wedge.angleDegrees);
+    const char* sides[] = {"side", "bottom", "top"};
+    const nlohmann::json walls = mesh.value("walls", nlohmann::json::object());
+    for (int i = 0; i < 3; ++i) {
+        if (walls.contains(sides[i])) s.walls[i] = tankWall(walls.at(sides[i]), s.walls[i]);
+    }
+    return s;
+}
+
 }  // namespace
 
 PolyMesh meshFromCase(const nlohmann::json& mesh, const std::filesystem::path& caseFile)
@@ -92,6 +124,9 @@ PolyMesh meshFromCase(const nlohmann::json& mesh, const std::filesystem::path& c
     try {
         if (type == "blocks") return generateBlockMesh(blockDescription(mesh));
         if (type == "sphereInTank") return generateSphereInTankMesh(sphereInTank(mesh));
+        if (type == "axisymmetricSphereInTank") {
+            return generateAxisymmetricSphereInTankMesh(axisymmetricSphereInTank(mesh));
+        }
         if (type == "openfoam") {
             const std::filesystem::path dir =
                 resolveCasePath(caseFile, mesh.at("path").get<std::string>());

@@ -333,7 +333,17 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
     }
     UEqn += negativeLaplacian(U_, muFaces, settings_.laplacianCorrected && nonOrthogonal_);
     const std::vector<Tensor3> gradU = gradient(U_, settings_.gradientScheme);
-    const std::vector<Tensor3> gradUFaces = interpolateCells(mesh_, gradU);
+    std::vector<Tensor3> gradUFaces = interpolateCells(mesh_, gradU);
+    // On a wedge side the gradient is the owner's rotated onto the side, R ∇U Rᵀ, as U is
+    // (WedgeCondition): unrotated, the two sides would add the spurious explicit stresses
+    // +μ u_θ/r² and −μ (∂u_r/∂r)/r, which with large steps drive swirl and radial modes.
+    for (const Patch& patch : mesh_.patches()) {
+        if (patch.type != PatchType::Wedge) continue;
+        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
+            const Tensor3 R = wedgeSideRotation(mesh_.faceAreas()[f] / mesh_.faceAreaMagnitudes()[f]);
+            gradUFaces[f] = R * gradUFaces[f] * R.transpose();
+        }
+    }
     VectorList explicitStress(mesh_.nCells(), Vec3::Zero());
     const auto& S = mesh_.faceAreas();
     auto faceStress = [&](Label f) {
@@ -378,15 +388,20 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     for (Label c = 0; c < mesh_.nCells(); ++c) HbyA[c] = rAU[c] * H[c];
     VectorList HbyAFaces = interpolateCells(mesh_, HbyA);
     // On slip and symmetry patches only the normal component is prescribed (zero): HbyA
-    // loses it there, so no flux crosses them whatever the pressure condition is.
+    // loses it there, so no flux crosses them whatever the pressure condition is. On the
+    // sides of a wedge HbyA is rotated onto the side as U is (WedgeCondition), which leaves
+    // no normal component unless the flow swirls.
     for (std::size_t pi = 0; pi < mesh_.patches().size(); ++pi) {
         const Patch& patch = mesh_.patches()[pi];
         const BoundaryCondition<Vec3>* condition = U_.condition(static_cast<Label>(pi));
         const bool fixed = condition->fixesValue();
         const bool slip = dynamic_cast<const SlipCondition*>(condition) != nullptr;
+        const bool wedge = patch.type == PatchType::Wedge;
         for (Label f = patch.start; f < patch.start + patch.size; ++f) {
             if (fixed) {
                 HbyAFaces[f] = U_.boundaryValue(f);
+            } else if (wedge) {
+                HbyAFaces[f] = wedgeSideRotation(S[f] / magS[f]) * HbyAFaces[f];
             } else if (slip) {
                 const Vec3 n = S[f] / magS[f];
                 HbyAFaces[f] -= n * n.dot(HbyAFaces[f]);

@@ -64,6 +64,48 @@ void EmptyCondition<T>::update(const PolyMesh&, const Patch& patch, const std::v
     }
 }
 
+Tensor3 wedgeSideRotation(const Vec3& faceNormal)
+{
+    Eigen::Index axis = 0;
+    faceNormal.cwiseAbs().maxCoeff(&axis);
+    const Vec3 centreNormal = Vec3::Unit(axis) * (faceNormal[axis] < 0 ? -1.0 : 1.0);
+    // Rodrigues' formula for the rotation taking a to b (unit vectors, a·b > 0 here since
+    // b is nearest to a): R = I + [v]× + [v]×² / (1 + a·b), v = a × b.
+    const Vec3 v = centreNormal.cross(faceNormal);
+    const Scalar c = centreNormal.dot(faceNormal);
+    Tensor3 vx;
+    vx << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return Tensor3::Identity() + vx + vx * vx / (1.0 + c);
+}
+
+template <>
+void WedgeCondition<Scalar>::update(const PolyMesh&, const Patch& patch, const ScalarList&,
+                                    const BoundaryContext&, BoundaryCoefficients<Scalar>& coeffs)
+{
+    resize(patch, coeffs);
+    for (Label i = 0; i < patch.size; ++i) {
+        coeffs.internal[i] = 1.0;
+        coeffs.boundary[i] = 0.0;
+    }
+}
+
+template <>
+void WedgeCondition<Vec3>::update(const PolyMesh& mesh, const Patch& patch,
+                                  const VectorList& internal, const BoundaryContext&,
+                                  BoundaryCoefficients<Vec3>& coeffs)
+{
+    // U_b = R U_P: the diagonal of R is implicit, the rest explicit (as for slip).
+    resize(patch, coeffs);
+    for (Label i = 0; i < patch.size; ++i) {
+        const Label face = patch.start + i;
+        const Tensor3 R = wedgeSideRotation(mesh.faceAreas()[face] / mesh.faceAreaMagnitudes()[face]);
+        const Vec3& uP = internal[mesh.owner()[face]];
+        const Vec3 a = R.diagonal();
+        coeffs.internal[i] = a;
+        coeffs.boundary[i] = R * uP - a.cwiseProduct(uP);
+    }
+}
+
 template class FixedValueCondition<Scalar>;
 template class FixedValueCondition<Vec3>;
 template class ZeroGradientCondition<Scalar>;
@@ -72,6 +114,8 @@ template class InletOutletCondition<Scalar>;
 template class InletOutletCondition<Vec3>;
 template class EmptyCondition<Scalar>;
 template class EmptyCondition<Vec3>;
+template class WedgeCondition<Scalar>;
+template class WedgeCondition<Vec3>;
 
 void FixedGradientCondition::update(const PolyMesh& mesh, const Patch& patch, const ScalarList&,
                                     const BoundaryContext&, BoundaryCoefficients<Scalar>& coeffs)

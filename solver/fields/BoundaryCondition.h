@@ -113,6 +113,49 @@ public:
     }
 };
 
+// A side of an axisymmetric wedge (AxisymmetricWedge.h). An axisymmetric field has the same
+// cylindrical components (u_r, u_θ, u_z) at every angle, so its value on a side face at
+// θ = ±β (β = angle/2) is the owner's value (at the centre plane, θ = 0) rotated about the
+// axis by ±β: φ_b = φ_P for a scalar (zero gradient), U_b = R U_P for a vector, with R the
+// rotation of wedgeSideRotation (OpenFOAM's wedge does the same).
+//   Against symmetry (U_b = (I − n n) U_P), at the side θ = +β with n = e_θ(β):
+//   - the meridian components: R (u_r e_r(0) + u_z e_z) = u_r e_r(β) + u_z e_z, and the
+//     projection gives u_r cos β e_r(β) + u_z e_z: equal up to 1 − cos β = 2.4e-4 of u_r
+//     at 5 degrees. Both give the viscous face gradient (U_b − U_P) δ ≈ (u_r / r) n on
+//     each side (d·n = r sin β), whose sum over the two sides is the −μ u_r / r² term of
+//     the radial momentum equation, and neither lets the meridian flow through a side.
+//   - the swirl u_θ e_θ(0): the rotation keeps it, u_θ e_θ(β) = u_θ n, which crosses the
+//     sides (in through one, out through the other) and so carries the centrifugal term
+//     −ρ u_θ² / r through the convection; the projection would remove it (u_θ sin² β is all
+//     it keeps): symmetry is not a wedge condition for swirling flow.
+// Hence the rotation here, and the pressure equation rotates HbyA on wedge sides the same
+// way (TwoPhasePimple), so no flux crosses them unless the flow swirls.
+template <class T>
+class WedgeCondition final : public BoundaryCondition<T> {
+public:
+    std::string type() const override { return "wedge"; }
+    void update(const PolyMesh& mesh, const Patch& patch, const std::vector<T>& internal,
+                const BoundaryContext&, BoundaryCoefficients<T>& coeffs) override;
+    std::unique_ptr<BoundaryCondition<T>> clone() const override
+    {
+        return std::make_unique<WedgeCondition>(*this);
+    }
+};
+
+template <>
+void WedgeCondition<Scalar>::update(const PolyMesh&, const Patch&, const ScalarList&,
+                                    const BoundaryContext&, BoundaryCoefficients<Scalar>&);
+template <>
+void WedgeCondition<Vec3>::update(const PolyMesh&, const Patch&, const VectorList&,
+                                  const BoundaryContext&, BoundaryCoefficients<Vec3>&);
+
+// The rotation about the wedge's axis that carries its centre plane onto the plane of a
+// side face with outward unit normal n: the centre plane's normal n_c is the coordinate
+// axis nearest to n, signed like it (OpenFOAM's wedge makes the same assumption: the
+// centre plane is a coordinate plane and the wedge angle is small), and R is the smallest
+// rotation taking n_c to n (about n_c × n, which is the wedge's axis).
+Tensor3 wedgeSideRotation(const Vec3& faceNormal);
+
 // --- scalar conditions ----------------------------------------------------------------------
 
 // Prescribed normal gradient; fixedFluxPressure is this with the gradient set each

@@ -98,7 +98,9 @@ MotionBoundary classifyMotionBoundary(const PolyMesh& mesh, const MeshMotionSett
     }
     for (Label p = 0; p < static_cast<Label>(mesh.patches().size()); ++p) {
         if (contains(boundary.movingPatches, p)) continue;
-        const bool slip = contains(namedSlip, p) || mesh.patches()[p].type == PatchType::Empty;
+        const PatchType type = mesh.patches()[p].type;
+        const bool slip =
+            contains(namedSlip, p) || type == PatchType::Empty || type == PatchType::Wedge;
         (slip ? boundary.slipPatches : boundary.fixedPatches).push_back(p);
     }
 
@@ -127,6 +129,35 @@ MotionBoundary classifyMotionBoundary(const PolyMesh& mesh, const MeshMotionSett
                 raise(point, PointMotionRole::Slip);
                 if (boundary.role[point] == PointMotionRole::Slip) {
                     addConstraintNormal(boundary.slipNormals[point], mesh.faceAreas()[f]);
+                }
+            }
+        }
+    }
+    // The two sides of a wedge meet on its axis at the wedge angle, a few degrees, which
+    // the tolerance of addConstraintNormal would take for one plane: an axis point keeps
+    // both side normals (exactly orthonormalised), so it can only slide along the axis.
+    std::vector<Vec3> firstWedgeNormal(nPoints, Vec3::Zero());
+    std::vector<char> onBothSides(nPoints, 0);
+    for (Label p : boundary.slipPatches) {
+        const Patch& patch = mesh.patches()[p];
+        if (patch.type != PatchType::Wedge) continue;
+        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
+            const Vec3 n = mesh.faceAreas()[f].normalized();
+            for (Label point : mesh.faces()[f]) {
+                if (boundary.role[point] != PointMotionRole::Slip) continue;
+                Vec3& first = firstWedgeNormal[point];
+                if (first.isZero()) {
+                    first = n;
+                    continue;
+                }
+                const Vec3 across = n - n.dot(first) * first;
+                if (!onBothSides[point] && across.norm() > 1e-3) {  // the other side
+                    onBothSides[point] = 1;
+                    VectorList normals{first, across.normalized()};
+                    for (const Vec3& other : boundary.slipNormals[point]) {
+                        addConstraintNormal(normals, other);
+                    }
+                    boundary.slipNormals[point] = normals;
                 }
             }
         }

@@ -8,6 +8,9 @@
 // on the line where two planes meet; three pin it). Normals of faces at a point that
 // differ by less than about 6 degrees (a residual below 0.1 after removing the normals
 // already kept) count as one plane, so round-off in a plane patch does not pin its points.
+// Wedge patches slip like empty ones; where the two sides of a wedge meet (its axis, a
+// few degrees apart) both normals are kept whatever the tolerance, so axis points slide
+// along the axis only.
 
 #include <vector>
 
@@ -23,7 +26,7 @@ struct MotionBoundary {
     std::vector<PointMotionRole> role;    // per point
     std::vector<VectorList> slipNormals;  // per point; orthonormal, empty unless Slip
     LabelList movingPatches;              // patch indices
-    LabelList slipPatches;                // named slip patches and every empty patch
+    LabelList slipPatches;                // named slip patches, every empty and wedge patch
     LabelList fixedPatches;
 
     // d with its components along the slip normals of `point` removed.

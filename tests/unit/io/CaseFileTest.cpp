@@ -133,7 +133,8 @@ INSTANTIATE_TEST_SUITE_P(
                  ": /keelson: the case is in format version 2, newer than this Keelson reads "
                  "(1); open it with a newer Keelson"},
         BadInput{"badMeshType.json", CaseErrorKind::InvalidValue,
-                 ": /mesh/type: 'block' is not one of 'blocks', 'openfoam', 'sphereInTank'; "
+                 ": /mesh/type: 'block' is not one of 'blocks', 'openfoam', 'sphereInTank', "
+                 "'axisymmetricSphereInTank'; "
                  "did you mean 'blocks'?"},
         BadInput{"unknownPatch.json", CaseErrorKind::UnknownKey,
                  ": /boundaryConditions/wall: the mesh has no patch 'wall'; did you mean "
