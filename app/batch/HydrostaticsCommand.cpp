@@ -44,7 +44,7 @@ struct CommandFailure : std::runtime_error {
 struct Options {
     fs::path caseFile;
     fs::path output;
-    std::string drafts;  // FROM:TO:STEP as given
+    std::string drafts;  // FROM:TO:STEP as given; empty: the case's (hydrostaticDrafts)
     std::string hull;
     std::optional<Scalar> trim, heel;  // deg
     std::optional<Scalar> mass, lcg, kg;
@@ -95,39 +95,36 @@ Options parseOptions(const std::vector<std::string>& args)
     return o;
 }
 
-// FROM:TO:STEP, or by default ten drafts from a tenth of the hull's depth to the full
-// depth, each checked to lie within (0, depth].
-ScalarList parseDrafts(const std::string& text, Scalar depth, const std::string& where)
+// --drafts FROM:TO:STEP; without it the case's range or the default ten drafts
+// (hydrostaticDrafts). Drafts outside (0, depth] end with exit status 8.
+ScalarList draftsToTabulate(const Options& o, const Json& doc, const HydrostaticHull& hull)
 {
-    Scalar from = 0.1 * depth, to = depth, step = 0.1 * depth;
-    if (!text.empty()) {
-        std::stringstream in(text);
-        std::string part[3];
-        if (!std::getline(in, part[0], ':') || !std::getline(in, part[1], ':') ||
-            !std::getline(in, part[2]) || part[2].find(':') != std::string::npos) {
-            throw UsageError("--drafts '" + text + "' is not FROM:TO:STEP");
-        }
-        from = parseNumber("--drafts FROM", part[0]);
-        to = parseNumber("--drafts TO", part[1]);
-        step = parseNumber("--drafts STEP", part[2]);
-        if (!(step > 0.0) || to < from) {
-            throw UsageError("--drafts '" + text +
-                             "': STEP must be positive and TO not below FROM");
+    const std::string where = o.caseFile.string();
+    if (o.drafts.empty()) {
+        try {
+            return hydrostaticDrafts(doc, hull);
+        } catch (const std::invalid_argument& e) {
+            throw CommandFailure(kExitOutOfRange, where + ": " + e.what());
         }
     }
-    if (!(from > 0.0) || to > depth * (1.0 + 1e-12)) {
-        std::ostringstream reason;
-        reason << where << ": --drafts " << text << ": the drafts must lie above the keel "
-               << "(> 0 m) and within the hull's depth " << depth << " m";
-        throw CommandFailure(kExitOutOfRange, reason.str());
+    std::stringstream in(o.drafts);
+    std::string part[3];
+    if (!std::getline(in, part[0], ':') || !std::getline(in, part[1], ':') ||
+        !std::getline(in, part[2]) || part[2].find(':') != std::string::npos) {
+        throw UsageError("--drafts '" + o.drafts + "' is not FROM:TO:STEP");
     }
-    const auto n = static_cast<long>(std::floor((to - from) / step + 1e-9)) + 1;
-    if (n > 100000) throw UsageError("--drafts '" + text + "' gives more than 100000 drafts");
-    ScalarList drafts;
-    for (long k = 0; k < n; ++k) {
-        drafts.push_back(std::min(from + static_cast<Scalar>(k) * step, depth));
+    const Scalar from = parseNumber("--drafts FROM", part[0]);
+    const Scalar to = parseNumber("--drafts TO", part[1]);
+    const Scalar step = parseNumber("--drafts STEP", part[2]);
+    if (!(step > 0.0) || to < from) {
+        throw UsageError("--drafts '" + o.drafts + "': STEP must be positive and TO not below FROM");
     }
-    return drafts;
+    const Scalar depth = hull.boundingBox().max.z() - hull.keelHeight();
+    try {
+        return hydrostaticDraftRange(from, to, step, depth);
+    } catch (const std::invalid_argument& e) {
+        throw CommandFailure(kExitOutOfRange, where + ": --drafts " + o.drafts + ": " + e.what());
+    }
 }
 
 void printTable(const std::vector<HydrostaticProperties>& rows, Scalar scale)
@@ -184,14 +181,6 @@ Options withCaseDefaults(Options o, const Json& doc)
     fill(o.kg, "kg");
     fill(o.mass, "mass");
     fill(o.lcg, "lcg");
-    if (o.drafts.empty() && h.contains("drafts")) {
-        const Json& d = h["drafts"];
-        std::ostringstream range;
-        range.precision(17);
-        range << d.at("from").get<Scalar>() << ':' << d.at("to").get<Scalar>() << ':'
-              << d.at("step").get<Scalar>();
-        o.drafts = range.str();
-    }
     if (o.mass.has_value() != o.lcg.has_value() || (o.mass && !o.kg)) {
         throw UsageError("the free-floating equilibrium needs mass, LCG and KG together "
                          "(--mass, --lcg, --kg or /hydrostatics/mass, lcg, kg)");
@@ -235,7 +224,7 @@ int run(const Options& given)
     const HydrostaticHull hull = buildHull(o, doc);
     const Scalar density = hull.options().waterDensity;
     const Scalar depth = hull.boundingBox().max.z() - hull.keelHeight();
-    const ScalarList drafts = parseDrafts(o.drafts, depth, o.caseFile.string());
+    const ScalarList drafts = draftsToTabulate(o, doc, hull);
     const Scalar scale = hull.boundingBox().diagonal();
     std::vector<HydrostaticProperties> rows;
     try {

@@ -12,6 +12,7 @@
 
 #include "io/case/CaseFile.h"
 #include "io/ship/HullFromCase.h"
+#include "io/ship/HydrostaticsTable.h"
 
 namespace keelson::gui {
 
@@ -21,7 +22,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr Scalar degree = std::numbers::pi / 180.0;
-constexpr long maxDrafts = 10000;  // a table a person reads, not a sweep
 
 // What an import of the entry depends on: the entry, the file it resolves to, and that
 // file's size and time, so a file written again is read again.
@@ -171,34 +171,6 @@ void addHydrostatics(const json& doc, const std::string& caseFile, ShipPreviewRe
 Scalar ShipPreviewResult::scale() const
 {
     return hull ? hull->boundingBox().diagonal() : 0.0;
-}
-
-ScalarList hydrostaticDrafts(const json& doc, const HydrostaticHull& hull)
-{
-    const Scalar depth = hull.boundingBox().max.z() - hull.keelHeight();
-    Scalar from = 0.1 * depth, to = depth, step = 0.1 * depth;
-    if (doc.contains("hydrostatics") && doc["hydrostatics"].is_object() &&
-        doc["hydrostatics"].contains("drafts")) {
-        const json& d = doc["hydrostatics"]["drafts"];
-        from = d.at("from").get<Scalar>();
-        to = d.at("to").get<Scalar>();
-        step = d.at("step").get<Scalar>();
-    }
-    if (!(step > 0) || !(from > 0) || to < from || from > depth) {
-        throw std::invalid_argument("/hydrostatics/drafts: from " + std::to_string(from) + " to " +
-                                    std::to_string(to) + " in steps of " + std::to_string(step) +
-                                    " m gives no draft between the keel and the hull's depth " +
-                                    std::to_string(depth) + " m");
-    }
-    // The tolerance keeps the last draft when (to - from)/step is an integer up to round-off.
-    const long n = static_cast<long>(std::floor((std::min(to, depth) - from) / step + 1e-9)) + 1;
-    if (n > maxDrafts) {
-        throw std::invalid_argument("/hydrostatics/drafts: the range gives " + std::to_string(n) +
-                                    " drafts; at most " + std::to_string(maxDrafts) + " are tabulated");
-    }
-    ScalarList drafts;
-    for (long k = 0; k < n; ++k) drafts.push_back(std::min(from + static_cast<Scalar>(k) * step, depth));
-    return drafts;
 }
 
 ShipPreviewResult computeShipPreview(const json& doc, const std::string& caseFile,

@@ -53,7 +53,7 @@ struct ShipPreviewResult {
     std::optional<HydrostaticProperties> atDraft;
     QString draftProblem;
 
-    std::vector<HydrostaticProperties> curves;  // against /hydrostatics/drafts
+    std::vector<HydrostaticProperties> curves;  // against hydrostaticDrafts (HydrostaticsTable.h)
     bool withKg = false;
     QString curvesProblem;
 
@@ -68,13 +68,6 @@ struct ShipPreviewResult {
     Scalar scale() const;
 };
 using ShipPreviewResultPtr = std::shared_ptr<const ShipPreviewResult>;
-
-// The drafts of the hydrostatic curves: /hydrostatics/drafts {from, to, step}, else ten
-// drafts from a tenth of the hull's depth (keel to the top of its bounding box) to the full
-// depth, as keelson-batch hydrostatics takes them. Drafts beyond the depth are clipped to
-// it. Throws std::invalid_argument when the range gives no draft above the keel or more
-// than 10,000.
-ScalarList hydrostaticDrafts(const nlohmann::json& caseDocument, const HydrostaticHull& hull);
 
 // The whole computation for one request, in the calling thread; `cache` supplies surfaces
 // and the hull already imported (matched by key). For the worker and for tests.

@@ -1,15 +1,71 @@
 #include "io/ship/HydrostaticsTable.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 namespace keelson {
 
 namespace {
 constexpr Scalar kDegree = std::numbers::pi / 180.0;
+}
+
+ScalarList hydrostaticDraftRange(Scalar from, Scalar to, Scalar step, Scalar depth)
+{
+    if (!(step > 0.0) || !(to >= from)) {
+        std::ostringstream reason;
+        reason << "from " << from << " m to " << to << " m in steps of " << step
+               << " m: the step must be positive and the last draft not below the first";
+        throw std::invalid_argument(reason.str());
+    }
+    // The relative tolerance lets a range typed to the printed depth reach it.
+    if (!(from > 0.0) || to > depth * (1.0 + 1e-12)) {
+        std::ostringstream reason;
+        reason << "the drafts must lie above the keel (> 0 m) and within the hull's depth "
+               << depth << " m";
+        throw std::invalid_argument(reason.str());
+    }
+    // The tolerance keeps the last draft when (to - from)/step is an integer up to round-off.
+    const double count = std::floor((to - from) / step + 1e-9) + 1;
+    if (count > static_cast<double>(maxHydrostaticDrafts)) {
+        std::ostringstream reason;
+        reason << "from " << from << " m to " << to << " m in steps of " << step << " m gives "
+               << count << " drafts; at most " << maxHydrostaticDrafts << " are tabulated";
+        throw std::invalid_argument(reason.str());
+    }
+    ScalarList drafts;
+    for (long k = 0; k < static_cast<long>(count); ++k) {
+        drafts.push_back(std::min(from + static_cast<Scalar>(k) * step, depth));
+    }
+    return drafts;
+}
+
+ScalarList hydrostaticDrafts(const nlohmann::json& caseDocument, const HydrostaticHull& hull)
+{
+    const Scalar depth = hull.boundingBox().max.z() - hull.keelHeight();
+    Scalar from = 0.1 * depth, to = depth, step = 0.1 * depth;
+    try {
+        if (caseDocument.is_object() && caseDocument.contains("hydrostatics") &&
+            caseDocument["hydrostatics"].is_object() &&
+            caseDocument["hydrostatics"].contains("drafts")) {
+            const nlohmann::json& d = caseDocument["hydrostatics"]["drafts"];
+            from = d.at("from").get<Scalar>();
+            to = d.at("to").get<Scalar>();
+            step = d.at("step").get<Scalar>();
+        }
+        return hydrostaticDraftRange(from, to, step, depth);
+    } catch (const nlohmann::json::exception& e) {
+        throw std::invalid_argument("/hydrostatics/drafts: expected numbers from, to and step (" +
+                                    std::string(e.what()) + ")");
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("/hydrostatics/drafts: " + std::string(e.what()));
+    }
 }
 
 const std::vector<HydrostaticsColumn>& hydrostaticsColumns()
