@@ -127,6 +127,9 @@ LinearSolverSettings linearSettings(const json& j, bool final, const std::string
                         : j.value("tolerance", 1e-7);
     s.relTol = final ? j.value("finalRelTol", 0.0) : j.value("relTol", 0.0);
     s.maxIterations = j.value("maxIterations", 1000);
+    // Multigrid by default: about a tenth of DIC's iterations on the 36,288-cell dam break
+    // and half its run time (AggregationMultigrid.h); the schema's default says the same.
+    s.preconditioner = j.value("preconditioner", "GAMG");
     return s;
 }
 

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
+
+#include "solver/linearSolvers/AggregationMultigrid.h"
 
 namespace keelson {
 
@@ -171,10 +174,23 @@ SolverPerformance preconditionedConjugateGradient(const CsrMatrix& A, ScalarList
         perf.converged = true;
         return perf;
     }
-    const ScalarList rD = incompleteDiagonal(A);
+    std::optional<AggregationMultigrid> multigrid;
+    ScalarList rD;
+    if (settings.preconditioner == "GAMG") {
+        multigrid.emplace(A);
+    } else if (settings.preconditioner == "DIC") {
+        rD = incompleteDiagonal(A);
+    } else {
+        throw std::invalid_argument("unknown preconditioner '" + settings.preconditioner +
+                                    "' (valid: DIC, GAMG)");
+    }
     Scalar rzOld = 0;
     while (perf.iterations < settings.maxIterations) {
-        applyIncompletePreconditioner(A, rD, r, z);
+        if (multigrid) {
+            multigrid->apply(r, z);
+        } else {
+            applyIncompletePreconditioner(A, rD, r, z);
+        }
         const Scalar rz = dot(r, z);
         if (perf.iterations == 0) {
             p = z;

@@ -10,12 +10,14 @@
 namespace keelson {
 
 struct LinearSolverSettings {
-    std::string method = "PCG";  // "PCG" (symmetric, DIC-preconditioned), "PBiCGStab" (DILU),
-                                 // "symGaussSeidel"
+    std::string method = "PCG";  // "PCG" (symmetric), "PBiCGStab" (DILU), "symGaussSeidel"
     double tolerance = 1e-7;
     double relTol = 0.0;
     int maxIterations = 1000;
     int minIterations = 0;
+    // PCG only: "DIC" (incomplete Cholesky) or "GAMG" (one V-cycle of aggregation
+    // multigrid, AggregationMultigrid.h).
+    std::string preconditioner = "DIC";
 };
 
 // A square sparse matrix in CSR form with the diagonal kept apart.

@@ -1,0 +1,205 @@
+#include "solver/linearSolvers/AggregationMultigrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace keelson {
+
+namespace {
+
+// A piecewise-constant prolongation represents a smooth error on an aggregate by one value,
+// and the Galerkin coarse matrix then sees that error as stiffer than it is, so the coarse
+// correction comes out too small; over-correcting by a fixed factor is the classic remedy
+// for aggregation multigrid (Braess 1995; Vaněk, Mandel & Brezina 1996 use 1.5 to 2). A
+// fixed factor keeps the cycle a linear, symmetric operator, and one below 2 keeps it
+// positive definite (the exact two-level correction I - w Q, Q an A-orthogonal projector,
+// has the eigenvalues 1 and 1 - w). Measured PCG iterations to 1e-8 on 32^2 / 64^2 / 128^2
+// Poisson grids (LinearSolverTest): 17/24/35 with 1.0, 13/17/22 with 1.3, 11/12/14 with
+// 1.6, 10/11/12 with 1.8; 1.6 leaves a margin to 2.
+constexpr Scalar kCoarseCorrectionScale = 1.6;
+
+// Pairs each cell with its most strongly coupled free neighbour (the most negative
+// off-diagonal coefficient); a cell left without a free neighbour joins the aggregate of its
+// strongest neighbour, or stays alone when it has no negative coupling at all. Returns the
+// number of aggregates.
+Label pairwiseAggregation(const CsrMatrix& A, LabelList& aggregate)
+{
+    aggregate.assign(A.n, -1);
+    Label count = 0;
+    for (Label i = 0; i < A.n; ++i) {
+        if (aggregate[i] >= 0) continue;
+        Label freeBest = -1, anyBest = -1;
+        Scalar freeStrength = 0, anyStrength = 0;
+        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
+            const Label j = A.column[k];
+            const Scalar strength = -A.value[k];
+            if (strength > anyStrength) {
+                anyStrength = strength;
+                anyBest = j;
+            }
+            if (aggregate[j] < 0 && strength > freeStrength) {
+                freeStrength = strength;
+                freeBest = j;
+            }
+        }
+        if (freeBest >= 0) {
+            aggregate[i] = aggregate[freeBest] = count++;
+        } else if (anyBest >= 0) {
+            aggregate[i] = aggregate[anyBest];
+        } else {
+            aggregate[i] = count++;
+        }
+    }
+    return count;
+}
+
+// P^T A P for the piecewise-constant prolongation of `aggregate` (nCoarse aggregates).
+CsrMatrix galerkinProduct(const CsrMatrix& A, const LabelList& aggregate, Label nCoarse)
+{
+    // The fine cells of each aggregate, by counting sort.
+    LabelList start(nCoarse + 1, 0), members(A.n);
+    for (Label i = 0; i < A.n; ++i) ++start[aggregate[i] + 1];
+    for (Label I = 0; I < nCoarse; ++I) start[I + 1] += start[I];
+    {
+        LabelList next(start.begin(), start.end() - 1);
+        for (Label i = 0; i < A.n; ++i) members[next[aggregate[i]]++] = i;
+    }
+    CsrMatrix C;
+    C.n = nCoarse;
+    C.diagonal.assign(nCoarse, 0.0);
+    C.rowStart.assign(nCoarse + 1, 0);
+    C.column.reserve(A.column.size() / 2);
+    C.value.reserve(A.column.size() / 2);
+    LabelList slot(nCoarse, -1);  // where coarse column J sits in the row being built
+    std::vector<std::pair<Label, Scalar>> row;
+    for (Label I = 0; I < nCoarse; ++I) {
+        row.clear();
+        for (Label m = start[I]; m < start[I + 1]; ++m) {
+            const Label i = members[m];
+            C.diagonal[I] += A.diagonal[i];
+            for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
+                const Label J = aggregate[A.column[k]];
+                if (J == I) {
+                    C.diagonal[I] += A.value[k];
+                } else if (slot[J] < 0) {
+                    slot[J] = static_cast<Label>(row.size());
+                    row.emplace_back(J, A.value[k]);
+                } else {
+                    row[slot[J]].second += A.value[k];
+                }
+            }
+        }
+        for (const auto& [J, v] : row) slot[J] = -1;
+        std::sort(row.begin(), row.end());
+        for (const auto& [J, v] : row) {
+            C.column.push_back(J);
+            C.value.push_back(v);
+        }
+        C.rowStart[I + 1] = static_cast<Label>(C.column.size());
+    }
+    return C;
+}
+
+// One Gauss–Seidel sweep over the rows in increasing (forward) or decreasing order.
+void gaussSeidelSweep(const CsrMatrix& A, const ScalarList& b, ScalarList& x, bool forward)
+{
+    const auto row = [&](Label i) {
+        Scalar s = b[i];
+        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) s -= A.value[k] * x[A.column[k]];
+        x[i] = s / A.diagonal[i];
+    };
+    if (forward) {
+        for (Label i = 0; i < A.n; ++i) row(i);
+    } else {
+        for (Label i = A.n - 1; i >= 0; --i) row(i);
+    }
+}
+
+}  // namespace
+
+AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSize)
+{
+    if (coarsestSize < 1) throw std::invalid_argument("AggregationMultigrid: coarsestSize < 1");
+    for (Label i = 0; i < A.n; ++i) {
+        if (!(A.diagonal[i] > 0)) {
+            throw std::invalid_argument("AggregationMultigrid: row " + std::to_string(i) +
+                                        " has a diagonal that is not positive");
+        }
+    }
+    levels_.emplace_back();
+    levels_.back().A = &A;
+    while (levels_.back().A->n > coarsestSize) {
+        Level& fine = levels_.back();
+        // Two pairings in a row: about four fine cells per coarse one.
+        LabelList first, second;
+        const Label nFirst = pairwiseAggregation(*fine.A, first);
+        const CsrMatrix middle = galerkinProduct(*fine.A, first, nFirst);
+        const Label nSecond = pairwiseAggregation(middle, second);
+        // Stop when aggregation no longer coarsens (e.g. cells without negative couplings).
+        if (nSecond > fine.A->n * 9 / 10) break;
+        fine.aggregate.resize(fine.A->n);
+        for (Label i = 0; i < fine.A->n; ++i) fine.aggregate[i] = second[first[i]];
+        Level coarse;
+        coarse.owned = std::make_unique<CsrMatrix>(galerkinProduct(middle, second, nSecond));
+        coarse.A = coarse.owned.get();
+        levels_.push_back(std::move(coarse));
+    }
+    for (Level& level : levels_) {
+        level.x.assign(level.A->n, 0.0);
+        level.b.assign(level.A->n, 0.0);
+        level.r.assign(level.A->n, 0.0);
+    }
+    // The coarsest level exactly, as a dense matrix.
+    const CsrMatrix& C = *levels_.back().A;
+    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(C.n, C.n);
+    for (Label i = 0; i < C.n; ++i) {
+        dense(i, i) = C.diagonal[i];
+        for (Label k = C.rowStart[i]; k < C.rowStart[i + 1]; ++k) dense(i, C.column[k]) = C.value[k];
+    }
+    coarsest_.compute(dense);
+    if (coarsest_.info() != Eigen::Success) {
+        coarsestSemidefinite_.compute(dense);
+        useSemidefinite_ = true;
+    }
+}
+
+Label AggregationMultigrid::cellsOnLevel(int level) const
+{
+    return levels_.at(static_cast<std::size_t>(level)).A->n;
+}
+
+void AggregationMultigrid::cycle(std::size_t l) const
+{
+    const Level& level = levels_[l];
+    const CsrMatrix& A = *level.A;
+    if (l + 1 == levels_.size()) {
+        const Eigen::Map<const Eigen::VectorXd> b(level.b.data(), A.n);
+        Eigen::Map<Eigen::VectorXd> x(level.x.data(), A.n);
+        x = useSemidefinite_ ? Eigen::VectorXd(coarsestSemidefinite_.solve(b))
+                             : Eigen::VectorXd(coarsest_.solve(b));
+        return;
+    }
+    std::fill(level.x.begin(), level.x.end(), 0.0);
+    gaussSeidelSweep(A, level.b, level.x, true);
+    A.multiply(level.x, level.r);
+    const Level& coarse = levels_[l + 1];
+    std::fill(coarse.b.begin(), coarse.b.end(), 0.0);
+    for (Label i = 0; i < A.n; ++i) coarse.b[level.aggregate[i]] += level.b[i] - level.r[i];
+    cycle(l + 1);
+    for (Label i = 0; i < A.n; ++i) {
+        level.x[i] += kCoarseCorrectionScale * coarse.x[level.aggregate[i]];
+    }
+    gaussSeidelSweep(A, level.b, level.x, false);
+}
+
+void AggregationMultigrid::apply(const ScalarList& r, ScalarList& z) const
+{
+    const Level& finest = levels_.front();
+    std::copy(r.begin(), r.end(), finest.b.begin());
+    cycle(0);
+    z.assign(finest.x.begin(), finest.x.end());
+}
+
+}  // namespace keelson

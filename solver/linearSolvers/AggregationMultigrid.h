@@ -1,0 +1,60 @@
+#pragma once
+// Algebraic multigrid by pairwise aggregation, as the preconditioner of the conjugate-
+// gradient pressure solve (issue 3: "PCG with a strong preconditioner for pressure").
+//
+// Why: the incomplete-Cholesky (DIC) preconditioner leaves the iteration count growing with
+// the number of cells (about 50 per p_rgh solve on the 36,288-cell dam break), because it
+// only smooths the error locally; a multigrid cycle also removes its smooth, long-wave
+// part on coarser levels, so the count stays nearly flat as the mesh is refined.
+//
+// Setup (every solve, since the coefficients change each step; it costs a few matrix-vector
+// products): on each level, cells are paired with the free neighbour they are most strongly
+// coupled to (the most negative off-diagonal coefficient), twice in a row, so a coarse cell
+// gathers about four fine ones; a cell without a free neighbour joins the aggregate of its
+// strongest neighbour. The coarse matrix is the Galerkin product P^T A P for the piecewise-
+// constant prolongation P (the sums of the coefficients between aggregates), so it stays
+// symmetric and keeps the matrix's row sums. Levels are added until at most
+// `coarsestSize` cells remain, which are solved exactly (dense Cholesky).
+//
+// apply() is one V-cycle from a zero guess: a forward Gauss–Seidel sweep, the coarse-level
+// correction (over-corrected by a fixed factor, see the .cpp), a backward sweep. Forward before and backward after make the cycle a
+// symmetric positive-definite operator, as the conjugate-gradient method needs.
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "solver/core/Types.h"
+#include "solver/linearSolvers/LinearSolver.h"
+
+namespace keelson {
+
+class AggregationMultigrid {
+public:
+    // `A` must outlive this object (the finest level refers to it). Symmetric, with
+    // positive diagonal (an M-matrix, as the p_rgh Laplacian is).
+    explicit AggregationMultigrid(const CsrMatrix& A, Label coarsestSize = 200);
+
+    // z = M^{-1} r by one symmetric V-cycle.
+    void apply(const ScalarList& r, ScalarList& z) const;
+
+    int levelCount() const { return static_cast<int>(levels_.size()); }
+    Label cellsOnLevel(int level) const;
+
+private:
+    struct Level {
+        std::unique_ptr<CsrMatrix> owned;  // null on the finest level
+        const CsrMatrix* A = nullptr;
+        LabelList aggregate;  // cell -> cell of the next level (empty on the coarsest)
+        mutable ScalarList x, b, r;
+    };
+    void cycle(std::size_t level) const;
+
+    std::vector<Level> levels_;
+    Eigen::LLT<Eigen::MatrixXd> coarsest_;
+    Eigen::LDLT<Eigen::MatrixXd> coarsestSemidefinite_;  // when Cholesky fails (singular)
+    bool useSemidefinite_ = false;
+};
+
+}  // namespace keelson

@@ -1,0 +1,180 @@
+// The sparse linear solvers (solver/linearSolvers): every method solves a 2D Poisson-type
+// M-matrix to its tolerance; the multigrid preconditioner is symmetric (as conjugate
+// gradients need) and keeps its iteration count nearly flat as the mesh is refined, where
+// the incomplete-Cholesky one does not.
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "solver/linearSolvers/AggregationMultigrid.h"
+#include "solver/linearSolvers/LinearSolver.h"
+
+namespace keelson {
+namespace {
+
+// The five-point Laplacian of an nx x ny grid of cells with spacing ratio `aspect` (dy/dx;
+// anisotropic couplings when not 1), a Dirichlet wall along x = 0 (extra diagonal), in
+// OpenFOAM's face order (owner < neighbour, faces by owner).
+CsrMatrix gridLaplacian(int nx, int ny, double aspect = 1.0)
+{
+    LabelList owner, neighbour;
+    ScalarList upper;
+    const double ax = aspect, ay = 1.0 / aspect;  // face area over distance, per direction
+    for (int j = 0; j < ny; ++j) {
+        for (int i = 0; i < nx; ++i) {
+            const Label c = j * nx + i;
+            if (i + 1 < nx) {
+                owner.push_back(c);
+                neighbour.push_back(c + 1);
+                upper.push_back(-ax);
+            }
+            if (j + 1 < ny) {
+                owner.push_back(c);
+                neighbour.push_back(c + nx);
+                upper.push_back(-ay);
+            }
+        }
+    }
+    const Label n = nx * ny;
+    ScalarList diagonal(n, 0.0);
+    for (std::size_t f = 0; f < owner.size(); ++f) {
+        diagonal[owner[f]] -= upper[f];
+        diagonal[neighbour[f]] -= upper[f];
+    }
+    for (int j = 0; j < ny; ++j) diagonal[j * nx] += 2 * ax;  // the wall at x = 0
+    const LduAddressing addressing(n, owner, neighbour);
+    CsrMatrix A;
+    addressing.fill(diagonal, upper, upper, A);
+    return A;
+}
+
+ScalarList randomVector(Label n, unsigned seed)
+{
+    std::mt19937 generator(seed);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    ScalarList v(n);
+    for (double& x : v) x = uniform(generator);
+    return v;
+}
+
+double maxError(const ScalarList& a, const ScalarList& b)
+{
+    double e = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) e = std::max(e, std::abs(a[i] - b[i]));
+    return e;
+}
+
+SolverPerformance solve(const CsrMatrix& A, const std::string& method,
+                        const std::string& preconditioner, ScalarList& x, const ScalarList& b)
+{
+    LinearSolverSettings s;
+    s.method = method;
+    s.preconditioner = preconditioner;
+    s.tolerance = 1e-12;
+    s.maxIterations = 20000;
+    x.assign(A.n, 0.0);
+    return solveLinearSystem(A, x, b, s);
+}
+
+TEST(LinearSolver, EveryMethodSolvesTheGridLaplacian)
+{
+    const CsrMatrix A = gridLaplacian(12, 8, 2.0);
+    const ScalarList exact = randomVector(A.n, 7);
+    ScalarList b;
+    A.multiply(exact, b);
+    for (const auto& [method, preconditioner] :
+         std::vector<std::pair<std::string, std::string>>{{"PCG", "DIC"},
+                                                          {"PCG", "GAMG"},
+                                                          {"PBiCGStab", "DIC"},
+                                                          {"symGaussSeidel", "DIC"}}) {
+        ScalarList x;
+        const SolverPerformance perf = solve(A, method, preconditioner, x, b);
+        EXPECT_TRUE(perf.converged) << method << "/" << preconditioner;
+        // The residual is normalised to about |b|, so 1e-12 of it leaves the solution
+        // within a condition number's worth (~1e3 here) of that.
+        EXPECT_LT(maxError(x, exact), 1e-8) << method << "/" << preconditioner;
+    }
+}
+
+TEST(AggregationMultigrid, CoarsensAboutFourfoldPerLevelToTheCoarsestSize)
+{
+    const CsrMatrix A = gridLaplacian(128, 128);
+    const AggregationMultigrid mg(A, 200);
+    ASSERT_GE(mg.levelCount(), 4);
+    for (int l = 1; l < mg.levelCount(); ++l) {
+        const double ratio = double(mg.cellsOnLevel(l - 1)) / mg.cellsOnLevel(l);
+        EXPECT_GT(ratio, 3.0) << "level " << l;
+        EXPECT_LT(ratio, 4.5) << "level " << l;
+    }
+    EXPECT_LE(mg.cellsOnLevel(mg.levelCount() - 1), 200);
+}
+
+TEST(AggregationMultigrid, TheCycleIsASymmetricPositiveDefiniteOperator)
+{
+    // Forward sweep, coarse correction, backward sweep: (M r1, r2) = (r1, M r2), (M r, r) > 0.
+    const CsrMatrix A = gridLaplacian(40, 30, 3.0);
+    const AggregationMultigrid mg(A, 50);
+    const ScalarList r1 = randomVector(A.n, 1), r2 = randomVector(A.n, 2);
+    ScalarList z1, z2;
+    mg.apply(r1, z1);
+    mg.apply(r2, z2);
+    double a = 0, b = 0, c = 0, scale = 0;
+    for (Label i = 0; i < A.n; ++i) {
+        a += z1[i] * r2[i];
+        b += r1[i] * z2[i];
+        c += z1[i] * r1[i];
+        scale += std::abs(z1[i] * r2[i]);
+    }
+    EXPECT_NEAR(a, b, 1e-12 * scale);
+    EXPECT_GT(c, 0.0);
+}
+
+TEST(AggregationMultigrid, IterationsStayNearlyFlatUnderRefinementUnlikeIncompleteCholesky)
+{
+    // Each refinement doubles the cells per direction. DIC-preconditioned CG needs about
+    // twice the iterations each time (its condition number grows as h^-2, iterations as
+    // h^-1); the multigrid cycle removes the smooth error on its coarse levels.
+    int gamgFirst = 0, gamgLast = 0, dicFirst = 0, dicLast = 0;
+    for (int n : {24, 48, 96}) {
+        const CsrMatrix A = gridLaplacian(n, n);
+        const ScalarList b = randomVector(A.n, 3);
+        ScalarList x;
+        LinearSolverSettings s;
+        s.tolerance = 1e-8;
+        s.maxIterations = 5000;
+        s.preconditioner = "GAMG";
+        x.assign(A.n, 0.0);
+        const int gamg = solveLinearSystem(A, x, b, s).iterations;
+        s.preconditioner = "DIC";
+        x.assign(A.n, 0.0);
+        const int dic = solveLinearSystem(A, x, b, s).iterations;
+        std::printf("%d x %d cells: PCG-GAMG %d iterations, PCG-DIC %d\n", n, n, gamg, dic);
+        if (n == 24) {
+            gamgFirst = gamg;
+            dicFirst = dic;
+        }
+        gamgLast = gamg;
+        dicLast = dic;
+    }
+    // Measured 9 / 10 / 12 (GAMG) against 39 / 75 / 150 (DIC).
+    EXPECT_LE(gamgLast, gamgFirst + gamgFirst / 2);  // sixteen times the cells
+    EXPECT_GT(dicLast, 3 * dicFirst);                // about four times the iterations
+    EXPECT_LT(5 * gamgLast, dicLast);                // and far fewer on the finest
+}
+
+TEST(AggregationMultigrid, RefusesANonPositiveDiagonalAndAnUnknownPreconditioner)
+{
+    CsrMatrix A = gridLaplacian(4, 4);
+    A.diagonal[5] = 0.0;
+    EXPECT_THROW(AggregationMultigrid{A}, std::invalid_argument);
+    const CsrMatrix B = gridLaplacian(4, 4);
+    ScalarList x(B.n, 0.0), b(B.n, 1.0);
+    LinearSolverSettings s;
+    s.preconditioner = "Jacobi";
+    EXPECT_THROW(solveLinearSystem(B, x, b, s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace keelson
