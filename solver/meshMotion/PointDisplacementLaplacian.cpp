@@ -1,14 +1,16 @@
 #include "solver/meshMotion/PointDisplacementLaplacian.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
+
+#include "solver/linearSolvers/LinearSolver.h"
 
 namespace keelson {
 
@@ -61,10 +63,16 @@ struct PointDisplacementLaplacian::System {
     LabelList movingNodePoint;       // a point of each moving node
     Label nUnknowns = 0;
 
-    SparseMatrix matrix;    // A: couplings of the unknowns
+    SparseMatrix matrix;    // A: couplings of the unknowns (lower triangle)
     SparseMatrix coupling;  // B: right-hand side b = B d_moving
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower, Eigen::DiagonalPreconditioner<Scalar>>
-        solver;
+    CsrMatrix csr;          // A in full, for the solver
+    LinearSolverSettings settings;
+    // The solutions for the twelve affine boundary motions d = e_a (y0)_b and d = e_a,
+    // y0 = x_ref - basisCentre: any pose's solution is their combination (see displacements).
+    Vec3 basisCentre = Vec3::Zero();
+    std::array<Eigen::VectorXd, 12> basis;
+    int basisIterations = 0;
+    Scalar basisResidual = 0;
 };
 
 PointDisplacementLaplacian::PointDisplacementLaplacian(const PolyMesh& referenceMesh,
@@ -205,13 +213,82 @@ PointDisplacementLaplacian::PointDisplacementLaplacian(const PolyMesh& reference
     s.coupling.setFromTriplets(b.begin(), b.end());
 
     if (s.nUnknowns > 0) {
-        s.solver.setTolerance(tolerance);
-        s.solver.setMaxIterations(maxIterations);
-        s.solver.compute(s.matrix);
-        if (s.solver.info() != Eigen::Success) {
-            throw std::runtime_error(
-                "point displacement Laplacian: the incomplete-Cholesky "
-                "factorisation of the displacement matrix failed");
+        // Both triangles, row by row (a symmetric matrix's columns are its rows).
+        const SparseMatrix full = SparseMatrix(s.matrix.selfadjointView<Eigen::Lower>());
+        s.csr.n = s.nUnknowns;
+        s.csr.diagonal.assign(s.nUnknowns, 0.0);
+        s.csr.rowStart.assign(s.nUnknowns + 1, 0);
+        for (Label i = 0; i < s.nUnknowns; ++i) {
+            for (SparseMatrix::InnerIterator it(full, i); it; ++it) {
+                if (it.row() == i) {
+                    s.csr.diagonal[i] = it.value();
+                } else if (it.value() != 0) {
+                    s.csr.column.push_back(static_cast<Label>(it.row()));
+                    s.csr.value.push_back(it.value());
+                }
+            }
+            s.csr.rowStart[i + 1] = static_cast<Label>(s.csr.column.size());
+        }
+        // Relative reduction of the residual from the zero start; the report gives the
+        // 2-norm ratio |b - A x| / |b| as before.
+        s.settings.method = "PCG";
+        s.settings.preconditioner = "GAMG";
+        s.settings.tolerance = 0.0;
+        s.settings.relTol = tolerance;
+        s.settings.maxIterations = maxIterations;
+        solveBasis(s);
+    }
+}
+
+void PointDisplacementLaplacian::solveBasis(System& s)
+{
+    // The solution of A u = B d_moving for prescribed moving-node displacements (3 per
+    // node); throws std::runtime_error naming the residual if CG does not converge.
+    const auto solveFor = [&s](const Eigen::VectorXd& moving, int& iterations,
+                               Scalar& relativeResidual) -> Eigen::VectorXd {
+        const Eigen::VectorXd rhs = s.coupling * moving;
+        const Scalar rhsNorm = rhs.norm();
+        if (rhsNorm == 0) return Eigen::VectorXd::Zero(s.nUnknowns);
+        ScalarList x(s.nUnknowns, 0.0), b(rhs.data(), rhs.data() + rhs.size()), ax;
+        const SolverPerformance perf = solveLinearSystem(s.csr, x, b, s.settings);
+        s.csr.multiply(x, ax);
+        Scalar residual = 0;
+        for (Label i = 0; i < s.nUnknowns; ++i) residual += (b[i] - ax[i]) * (b[i] - ax[i]);
+        iterations += perf.iterations;
+        relativeResidual = std::max(relativeResidual, std::sqrt(residual) / rhsNorm);
+        if (!perf.converged) {
+            std::ostringstream message;
+            message << "point displacement Laplacian: the conjugate-gradient solve of "
+                    << s.nUnknowns << " unknowns stopped after " << perf.iterations
+                    << " iterations at the relative residual " << std::sqrt(residual) / rhsNorm
+                    << " (tolerance " << s.settings.relTol
+                    << "); a region without a fixed or moving boundary makes the system "
+                       "singular";
+            throw std::runtime_error(message.str());
+        }
+        return Eigen::Map<const Eigen::VectorXd>(x.data(), s.nUnknowns);
+    };
+    // The boundary motion of a rigid body is affine in the reference position,
+    // d = M y0 + v (M = R - I), and the system is linear in it, so twelve solves made once
+    // give every later pose by superposition, to the solver's tolerance, at the cost of
+    // twelve vector updates. y0 is taken from the moving points' centroid to keep the
+    // basis solutions of similar size.
+    const std::size_t nMoving = s.movingNodePoint.size();
+    Vec3 centroid = Vec3::Zero();
+    for (const Label p : s.movingNodePoint) centroid += s.referencePoints[p];
+    if (nMoving > 0) centroid /= static_cast<Scalar>(nMoving);
+    s.basisCentre = centroid;
+    Eigen::VectorXd moving(3 * static_cast<Eigen::Index>(nMoving));
+    for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b <= 3; ++b) {  // b = 3: the translation e_a
+            for (std::size_t m = 0; m < nMoving; ++m) {
+                const Vec3 y = s.referencePoints[s.movingNodePoint[m]] - centroid;
+                Vec3 d = Vec3::Zero();
+                d[a] = b < 3 ? y[b] : 1.0;
+                moving.segment<3>(3 * static_cast<Eigen::Index>(m)) = d;
+            }
+            s.basis[static_cast<std::size_t>(b < 3 ? 3 * a + b : 9 + a)] =
+                solveFor(moving, s.basisIterations, s.basisResidual);
         }
     }
 }
@@ -227,28 +304,21 @@ VectorList PointDisplacementLaplacian::displacements(const BodyPose& pose,
                                                      DisplacementSolveReport& report) const
 {
     const System& s = *system_;
-    Eigen::VectorXd prescribed(3 * static_cast<Eigen::Index>(s.movingNodePoint.size()));
-    for (std::size_t m = 0; m < s.movingNodePoint.size(); ++m) {
-        prescribed.segment<3>(3 * static_cast<Eigen::Index>(m)) =
-            pose.displacement(s.referencePoints[s.movingNodePoint[m]]);
-    }
+    // d = (R - I)(x_ref - c_ref) + (c - c_ref) = M y0 + v with y0 = x_ref - basisCentre.
+    const Tensor3 M = pose.rotation - Tensor3::Identity();
+    const Vec3 v = M * (s.basisCentre - pose.referenceCentre) + (pose.centre - pose.referenceCentre);
     Eigen::VectorXd unknowns = Eigen::VectorXd::Zero(s.nUnknowns);
     report = {};
     if (s.nUnknowns > 0) {
-        const Eigen::VectorXd rhs = s.coupling * prescribed;
-        // A zero right-hand side (the start pose) gives zero displacements exactly.
-        unknowns = s.solver.solve(rhs);
-        report.iterations = static_cast<int>(s.solver.iterations());
-        report.relativeResidual = s.solver.error();
-        if (s.solver.info() != Eigen::Success) {
-            std::ostringstream message;
-            message << "point displacement Laplacian: the conjugate-gradient solve of "
-                    << s.nUnknowns << " unknowns stopped after " << report.iterations
-                    << " iterations at the relative residual " << report.relativeResidual
-                    << " (tolerance " << s.solver.tolerance()
-                    << "); a region without a fixed or moving boundary makes the system "
-                       "singular";
-            throw std::runtime_error(message.str());
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) {
+                if (M(i, j) != 0) unknowns += M(i, j) * s.basis[static_cast<std::size_t>(3 * i + j)];
+            }
+            if (v[i] != 0) unknowns += v[i] * s.basis[static_cast<std::size_t>(9 + i)];
+        }
+        if (!M.isZero(0) || !v.isZero(0)) {  // the start pose combines nothing
+            report.iterations = s.basisIterations;
+            report.relativeResidual = s.basisResidual;
         }
     }
 

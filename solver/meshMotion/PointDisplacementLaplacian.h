@@ -22,11 +22,11 @@
 // tangent basis of their slip planes), which keeps the system symmetric positive definite.
 // On a 2D mesh (empty patches), the points joined by an edge along the empty direction
 // share one unknown, so the two layers of points move identically, bit for bit.
-// The system is solved by conjugate gradients with a diagonal (Jacobi) preconditioner,
-// which takes out the wide range of gamma V / L^2 between cells; Eigen's incomplete
-// Cholesky cut the iterations by only ~15 % here at four times the cost per iteration.
-// The matrix-vector products are serial (lower triangle, self-adjoint view), so a solve
-// does not compete for the cores with the flow solver's threads.
+// The system is solved by conjugate gradients preconditioned with aggregation multigrid
+// (solver/linearSolvers/AggregationMultigrid.h). The diagonal (Jacobi) preconditioner used
+// before needed hundreds of iterations a solve, and the solves took 81 % of the run time of
+// a sphere falling through a tall axisymmetric tank (4,080 cells); Eigen's incomplete
+// Cholesky had cut the iterations by only ~15 % at four times the cost per iteration.
 
 #include <memory>
 
@@ -54,13 +54,16 @@ public:
     PointDisplacementLaplacian& operator=(const PointDisplacementLaplacian&) = delete;
 
     // Displacement of every point for the body at `pose`: exactly rigid on moving patches,
-    // zero on fixed ones. Throws std::runtime_error if the solve does not converge.
+    // zero on fixed ones. The report gives the iterations and worst residual of the twelve
+    // solves made at construction, which every pose but the start pose combines (the
+    // constructor throws std::runtime_error if one of them does not converge).
     VectorList displacements(const BodyPose& pose, DisplacementSolveReport& report) const;
 
     Label nUnknowns() const;
 
 private:
     struct System;
+    static void solveBasis(System& s);
     std::unique_ptr<System> system_;
 };
 
