@@ -155,6 +155,10 @@ void HydrostaticsPanel::showResult(const ShipPreviewResultPtr& result)
         t += row(tr("Re [-]"), number(d.speed.reynolds, 3));
         t += row(tr("L_pp [m]"), number(d.domain.length));
         t += row(tr("box [m]"), tr("%1 \u00d7 %2 \u00d7 %3").arg(number(size.x()), number(size.y()), number(size.z())));
+        // The 3D view draws the water over the box: over y >= 0 alone for a half domain.
+        t += row(tr("domain"), d.settings.halfDomain
+                                   ? tr("half (y \u2265 0, symmetry at the centre plane); the water is drawn over it")
+                                   : tr("full (both sides of the hull)"));
         t += row(tr("\u03bb = 2\u03c0 Fr\u00b2 L [m]"), number(d.domain.wavelength));
         t += row(tr("refinement regions"), QString::number(d.domain.refinements.size()));
         t += QStringLiteral("</table>");

@@ -144,7 +144,7 @@ void addHydrostatics(const json& doc, const std::string& caseFile, ShipPreviewRe
     if (caseHasDomain(doc)) {
         try {
             r.domain = towingTankDomainFromCase(doc, hull, caseFile);
-            r.drawing.domain = render::domainOutline(r.domain->domain);
+            r.drawing.domain = render::domainOutline(r.domain->domain, r.domain->settings.halfDomain);
         } catch (const std::exception& e) {
             r.domainProblem = QString::fromStdString(e.what());
         }

@@ -9,6 +9,8 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QSlider>
+#include <QPointer>
+#include <QThread>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -31,6 +33,7 @@
 #include "gui/view/SnapshotGrid.h"
 #include "io/render/Scene.h"
 #include "io/render/SceneLayers.h"
+#include "io/render/ScenePlan.h"
 #include "io/results/ResultsReader.h"
 
 namespace keelson::gui {
@@ -58,8 +61,9 @@ SceneView::SceneView(QWidget* parent)
     : QWidget(parent), widget_(new QVTKOpenGLNativeWidget(this)),
       window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
       renderer_(vtkSmartPointer<vtkRenderer>::New()), scene_(std::make_unique<render::Scene>(renderer_)),
-      field_(new QComboBox(this)), freeSurface_(new QCheckBox(tr("Free surface"), this)),
-      vectors_(new QCheckBox(tr("Vectors"), this)),
+      sliceLabel_(new QLabel(tr("Slice:"), this)), field_(new QComboBox(this)),
+      freeSurface_(new QCheckBox(tr("Free surface"), this)), vectors_(new QCheckBox(tr("Vectors"), this)),
+      patchNames_(new QCheckBox(tr("Patch names"), this)),
       time_(new QSlider(Qt::Horizontal, this)), timeLabel_(new QLabel(this)), info_(new QLabel(this))
 {
     widget_->setRenderWindow(window_);
@@ -69,7 +73,7 @@ SceneView::SceneView(QWidget* parent)
 
     auto* bar = new QHBoxLayout();
     bar->setContentsMargins(4, 2, 4, 2);
-    bar->addWidget(new QLabel(tr("Slice:"), this));
+    bar->addWidget(sliceLabel_);
     field_->addItem(tr("none"), QString());
     field_->addItem(tr("alpha (water fraction)"), QStringLiteral("alpha"));
     field_->addItem(tr("|U| (velocity)"), QStringLiteral("U"));
@@ -83,6 +87,9 @@ SceneView::SceneView(QWidget* parent)
     bar->addWidget(freeSurface_);
     vectors_->setToolTip(tr("Velocity arrows on the slice"));
     bar->addWidget(vectors_);
+    patchNames_->setChecked(true);
+    patchNames_->setToolTip(tr("A legend of the patches: each is drawn in its own colour; click one to select it"));
+    bar->addWidget(patchNames_);
     bar->addSpacing(12);
     for (const PresetButton& b : presetButtons) {
         auto* button = new QToolButton(this);
@@ -116,12 +123,19 @@ SceneView::SceneView(QWidget* parent)
     connect(field_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { rebuild(); });
     connect(freeSurface_, &QCheckBox::toggled, this, [this] { rebuild(); });
     connect(vectors_, &QCheckBox::toggled, this, [this] { rebuild(); });
+    connect(patchNames_, &QCheckBox::toggled, this, [this] { rebuild(); });
     connect(time_, &QSlider::valueChanged, this, &SceneView::showWrittenTime);
     refreshTimer_.setSingleShot(true);
     connect(&refreshTimer_, &QTimer::timeout, this, &SceneView::showPendingFields);
 }
 
-SceneView::~SceneView() = default;
+SceneView::~SceneView()
+{
+    if (planner_ != nullptr) {
+        planner_->wait();
+        delete planner_;
+    }
+}
 
 void SceneView::showMesh(const MeshSnapshotPtr& mesh)
 {
@@ -163,20 +177,99 @@ void SceneView::showFields(const FieldSnapshotPtr& fields)
 void SceneView::showPendingFields()
 {
     if (!mesh_ || !pending_) return;
-    const FieldSnapshotPtr fields = std::move(pending_);
-    pending_.reset();
-    try {
-        cells_ = gridWithFields(*mesh_, *fields);
-    } catch (const std::exception& e) {
-        lastError_ = QString::fromStdString(e.what());
+    if (planner_ != nullptr) return;  // the newest snapshot is planned when this plan is shown
+    if (shipFocus_ && !ship_.empty()) {
+        // The ship alone is on show: the fields wait, unplanned, for the focus to end.
+        const FieldSnapshotPtr fields = std::move(pending_);
+        pending_.reset();
+        try {
+            cells_ = gridWithFields(*mesh_, *fields);
+        } catch (const std::exception& e) {
+            lastError_ = QString::fromStdString(e.what());
+            return;
+        }
+        boundary_ = fields->boundary ? fields->boundary : mesh_->boundary;
+        if (!fields->disks.empty()) disks_ = fields->disks;
+        hasFields_ = true;
+        shownTime_ = fields->time;
+        timeLabel_->setText(tr("t = %1 s").arg(fields->time, 0, 'g', 4));
         return;
     }
-    boundary_ = fields->boundary ? fields->boundary : mesh_->boundary;
+    startPlan();
+}
+
+void SceneView::startPlan()
+{
+    const FieldSnapshotPtr fields = std::move(pending_);
+    pending_.reset();
     if (!fields->disks.empty()) disks_ = fields->disks;  // disks riding on the moving body
-    hasFields_ = true;
-    shownTime_ = fields->time;
-    timeLabel_->setText(tr("t = %1 s").arg(fields->time, 0, 'g', 4));
-    rebuild();
+    struct Job {
+        MeshSnapshotPtr mesh;
+        FieldSnapshotPtr fields;
+        vtkSmartPointer<vtkPolyData> boundary;  // the worker's own copy (ScenePlan.h)
+        render::SceneOptions options;
+        int imageHeight = 1000;
+        long version = 0;
+    };
+    auto job = std::make_shared<Job>();
+    job->mesh = mesh_;
+    job->fields = fields;
+    job->boundary = vtkSmartPointer<vtkPolyData>::New();
+    job->boundary->ShallowCopy(fields->boundary ? fields->boundary : mesh_->boundary);
+    // Bounds are cached inside VTK's objects on first use: computed here, the worker and
+    // the window's thread only read them.
+    job->boundary->GetBounds();
+    mesh_->cells->GetBounds();
+    render::shipBounds(ship_);
+    job->options = sceneOptions(true, true, fields->time);
+    job->imageHeight = std::max(200, widget_->height());
+    job->version = sceneVersion_;
+
+    struct Outcome {
+        vtkSmartPointer<vtkUnstructuredGrid> cells;
+        std::shared_ptr<const render::ScenePlan> plan;
+        QString error;
+    };
+    QPointer<SceneView> self(this);
+    planner_ = QThread::create([self, job] {
+        auto outcome = std::make_shared<Outcome>();
+        try {
+            outcome->cells = gridWithFields(*job->mesh, *job->fields);
+            outcome->plan = render::planScene(outcome->cells, job->boundary, job->options, job->imageHeight);
+        } catch (const std::exception& e) {
+            outcome->error = QString::fromStdString(e.what());
+        }
+        // The destructor waits for this thread, so `self` is alive while the call is queued.
+        QMetaObject::invokeMethod(self.data(), [self, job, outcome] {
+            if (!self) return;
+            self->planner_->wait();
+            delete self->planner_;
+            self->planner_ = nullptr;
+            if (job->mesh != self->mesh_) {
+                // Another mesh came meanwhile: this snapshot is of the old one.
+            } else if (!outcome->error.isEmpty()) {
+                self->lastError_ = outcome->error;
+                self->info_->setText(outcome->error);
+            } else {
+                self->cells_ = outcome->cells;
+                self->boundary_ = job->fields->boundary ? job->fields->boundary : job->mesh->boundary;
+                self->hasFields_ = true;
+                self->shownTime_ = job->fields->time;
+                self->timeLabel_->setText(tr("t = %1 s").arg(job->fields->time, 0, 'g', 4));
+                if (job->version == self->sceneVersion_ && !(self->shipFocus_ && !self->ship_.empty())) {
+                    self->showPlan(outcome->plan, true);
+                } else {
+                    self->rebuild();  // the options changed while it was planned
+                }
+            }
+            // A snapshot that came meanwhile is drawn when it is due.
+            if (self->pending_ && !self->refreshTimer_.isActive()) {
+                const FieldSnapshotPtr next = std::move(self->pending_);
+                self->showFields(next);
+            }
+        }, Qt::QueuedConnection);
+    });
+    planner_->start();
 }
 
 bool SceneView::showResults(const QString& resultsDirectory)
@@ -202,7 +295,7 @@ void SceneView::setLive(bool live)
 {
     if (live) reader_.reset();
     time_->setEnabled(!live && reader_ != nullptr);
-    if (!live && pending_) {  // the last snapshot of the run, at once
+    if (!live && pending_) {  // the last snapshot of the run, at once (after one being planned)
         refreshTimer_.stop();
         showPendingFields();
     }
@@ -239,6 +332,7 @@ void SceneView::setDisks(std::vector<render::DiskOutline> disks)
     };
     if (std::equal(disks.begin(), disks.end(), disks_.begin(), disks_.end(), same)) return;
     disks_ = std::move(disks);
+    ++sceneVersion_;
     if (cells_ || !ship_.empty()) rebuild();
 }
 
@@ -249,6 +343,8 @@ void SceneView::setShip(render::ShipDrawing ship)
     };
     if (layout(ship) != layout(ship_)) cameraPlaced_ = false;
     ship_ = std::move(ship);
+    ++sceneVersion_;
+    updateFieldControls();
     if (cells_ || !ship_.empty()) rebuild();
 }
 
@@ -257,52 +353,115 @@ void SceneView::setShipFocus(bool focus)
     if (focus == shipFocus_) return;
     shipFocus_ = focus;
     cameraPlaced_ = false;
+    ++sceneVersion_;
+    updateFieldControls();
     if (cells_ || !ship_.empty()) rebuild();
 }
 
 void SceneView::setVectorsShown(bool shown) { vectors_->setChecked(shown); }
 
-void SceneView::rebuild()
-{
-    if (!cells_ && ship_.empty()) return;
-    QElapsedTimer clock;
-    clock.start();
+void SceneView::setPatchNamesShown(bool shown) { patchNames_->setChecked(shown); }
 
-    // Ship focus draws the ship alone; the mesh stays for when the focus ends.
-    vtkUnstructuredGrid* cells = shipFocus_ && !ship_.empty() ? nullptr : cells_.Get();
-    vtkPolyData* boundary = cells != nullptr ? boundary_.Get() : nullptr;
-    const bool fields = hasFields_ && cells != nullptr;
+bool SceneView::fieldControlsShown() const
+{
+    return !(shipFocus_ && !ship_.empty());
+}
+
+void SceneView::updateFieldControls()
+{
+    // The ship alone has no fields to slice or show.
+    const bool shown = fieldControlsShown();
+    for (QWidget* w : std::initializer_list<QWidget*>{sliceLabel_, field_, freeSurface_, vectors_}) {
+        w->setVisible(shown);
+    }
+}
+
+render::SceneOptions SceneView::sceneOptions(bool drawsCells, bool fields, double time) const
+{
     render::SceneOptions options;
     options.freeSurface = fields && freeSurface_->isChecked();
     options.sliceField = fields ? field_->currentData().toString().toStdString() : std::string();
     options.vectors = fields && vectors_->isChecked() && !options.sliceField.empty();
     options.patches = true;
-    if (mesh_ && cells != nullptr) options.gravity = mesh_->gravity;
+    options.patchColours = true;
+    options.patchLegend = patchNames_->isChecked();
+    if (mesh_ && drawsCells) options.gravity = mesh_->gravity;
     // Imported surfaces are in ship axes: z up (HydrostaticHull.h).
-    if (cells == nullptr) options.gravity = Vec3(0, 0, -9.81);
+    if (!drawsCells) options.gravity = Vec3(0, 0, -9.81);
     options.disks = disks_;
     options.ship = ship_;
-    options.title = fields ? tr("%1 \u2014 t = %2 s").arg(caseName_).arg(shownTime_, 0, 'f', 3).toStdString()
-                               : caseName_.toStdString();
+    if (fields) {
+        options.title = tr("%1 \u2014 t = %2 s").arg(caseName_).arg(time, 0, 'f', 3).toStdString();
+    } else if (!drawsCells) {
+        // The ship alone: what of it is drawn.
+        QStringList parts;
+        const bool hull = std::any_of(ship_.surfaces.begin(), ship_.surfaces.end(),
+                                      [](const render::SceneSurface& s) { return s.hull; });
+        if (hull) parts << tr("hull");
+        if (ship_.surfaces.size() > (hull ? 1u : 0u)) parts << tr("surfaces");
+        if (ship_.waterplane && ship_.waterplane->GetNumberOfPoints() > 0) parts << tr("waterplane");
+        if (ship_.domain) parts << tr("tank");
+        QString drawn = parts.join(QStringLiteral(", "));
+        if (parts.size() > 1) {
+            drawn = QStringList(parts.mid(0, parts.size() - 1)).join(QStringLiteral(", ")) + tr(" and ") +
+                    parts.last();
+        }
+        options.title = (caseName_.isEmpty() ? drawn : tr("%1 \u2014 %2").arg(caseName_, drawn)).toStdString();
+    } else {
+        options.title = caseName_.toStdString();
+    }
+    return options;
+}
+
+void SceneView::rebuild()
+{
+    if (!cells_ && ship_.empty()) return;
+    ++sceneVersion_;
+    // Ship focus draws the ship alone; the mesh stays for when the focus ends.
+    vtkUnstructuredGrid* cells = shipFocus_ && !ship_.empty() ? nullptr : cells_.Get();
+    vtkPolyData* boundary = cells != nullptr ? boundary_.Get() : nullptr;
+    const bool fields = hasFields_ && cells != nullptr;
+    std::shared_ptr<const render::ScenePlan> plan;
+    QElapsedTimer clock;
+    clock.start();
     try {
-        scene_->setImageHeight(std::max(200, widget_->height()));
-        scene_->setData(cells, boundary);
-        scene_->setOptions(options);
-        scene_->build();
+        plan = render::planScene(cells, boundary, sceneOptions(cells != nullptr, fields, shownTime_),
+                                 std::max(200, widget_->height()));
+    } catch (const std::exception& e) {
+        lastError_ = QString::fromStdString(e.what());
+        info_->setText(lastError_);
+        return;
+    }
+    const qint64 planning = clock.elapsed();
+    showPlan(plan, cells != nullptr);
+    lastCostMilliseconds_ += planning;
+}
+
+void SceneView::showPlan(const std::shared_ptr<const render::ScenePlan>& plan, bool drawsCells)
+{
+    QElapsedTimer clock;
+    clock.start();
+    try {
+        scene_->setImageHeight(plan->imageHeight);
+        scene_->show(plan);
+        title_ = QString::fromStdString(plan->title);
         if (!cameraPlaced_) {
             // The ship alone is first seen from ahead, to starboard and above, where its
             // waterplane shows; the mesh in the preset last chosen.
-            scene_->setCamera(cells == nullptr ? render::CameraPreset::Iso : lastPreset_);
+            scene_->setCamera(drawsCells ? lastPreset_ : render::CameraPreset::Iso);
             cameraPlaced_ = true;
         }
         ++builds_;
         lastError_.clear();
-        QString shown = cells != nullptr ? tr("%1 cells%2").arg(cells->GetNumberOfCells())
+        QString shown = drawsCells && cells_ ? tr("%1 cells%2").arg(cells_->GetNumberOfCells())
                                      .arg(scene_->isTwoDimensional() ? tr(", 2D (one cell thick)") : QString())
                                : QString();
         if (!ship_.surfaces.empty()) {
             shown += (shown.isEmpty() ? QString() : QStringLiteral(", ")) +
                      tr("%n surface(s)", nullptr, int(ship_.surfaces.size()));
+        }
+        if (!drawsCells && ship_.domain && ship_.domain->halfDomain) {
+            shown += tr("; half domain: the water and the tank cover y \u2265 0");
         }
         info_->setText(shown);
     } catch (const std::exception& e) {

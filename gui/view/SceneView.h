@@ -4,8 +4,13 @@
 // (alpha = 0.5, coloured by elevation) and a slice coloured by a chosen field with its
 // colour bar. It shows, in turn, the mesh of the case being edited (MeshPreview), the
 // snapshots of a run as they arrive, and afterwards any written time of the results
-// folder (the time slider). Camera presets (side, top, bow, stern, iso) and fit; clicking
-// a patch names it (patchPicked).
+// folder (the time slider). Camera presets (side, top, bow, stern, iso) and fit. Each patch
+// is drawn in its own colour, with a legend of their names ("Patch names"); clicking a
+// patch names it (patchPicked) and highlights it.
+//
+// A run's snapshots are planned (their VTK data computed, render::planScene) in a worker
+// thread; the window's thread only swaps the actors and renders, so the view costs the
+// event loop a few tens of milliseconds per snapshot, not the whole pipeline.
 
 #include <memory>
 #include <vector>
@@ -23,6 +28,7 @@
 #include "io/render/ShipDrawing.h"
 
 class QCheckBox;
+class QThread;
 class QComboBox;
 class QLabel;
 class QSlider;
@@ -35,6 +41,8 @@ class vtkUnstructuredGrid;
 
 namespace keelson::render {
 class Scene;
+struct SceneOptions;
+struct ScenePlan;
 }
 namespace keelson::results {
 class ResultsReader;
@@ -68,6 +76,7 @@ public:
     QString highlightedPatch() const { return highlighted_; }
     void setSliceField(const QString& field);  // "alpha", "U", "p", "p_rgh" or "" for none
     void setVectorsShown(bool shown);           // velocity arrows on the slice
+    void setPatchNamesShown(bool shown);        // the legend of the patches' names and colours
     // The case's actuator disks, drawn over whatever is on show.
     void setDisks(std::vector<render::DiskOutline> disks);
     // The case's surfaces, the hull's waterplane and the towing-tank box (ShipPreview),
@@ -84,6 +93,11 @@ public:
     long buildCount() const { return builds_; }
     double shownTime() const { return shownTime_; }
     bool showsFields() const { return hasFields_; }
+    bool isPlanning() const { return planner_ != nullptr; }
+    // The title of the scene on show.
+    QString title() const { return title_; }
+    // Whether the slice, free-surface and vector controls are offered (not in ship focus).
+    bool fieldControlsShown() const;
     QString lastError() const { return lastError_; }
 
 signals:
@@ -94,6 +108,11 @@ protected:
 
 private:
     void rebuild();
+    render::SceneOptions sceneOptions(bool drawsCells, bool fields, double time) const;
+    void showPlan(const std::shared_ptr<const render::ScenePlan>& plan, bool drawsCells);
+    // The pending snapshot planned in the worker (shown by planFinished).
+    void startPlan();
+    void updateFieldControls();
     // Renders in a later turn of the event loop: the scene's build and its rendering are
     // two shorter pauses of the window instead of one long one.
     void requestRender();
@@ -107,9 +126,11 @@ private:
     std::unique_ptr<render::Scene> scene_;
     std::unique_ptr<results::ResultsReader> reader_;
 
+    QLabel* sliceLabel_;
     QComboBox* field_;
     QCheckBox* freeSurface_;
     QCheckBox* vectors_;
+    QCheckBox* patchNames_;
     QSlider* time_;
     QLabel* timeLabel_;
     QLabel* info_;
@@ -121,6 +142,7 @@ private:
     bool cameraPlaced_ = false;
     render::CameraPreset lastPreset_ = render::CameraPreset::Side;
     QString caseName_;
+    QString title_;
     double shownTime_ = 0;
     long builds_ = 0;
     QString lastError_;
@@ -133,6 +155,10 @@ private:
     QElapsedTimer sinceRefresh_;
     qint64 lastCostMilliseconds_ = 0;
     bool renderPending_ = false;
+    QThread* planner_ = nullptr;  // planning a snapshot
+    // Counts what changes the scene besides the snapshots (options, ship, disks, mesh): a
+    // plan made under another count is stale when it arrives and the scene is built anew.
+    long sceneVersion_ = 0;
 
     vtkSmartPointer<vtkActor> highlight_;  // the picked patch, drawn over the scene
     QString highlighted_;

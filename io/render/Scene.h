@@ -10,13 +10,18 @@
 //    by alpha, |U|, p or p_rgh, with the alpha = 0.5 line on it and optional velocity
 //    arrows on a regular grid;
 //  - context: walls of the domain translucent grey, other walls (hull) opaque grey, the
-//    domain's outline; on a 2D mesh the patches' traces as lines;
+//    domain's outline; on a 2D mesh the patches' traces as lines; or, with patchColours
+//    (the GUI's view), each patch in its own colour with a legend of their names
+//    (PatchColours.h);
 //  - propellers: each actuator disk as an orange annulus R_H <= r <= R_P in its plane;
 //  - ship: the case's imported surfaces (the hull grey-blue, others light grey), the
 //    hull's waterplane section translucent blue with its waterline, the towing-tank box
 //    and its refinement regions as outlines (ShipDrawing.h); drawn with or without cells;
 //  - annotations: a title, a colour bar with the field's name and unit.
 // The scene never creates a render window and includes no OpenGL context code.
+//
+// build() is planScene() (ScenePlan.h: the VTK data, any thread) followed by show() (the
+// actors, in the renderer's thread); a GUI may call the two apart.
 //
 // Example:
 //   Scene scene(renderer);
@@ -33,10 +38,12 @@
 #include <utility>
 #include <vector>
 
+#include "io/render/ColourMap.h"
 #include "io/render/DiskOutline.h"
 #include "io/render/SceneCamera.h"
 #include "io/render/ShipDrawing.h"
 
+class vtkLegendBoxActor;
 class vtkPolyData;
 class vtkRenderer;
 class vtkUnstructuredGrid;
@@ -48,6 +55,10 @@ struct SceneOptions {
     std::string sliceField;  // "" for no slice, or "alpha", "U", "p", "p_rgh"
     bool vectors = false;
     bool patches = true;
+    // Each patch in its own colour instead of context grey, and a legend naming them (the
+    // GUI's view; figures keep the grey).
+    bool patchColours = false;
+    bool patchLegend = false;
     std::optional<Vec3> sliceOrigin;  // default: the centre of the domain
     std::optional<Vec3> sliceNormal;  // default: a 2D mesh's thickness direction, else transverse
     std::optional<Vec3> gravity;      // default: the results' "gravity", else (0, 0, -9.81)
@@ -55,6 +66,16 @@ struct SceneOptions {
     std::vector<DiskOutline> disks;
     ShipDrawing ship;
 };
+
+// A patch as the coloured context draws it (and its legend lists it).
+struct PatchSwatch {
+    std::string name;
+    std::string type;
+    Rgb colour{0, 0, 0};
+    bool drawn = true;  // false for the empty and wedge patches of 2D and axisymmetric meshes
+};
+
+struct ScenePlan;
 
 class Scene {
 public:
@@ -74,6 +95,10 @@ public:
     // (no cells and no ship geometry), or a field the options ask for is not in the
     // results (the message lists those that are). Without cells only the ship is drawn.
     void build();
+    // The two halves of build(): the plan of the data set and the options given (see
+    // ScenePlan.h for which thread may call it), and its actors.
+    std::shared_ptr<const ScenePlan> plan() const;
+    void show(std::shared_ptr<const ScenePlan> plan);
     // Points the renderer's camera (after build()); uses the renderer's pixel aspect when
     // it has a window, else 16:10.
     void setCamera(CameraPreset preset);
@@ -87,6 +112,10 @@ public:
     // The bounds the camera fits: the cells' and the ship geometry's together.
     const std::array<double, 6>& viewBounds() const;
     int shipActorCount() const;  // surfaces, waterplane and outlines drawn by the last build
+    // The patches of the coloured context (empty without options.patchColours), and its
+    // legend (null when not drawn).
+    const std::vector<PatchSwatch>& patchSwatches() const;
+    vtkLegendBoxActor* patchLegend() const;
     const std::string& colourBarTitle() const;
     std::pair<double, double> colourRange() const;
 

@@ -271,30 +271,68 @@ std::vector<PatchInfo> patchInfo(vtkPolyData* boundary)
     return patches;
 }
 
-vtkSmartPointer<vtkPolyData> selectPatches(vtkPolyData* boundary, const std::vector<int>& patches,
-                                           FacePlacement placement,
-                                           const std::array<double, 6>& domain)
-{
-    auto selected = vtkSmartPointer<vtkPolyData>::New();
-    selected->SetPoints(boundary->GetPoints());
-    vtkNew<vtkCellArray> polygons;
-    vtkDataArray* index = boundary->GetCellData()->GetArray("patch");
-    double diagonal = 0;
-    for (int d = 0; d < 3; ++d) diagonal += std::pow(domain[2 * d + 1] - domain[2 * d], 2);
-    const double tolerance = 1e-6 * std::sqrt(diagonal);
-    // A face lies on the box when all its points share one of the box's six planes.
-    const auto onBox = [&](vtkIdList* ids) {
+namespace {
+
+// Whether a face lies on the box: all its points share one of the box's six planes (to
+// 1e-6 of the box's diagonal).
+class BoxTest {
+public:
+    BoxTest(vtkPolyData* boundary, const std::array<double, 6>& domain)
+        : boundary_(boundary), domain_(domain)
+    {
+        double diagonal = 0;
+        for (int d = 0; d < 3; ++d) diagonal += std::pow(domain[2 * d + 1] - domain[2 * d], 2);
+        tolerance_ = 1e-6 * std::sqrt(diagonal);
+    }
+    bool operator()(vtkIdList* ids) const
+    {
         for (int side = 0; side < 6; ++side) {
             bool all = true;
             for (vtkIdType i = 0; i < ids->GetNumberOfIds() && all; ++i) {
                 double x[3];
-                boundary->GetPoint(ids->GetId(i), x);
-                all = std::abs(x[side / 2] - domain[side]) <= tolerance;
+                boundary_->GetPoint(ids->GetId(i), x);
+                all = std::abs(x[side / 2] - domain_[side]) <= tolerance_;
             }
             if (all) return true;
         }
         return false;
-    };
+    }
+
+private:
+    vtkPolyData* boundary_;
+    std::array<double, 6> domain_;
+    double tolerance_ = 0;
+};
+
+// Faces of one selection being gathered, with their patch numbers.
+struct FaceSet {
+    vtkNew<vtkCellArray> polygons;
+    vtkNew<vtkIntArray> patch;
+    void add(vtkIdList* ids, int p)
+    {
+        polygons->InsertNextCell(ids);
+        patch->InsertNextValue(p);
+    }
+    vtkSmartPointer<vtkPolyData> polyData(vtkPoints* points)
+    {
+        auto data = vtkSmartPointer<vtkPolyData>::New();
+        data->SetPoints(points);
+        data->SetPolys(polygons);
+        patch->SetName("patch");
+        data->GetCellData()->AddArray(patch);
+        return data;
+    }
+};
+
+}  // namespace
+
+vtkSmartPointer<vtkPolyData> selectPatches(vtkPolyData* boundary, const std::vector<int>& patches,
+                                           FacePlacement placement,
+                                           const std::array<double, 6>& domain)
+{
+    FaceSet selected;
+    vtkDataArray* index = boundary->GetCellData()->GetArray("patch");
+    const BoxTest onBox(boundary, domain);
     vtkNew<vtkIdList> ids;
     for (vtkIdType c = 0; index != nullptr && c < boundary->GetNumberOfCells(); ++c) {
         const int p = static_cast<int>(index->GetTuple1(c));
@@ -304,10 +342,31 @@ vtkSmartPointer<vtkPolyData> selectPatches(vtkPolyData* boundary, const std::vec
             onBox(ids) != (placement == FacePlacement::OnDomainBox)) {
             continue;
         }
-        polygons->InsertNextCell(ids);
+        selected.add(ids, p);
     }
-    selected->SetPolys(polygons);
-    return selected;
+    return selected.polyData(boundary->GetPoints());
+}
+
+std::vector<PatchFaces> facesByPatch(vtkPolyData* boundary, int patchCount,
+                                     const std::array<double, 6>& domain)
+{
+    const auto n = static_cast<std::size_t>(std::max(0, patchCount));
+    std::vector<FaceSet> onBoxFaces(n), insideFaces(n);
+    vtkDataArray* index = boundary->GetCellData()->GetArray("patch");
+    const BoxTest onBox(boundary, domain);
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; index != nullptr && c < boundary->GetNumberOfCells(); ++c) {
+        const int p = static_cast<int>(index->GetTuple1(c));
+        if (p < 0 || p >= patchCount) continue;
+        boundary->GetCellPoints(c, ids);
+        (onBox(ids) ? onBoxFaces : insideFaces)[static_cast<std::size_t>(p)].add(ids, p);
+    }
+    std::vector<PatchFaces> faces(n);
+    for (std::size_t p = 0; p < n; ++p) {
+        faces[p].onBox = onBoxFaces[p].polyData(boundary->GetPoints());
+        faces[p].inside = insideFaces[p].polyData(boundary->GetPoints());
+    }
+    return faces;
 }
 
 vtkSmartPointer<vtkPolyData> diskAnnuli(const std::vector<DiskOutline>& disks)

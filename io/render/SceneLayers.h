@@ -67,9 +67,19 @@ std::vector<PatchInfo> patchInfo(vtkPolyData* boundary);
 // of the domain's bounding box (tank walls), or only the others (a hull).
 enum class FacePlacement { Any, OnDomainBox, InsideDomain };
 
-// The faces of `patches` (indices) with the given placement, sharing the boundary's points.
+// The faces of `patches` (indices) with the given placement, sharing the boundary's points,
+// with the boundary's "patch" cell array (what a pick reads).
 vtkSmartPointer<vtkPolyData> selectPatches(vtkPolyData* boundary, const std::vector<int>& patches,
                                            FacePlacement placement = FacePlacement::Any,
                                            const std::array<double, 6>& domain = {});
+
+// Every patch's faces in one pass over the boundary: those on the domain's bounding box
+// (tank walls, inlets, outlets, atmosphere, symmetry planes) and those inside (a body), each
+// with the "patch" cell array; indexed by patch.
+struct PatchFaces {
+    vtkSmartPointer<vtkPolyData> onBox, inside;
+};
+std::vector<PatchFaces> facesByPatch(vtkPolyData* boundary, int patchCount,
+                                     const std::array<double, 6>& domain);
 
 }  // namespace keelson::render::layers

@@ -107,9 +107,10 @@ vtkSmartPointer<vtkPolyData> waterRectangle(const Vec3& point, const Vec3& norma
     return rectangle;
 }
 
-DomainOutline domainOutline(const TowingTankDomain& domain)
+DomainOutline domainOutline(const TowingTankDomain& domain, bool halfDomain)
 {
     DomainOutline outline;
+    outline.halfDomain = halfDomain;
     outline.min = domain.min;
     outline.max = domain.max;
     for (const RefinementRegion& r : domain.refinements) {

@@ -50,6 +50,7 @@ struct DomainOutline {
     };
     Vec3 min = Vec3::Zero(), max = Vec3::Zero();  // the box [m]
     std::vector<Region> refinements;
+    bool halfDomain = false;  // y >= 0 only, with a symmetry plane at the centre plane
 };
 
 struct ShipDrawing {
@@ -80,7 +81,7 @@ vtkSmartPointer<vtkPolyData> waterRectangle(const Vec3& point, const Vec3& norma
                                             double xMax, double yMin, double yMax);
 
 // The box and the refinement regions of a towing-tank domain.
-DomainOutline domainOutline(const TowingTankDomain& domain);
+DomainOutline domainOutline(const TowingTankDomain& domain, bool halfDomain = false);
 
 // What Scene adds to its renderer for the drawing; `lineWidth` of the outlines in pixels.
 std::vector<vtkSmartPointer<vtkProp>> shipActors(const ShipDrawing& ship, float lineWidth);

@@ -1,0 +1,256 @@
+#include "io/render/ScenePlan.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkOutlineSource.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+
+#include "io/render/FieldAppearance.h"
+#include "io/render/PatchColours.h"
+#include "io/render/SceneLayers.h"
+
+namespace keelson::render {
+
+namespace {
+
+constexpr double wallGrey = 0.55;
+constexpr double tankWallOpacity = 0.3;
+constexpr double lineGrey = 0.25;
+
+// Line widths, like fonts, follow the image height (2 px at 1000 px).
+float lineWidth(double atReference, int imageHeight)
+{
+    return static_cast<float>(std::max(1.0, atReference * imageHeight / 1000.0));
+}
+
+std::pair<double, double> valueRange(vtkDataArray* array, bool magnitude)
+{
+    double range[2] = {0, 0};
+    if (array != nullptr && array->GetNumberOfTuples() > 0) {
+        array->GetRange(range, magnitude ? -1 : 0);
+    }
+    return {range[0], range[1]};
+}
+
+LayerLook plainLine(const Rgb& colour, float width)
+{
+    LayerLook look;
+    look.colour = colour;
+    look.lineWidth = width;
+    look.lighting = false;
+    return look;
+}
+
+struct Planner {
+    vtkUnstructuredGrid* cells;
+    vtkPolyData* boundary;
+    const SceneOptions& options;
+    ScenePlan& plan;
+
+    void colourBar(const std::string& title, std::pair<double, double> range)
+    {
+        if (plan.hasColourBar) return;  // one bar: the slice's when there is one (made first)
+        plan.hasColourBar = true;
+        plan.colourBarTitle = title;
+        plan.colourRange = range;
+    }
+    void slice(const Vec3& origin, const Vec3& normal, const FieldAppearance& field,
+               vtkDataSet* pointAlpha, const std::string& alphaName);
+    void freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName, const Vec3& origin,
+                     const Vec3& normal);
+    void context(const Vec3& origin, const Vec3& normal);
+};
+
+void Planner::slice(const Vec3& origin, const Vec3& normal, const FieldAppearance& field,
+                    vtkDataSet* pointAlpha, const std::string& alphaName)
+{
+    const std::string arrayName = layers::requireCellArray(cells, field)->GetName();
+    plan.slice = layers::planeCut(pointAlpha, origin, normal);
+    vtkDataArray* values = plan.slice->GetCellData()->GetArray(arrayName.c_str());
+    LayerLook look;
+    look.colourArray = arrayName;
+    look.cellColours = true;
+    look.magnitude = field.magnitude;
+    look.range = field.fixedRange ? *field.fixedRange : valueRange(values, field.magnitude);
+    look.ambient = 1.0;  // a slice shows values, not shading
+    look.diffuse = 0.0;
+    plan.layers.push_back({plan.slice, look});
+    colourBar(field.label, look.range);
+
+    // The interface on the slice, drawn white so it shows on every viridis colour.
+    plan.layers.push_back({layers::isoLines(plan.slice, alphaName, 0.5, plan.frame.up),
+                           plainLine({1, 1, 1}, lineWidth(3, plan.imageHeight))});
+
+    if (options.vectors) {
+        // White stands out on all but the lightest end of viridis; the arrows' size says
+        // the speed, the colour under them says it too.
+        vtkSmartPointer<vtkPolyData> arrows = layers::velocityArrows(
+            cells, layers::requireCellArray(cells, fieldAppearance("U"))->GetName(), origin, normal,
+            std::clamp(plan.imageHeight / 30, 8, 40));  // an arrow per ~30 pixels
+        LayerLook arrowLook;
+        arrowLook.colour = {1, 1, 1};
+        arrowLook.lighting = false;
+        plan.layers.push_back({arrows, arrowLook});
+    }
+}
+
+void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
+                          const Vec3& origin, const Vec3& normal)
+{
+    plan.freeSurface = layers::isoSurface(pointAlpha, alphaName, 0.5, plan.frame.up);
+    auto range = valueRange(plan.freeSurface->GetPointData()->GetArray("elevation"), false);
+    if (plan.freeSurface->GetNumberOfPoints() == 0) {
+        // No interface in the domain: colour the (empty) layer over the domain's height.
+        const auto& b = plan.bounds;
+        range = {plan.frame.up.dot(Vec3(b[0], b[2], b[4])), plan.frame.up.dot(Vec3(b[1], b[3], b[5]))};
+        if (range.first > range.second) std::swap(range.first, range.second);
+    }
+    LayerLook look;
+    look.colourArray = "elevation";
+    look.range = range;
+    // Mostly ambient, so shading shows the shape without darkening the colours (which
+    // carry the elevation) far from the map's.
+    look.ambient = 0.45;
+    look.diffuse = 0.55;
+    look.specular = 0.15;
+    look.specularPower = 40;
+    plan.layers.push_back({plan.freeSurface, look});
+    if (plan.twoDimensional) {
+        // Seen along its thickness a 2D mesh's iso-surface is edge-on; its trace on the
+        // mid-plane shows where it is.
+        LayerLook traceLook;
+        traceLook.colourArray = look.colourArray;
+        traceLook.range = look.range;
+        traceLook.lineWidth = lineWidth(4, plan.imageHeight);
+        traceLook.lighting = false;
+        plan.layers.push_back({layers::isoLines(layers::planeCut(pointAlpha, origin, normal),
+                                                alphaName, 0.5, plan.frame.up),
+                               traceLook});
+    }
+    colourBar(elevationLabel(), range);
+}
+
+void Planner::context(const Vec3& origin, const Vec3& normal)
+{
+    if (options.patchColours) {
+        planColouredPatches(boundary, plan.bounds, plan.twoDimensional, origin, normal, plan);
+        plan.patchLegend = options.patchLegend && !plan.patches.empty();
+    } else {
+        std::vector<int> walls, others;
+        for (const layers::PatchInfo& patch : layers::patchInfo(boundary)) {
+            if (patch.type == "wall")
+                walls.push_back(patch.index);
+            else if (patch.type != "empty" && patch.type != "wedge")
+                others.push_back(patch.index);
+        }
+        if (plan.twoDimensional) {
+            // The patches' traces on the mid-plane: walls dark and thick, open boundaries thin.
+            for (const auto& [patches, grey, width] :
+                 {std::tuple{walls, lineGrey, 3.0}, std::tuple{others, 0.6, 1.5}}) {
+                if (patches.empty()) continue;
+                plan.layers.push_back(
+                    {layers::planeCut(layers::selectPatches(boundary, patches), origin, normal),
+                     plainLine({grey, grey, grey}, lineWidth(width, plan.imageHeight))});
+            }
+            return;
+        }
+        if (!walls.empty()) {
+            LayerLook tank;
+            tank.colour = {wallGrey, wallGrey, wallGrey};
+            tank.opacity = tankWallOpacity;
+            // Tank walls face outwards: culling front faces hides the near walls, which
+            // would veil the water, and keeps the far walls and the bottom behind it.
+            tank.cullFrontFaces = true;
+            plan.layers.push_back({layers::selectPatches(boundary, walls,
+                                                         layers::FacePlacement::OnDomainBox,
+                                                         plan.bounds),
+                                   tank});
+            LayerLook bodies;
+            bodies.colour = {0.8, 0.8, 0.8};
+            plan.layers.push_back({layers::selectPatches(boundary, walls,
+                                                         layers::FacePlacement::InsideDomain,
+                                                         plan.bounds),
+                                   bodies});
+        }
+    }
+    if (plan.twoDimensional) return;
+    vtkNew<vtkOutlineSource> outline;
+    outline->SetBounds(plan.bounds.data());
+    outline->Update();
+    LayerLook box = plainLine({lineGrey, lineGrey, lineGrey}, lineWidth(1.5, plan.imageHeight));
+    box.pickable = false;
+    plan.layers.push_back({outline->GetOutput(), box});
+}
+
+}  // namespace
+
+std::shared_ptr<const ScenePlan> planScene(vtkUnstructuredGrid* cells, vtkPolyData* boundary,
+                                           const SceneOptions& options, int imageHeight)
+{
+    auto result = std::make_shared<ScenePlan>();
+    ScenePlan& plan = *result;
+    plan.imageHeight = std::max(1, imageHeight);
+    const bool hasCells = cells != nullptr && cells->GetNumberOfCells() > 0;
+    const std::optional<std::array<double, 6>> shipBox = shipBounds(options.ship);
+    if (!hasCells && !shipBox) {
+        throw std::invalid_argument("Scene: the result has no cells to draw");
+    }
+    if (hasCells) {
+        cells->GetBounds(plan.bounds.data());
+    } else {
+        plan.bounds = *shipBox;
+    }
+    plan.viewBounds = plan.bounds;
+    if (shipBox) {
+        for (int i = 0; i < 3; ++i) {
+            plan.viewBounds[2 * i] = std::min(plan.viewBounds[2 * i], (*shipBox)[2 * i]);
+            plan.viewBounds[2 * i + 1] = std::max(plan.viewBounds[2 * i + 1], (*shipBox)[2 * i + 1]);
+        }
+    }
+    const std::optional<Vec3> thickness =
+        hasCells ? layers::thicknessDirection(boundary) : std::nullopt;
+    plan.twoDimensional = thickness.has_value();
+    const Vec3 gravity = options.gravity ? *options.gravity
+                                         : (hasCells ? layers::storedGravity(cells) : std::nullopt)
+                                               .value_or(Vec3(0, 0, -9.81));
+    plan.frame = cameraFrame(gravity, thickness);
+
+    const auto& b = plan.bounds;
+    const Vec3 origin = options.sliceOrigin
+                            ? *options.sliceOrigin
+                            : Vec3(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
+    Vec3 normal = options.sliceNormal ? *options.sliceNormal : plan.frame.transverse;
+    if (!(normal.norm() > 0)) throw std::invalid_argument("Scene: the slice normal is zero");
+    normal.normalize();
+
+    Planner planner{cells, boundary, options, plan};
+    const bool needAlpha = hasCells && (options.freeSurface || !options.sliceField.empty());
+    vtkSmartPointer<vtkDataSet> pointAlpha;
+    std::string alphaName;
+    if (needAlpha) {
+        alphaName = layers::requireCellArray(cells, fieldAppearance("alpha"))->GetName();
+        pointAlpha = layers::withPointData(cells, alphaName);
+    }
+    if (needAlpha && !options.sliceField.empty()) {
+        planner.slice(origin, normal, fieldAppearance(options.sliceField), pointAlpha, alphaName);
+    }
+    if (needAlpha && options.freeSurface) {
+        planner.freeSurface(pointAlpha, alphaName, origin, normal);
+    }
+    if (hasCells && options.patches) planner.context(origin, normal);
+    plan.ship = options.ship;
+    plan.shipLineWidth = lineWidth(1.5, plan.imageHeight);
+    if (!options.disks.empty()) {
+        plan.disks = layers::diskAnnuli(options.disks);
+    }
+    plan.title = options.title;
+    return result;
+}
+
+}  // namespace keelson::render
