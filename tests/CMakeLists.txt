@@ -64,7 +64,7 @@ set_tests_properties(unit.layering.solverIncludesNoForeignHeaders unit.layering.
   PROPERTIES LABELS unit)
 
 if(KEELSON_BUILD_IO)
-  foreach(dir cli image benchmarks validation/MartinMoyce)
+  foreach(dir cli image benchmarks validation/MartinMoyce validation/WaterEntry)
     if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
       add_subdirectory(${dir})
     endif()

@@ -1,0 +1,159 @@
+#!/usr/bin/env python3
+"""Water entry of a sphere (issue 6): checks the runs of resources/cases/waterEntry/.
+
+    analyse.py --results DIR --reference waterEntry [--steps waterEntry-dt1e-2 ...]
+
+DIR/<run>/ holds a results folder of keelson-batch (monitors.csv and the case copy
+<run>.json). Forces of the wedge are scaled to the whole sphere by 2 pi / sin(angle), the
+wedge's share of the solid of revolution. For the reference run it checks, and prints:
+
+  free fall   the displacement z0 - z against g t^2 / 2 until contact (t_c = sqrt(2 h / g),
+              h the drop), within 0.5 % (issue 6); air buoyancy alone makes it 0.2 % short
+              (rho_air / rho_sphere = 1/500) and drag adds a little;
+  impact      the peak of the vertical force, when, and over how many samples the force
+              stays above half of it (resolved: at least 5);
+  floating    the mean centre height over the last 0.5 s within 1 % of R of the still
+              waterline z = 0 (half submerged; the 2 cm^3-per-m^2 rise of the water in the
+              tank is 0.3 mm, negligible);
+and for the fixed-step runs (largest step first) the largest difference of z(t) from the
+reference run over 0 <= t <= end, which must shrink with the step (the study: the
+histories converge for steps of 1e-3 s and below).
+
+It writes DIR/<run>/history.csv (t, z, Fz of the whole sphere) for each run and
+DIR/freefall.csv (t, z0 - g t^2/2 up to contact) for the figures. Exit status 1 when a check
+fails, 2 on bad input.
+"""
+
+import argparse
+import csv
+import json
+import math
+import pathlib
+import sys
+
+GRAVITY = 9.81
+
+
+class InputError(Exception):
+    pass
+
+
+def read_monitors(path):
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(l for l in f if l.strip() and not l.startswith("#")))
+    except OSError as e:
+        raise InputError("%s: cannot be read: %s" % (path, e.strerror))
+    if not rows:
+        raise InputError("%s: no rows" % path)
+    for column in ("time [s]", "motion:z [m]", "force:Fz [N]"):
+        if column not in rows[0]:
+            raise InputError("%s: no column '%s'" % (path, column))
+    return ([float(r["time [s]"]) for r in rows], [float(r["motion:z [m]"]) for r in rows],
+            [float(r["force:Fz [N]"]) for r in rows])
+
+
+def read_run(results, name):
+    folder = pathlib.Path(results) / name
+    case_path = folder / (name + ".json")
+    try:
+        case = json.loads(case_path.read_text())
+    except (OSError, ValueError) as e:
+        raise InputError("%s: cannot be read as a case: %s" % (case_path, e))
+    mesh = case["mesh"]
+    share = math.sin(math.radians(mesh.get("wedgeAngle", 5.0))) / (2 * math.pi)
+    t, z, fz = read_monitors(folder / "monitors.csv")
+    fz = [f / share for f in fz]
+    with open(folder / "history.csv", "w") as f:
+        f.write("t [s],z [m],Fz [N]\n")
+        for row in zip(t, z, fz):
+            f.write("%.9g,%.9g,%.9g\n" % row)
+    return {"case": case, "t": t, "z": z, "fz": fz, "radius": mesh["radius"],
+            "z0": mesh["centreHeight"], "end": case["solver"]["endTime"]}
+
+
+def interpolate(ts, ys, t):
+    if t <= ts[0]:
+        return ys[0]
+    for i in range(1, len(ts)):
+        if ts[i] >= t:
+            w = (t - ts[i - 1]) / (ts[i] - ts[i - 1]) if ts[i] > ts[i - 1] else 1.0
+            return ys[i - 1] + w * (ys[i] - ys[i - 1])
+    return ys[-1]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--results", required=True)
+    parser.add_argument("--reference", default="waterEntry")
+    parser.add_argument("--steps", nargs="*", default=[])
+    args = parser.parse_args()
+    try:
+        ref = read_run(args.results, args.reference)
+        steps = [read_run(args.results, name) for name in args.steps]
+    except (InputError, KeyError) as e:
+        print("analyse.py: %s" % e, file=sys.stderr)
+        return 2
+    failures = []
+    R, z0 = ref["radius"], ref["z0"]
+    drop = z0 - R
+    contact = math.sqrt(2 * drop / GRAVITY)
+
+    # Free fall until contact.
+    worst, worst_t = 0.0, 0.0
+    for t, z in zip(ref["t"], ref["z"]):
+        if 0 < t <= contact:
+            exact = 0.5 * GRAVITY * t * t
+            error = ((z0 - z) - exact) / exact
+            if abs(error) > abs(worst):
+                worst, worst_t = error, t
+    with open(pathlib.Path(args.results) / "freefall.csv", "w") as f:
+        f.write("t [s],z [m]\n")
+        n = 200
+        for i in range(n + 1):
+            t = contact * i / n
+            f.write("%.9g,%.9g\n" % (t, z0 - 0.5 * GRAVITY * t * t))
+    print("free fall until contact at t = %.4f s: displacement within %+.3f %% of g t^2/2 "
+          "(worst at t = %.4f s; limit 0.5 %%)" % (contact, 100 * worst, worst_t))
+    if abs(worst) > 0.005:
+        failures.append("free fall")
+
+    # Impact.
+    peak = max(range(len(ref["fz"])), key=lambda i: ref["fz"][i])
+    above = [i for i, f in enumerate(ref["fz"]) if f > 0.5 * ref["fz"][peak]]
+    print("impact: peak vertical force %.1f N at t = %.4f s (contact + %.1f ms), above half "
+          "the peak over %d samples (%.1f ms)"
+          % (ref["fz"][peak], ref["t"][peak], 1e3 * (ref["t"][peak] - contact), len(above),
+             1e3 * (ref["t"][above[-1]] - ref["t"][above[0]])))
+    if len(above) < 5:
+        failures.append("impact peak not resolved")
+
+    # Floating at the end.
+    last = [z for t, z in zip(ref["t"], ref["z"]) if t >= ref["end"] - 0.5]
+    mean = sum(last) / len(last)
+    swing = max(last) - min(last)
+    print("end: mean centre height over the last 0.5 s %.5f m = %+.2f %% of R from the still "
+          "waterline (limit 1 %%), swing %.4f m" % (mean, 100 * mean / R, swing))
+    if abs(mean) > 0.01 * R:
+        failures.append("not floating half submerged")
+
+    # Time-step study.
+    differences = []
+    for run in steps:
+        d = max(abs(z - interpolate(ref["t"], ref["z"], t)) for t, z in zip(run["t"], run["z"]))
+        step = run["case"]["solver"]["deltaT"]
+        differences.append((step, d))
+        print("time step %.0e s: largest |z - z_reference| %.5f m (%.2f %% of R)"
+              % (step, d, 100 * d / R))
+    for (s1, d1), (s2, d2) in zip(differences, differences[1:]):
+        if not d2 < d1:
+            failures.append("step %.0e s not closer than %.0e s" % (s2, s1))
+    if failures:
+        print("FAILED: " + "; ".join(failures))
+        return 1
+    print("all checks hold")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,155 @@
+#!/usr/bin/env python3
+"""Writes the water-entry cases of resources/cases/waterEntry/ (issue 6, the study's case).
+
+A sphere of radius R = 0.1 m and density 500 kg/m^3 is released at rest with its lowest
+point 1 m above still water (centre at z = 1.1 m): it falls freely, touches the water at
+t = sqrt(2 x 1 m / g) = 0.4515 s, is slammed, plunges, and ends floating half submerged.
+Axisymmetric: a 5-degree wedge of a cylindrical tank (mesh type axisymmetricSphereInTank)
+of radius 1.5 m (far boundaries instead of wave damping, as in the study), 4.5 m of water
+and 2.4 m of air above the still surface.
+
+The sphere travels 1.1 m to its floating position and about 0.2 m more when it plunges,
+so the mesh follows it by the point-displacement Laplacian with the 1/r^2 diffusivity:
+around a 3D body that diffusivity makes the displacement fall off linearly with the
+distance (d'' = 0 for div(r^-2 grad d) = 0 in spherical symmetry), where the uniform one
+gives the potential's R/r fall-off that crushes the first cells under the sphere after a
+few centimetres (measured: volume ratio 0.90 after 1 cm). The tank is deep so that the
+cells the displacement compresses, at its bottom, keep a volume ratio of 0.39 after 1.3 m.
+
+The cases:
+  waterEntry.json         adaptive time step (maxCo 0.5): the reference run;
+  waterEntry-dt<D>.json   fixed time steps D = 1e-2, 5e-3, 1e-3, 5e-4 s, the study's
+                          time-step study, with the semi-implicit MULES corrector for
+                          interface Courant numbers above 1 (sub-cycling alpha is not
+                          available on a moving mesh).
+The study used six outer and four pressure correctors for the water entry; these use
+three and two, as the floating-sphere cases do, which halves the run time (not measured
+against six and four).
+
+    python3 makeCases.py [OUTPUT_DIR]    (default: resources/cases/waterEntry)
+"""
+
+import json
+import math
+import pathlib
+import sys
+
+RADIUS = 0.1                 # R [m]
+SPHERE_DENSITY = 500.0       # [kg/m^3]
+DROP = 1.0                   # lowest point above the still water [m]
+WEDGE_ANGLE = 5.0            # [deg]
+END_TIME = 3.0               # [s]
+# Fixed steps of the time-step study [s]: the speed at contact, sqrt(2 g DROP) = 4.43 m/s,
+# over the sphere's first cells (about 4 mm) gives a Courant number of 1.1 per
+# millisecond of step.
+FIXED_STEPS = {"1e-2": 1e-2, "5e-3": 5e-3, "1e-3": 1e-3, "5e-4": 5e-4}
+
+
+def base_case():
+    share = math.sin(math.radians(WEDGE_ANGLE)) / (2 * math.pi)  # the wedge's part
+    volume = 4.0 / 3.0 * math.pi * RADIUS ** 3
+    centre = RADIUS + DROP
+    gyration = math.sqrt(0.4) * RADIUS  # solid sphere
+    return {
+        "keelson": 1,
+        "name": "waterEntry",
+        "description": ("Water entry of a sphere (R = 0.1 m, 500 kg/m^3) released with its "
+                        "lowest point 1 m above still water; axisymmetric 5-degree wedge of a "
+                        "1.5 m radius tank; written by tests/validation/WaterEntry/makeCases.py"),
+        "mesh": {
+            "type": "axisymmetricSphereInTank",
+            "radius": RADIUS,
+            "centreHeight": centre,
+            "squareHalfWidth": 0.16,
+            "tankRadius": 1.5,
+            "tankBottom": -4.5,
+            "tankTop": 2.4,
+            "tangentialCells": 12,
+            "radialCells": 8,
+            "radialExpansion": 3,
+            "wedgeAngle": WEDGE_ANGLE,
+            "walls": {
+                "side": {"patch": "walls", "cells": 40, "expansion": 6},
+                "bottom": {"patch": "walls", "cells": 130, "expansion": 3},
+                "top": {"patch": "atmosphere", "type": "patch", "cells": 30, "expansion": 2},
+            },
+        },
+        "fluids": {
+            "water": {"density": 1000, "kinematicViscosity": 1e-6},
+            "air": {"density": 1, "kinematicViscosity": 1.48e-5},
+            "surfaceTension": 0.07,
+            "gravity": [0, 0, -9.81],
+            "hydrostaticReference": [0, 0, 0],
+        },
+        "initialConditions": {
+            "U": [0, 0, 0],
+            "p_rgh": 0,
+            "hydrostaticPressure": True,
+            "alpha": {"value": 0, "regions": [
+                {"box": {"min": [-2, -2, -5], "max": [2, 2, 0]}, "value": 1}]},
+        },
+        "boundaryConditions": {
+            "body": {"U": {"type": "movingWallVelocity"}, "p_rgh": {"type": "fixedFluxPressure"},
+                     "alpha": {"type": "zeroGradient"}},
+            "walls": {"U": {"type": "noSlip"}, "p_rgh": {"type": "fixedFluxPressure"},
+                      "alpha": {"type": "zeroGradient"}},
+            "atmosphere": {"U": {"type": "pressureInletOutletVelocity"},
+                           "p_rgh": {"type": "totalPressure", "p0": 0},
+                           "alpha": {"type": "inletOutlet", "inletValue": 0}},
+            "front": {"U": {"type": "wedge"}, "p_rgh": {"type": "wedge"}, "alpha": {"type": "wedge"}},
+            "back": {"U": {"type": "wedge"}, "p_rgh": {"type": "wedge"}, "alpha": {"type": "wedge"}},
+        },
+        "motion": {
+            "patches": ["body"],
+            "mass": SPHERE_DENSITY * volume * share,
+            "centreOfMass": [0, 0, centre],
+            "radiiOfGyration": [gyration] * 3,
+            "freeDOFs": ["heave"],
+            "integrator": "crankNicolson",
+            "accelerationRelaxation": 0.55,
+            "meshMotion": {"mode": "laplacian", "diffusivity": "quadraticInverseDistance",
+                           "slipPatches": ["walls"]},
+        },
+        "solver": {
+            "endTime": END_TIME,
+            "deltaT": 0.001,
+            "adjustTimeStep": True,
+            "maxCo": 0.5,
+            "maxAlphaCo": 0.5,
+            "maxDeltaT": 0.002,
+            "nOuterCorrectors": 3,
+            "nCorrectors": 2,
+            "momentumPredictor": True,
+            "threads": 1,
+        },
+        "output": {"writeInterval": 0.1, "directory": "results"},
+        "monitors": {"waterVolume": True},
+        "figures": [{"name": "displacement", "kind": "motions"},
+                    {"name": "force", "kind": "forces"},
+                    {"name": "alpha", "kind": "slice", "every": 0.5, "field": "alpha",
+                     "camera": "side", "slice": {"origin": [0, 0, 0], "normal": [0, 1, 0]}}],
+    }
+
+
+def main():
+    out = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else (
+        pathlib.Path(__file__).resolve().parents[3] / "resources" / "cases" / "waterEntry")
+    out.mkdir(parents=True, exist_ok=True)
+    cases = {"waterEntry": base_case()}
+    for label, step in FIXED_STEPS.items():
+        case = base_case()
+        case["name"] = "waterEntry-dt" + label
+        case["description"] += "; fixed time step %s s" % label
+        case["solver"].update({"deltaT": step, "adjustTimeStep": False,
+                               "alpha": {"mulesCorrector": True},
+                               "divergence": {"maxCourant": 100}})
+        case["figures"] = []
+        cases[case["name"]] = case
+    for name, case in cases.items():
+        path = out / (name + ".json")
+        path.write_text(json.dumps(case, indent=1) + "\n")
+        print(path)
+
+
+if __name__ == "__main__":
+    main()
