@@ -102,18 +102,53 @@ CsrMatrix galerkinProduct(const CsrMatrix& A, const LabelList& aggregate, Label 
     return C;
 }
 
-// One Gauss–Seidel sweep over the rows in increasing (forward) or decreasing order.
-void gaussSeidelSweep(const CsrMatrix& A, const ScalarList& b, ScalarList& x, bool forward)
+// Levels smaller than this are swept by one thread: below it, starting threads costs
+// more than the sweep.
+constexpr Label kParallelRows = 4096;
+
+// A greedy colouring of the rows (the smallest colour no earlier neighbour has), as rows
+// grouped by colour: rows of one colour are never coupled, so a Gauss–Seidel sweep may
+// update them all at once, and the result does not depend on the number of threads.
+void colourRows(const CsrMatrix& A, LabelList& colourStart, LabelList& rows)
 {
-    const auto row = [&](Label i) {
-        Scalar s = b[i];
-        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) s -= A.value[k] * x[A.column[k]];
-        x[i] = s / A.diagonal[i];
-    };
-    if (forward) {
-        for (Label i = 0; i < A.n; ++i) row(i);
-    } else {
-        for (Label i = A.n - 1; i >= 0; --i) row(i);
+    LabelList colour(A.n, -1);
+    std::vector<char> taken;
+    Label nColours = 0;
+    for (Label i = 0; i < A.n; ++i) {
+        taken.assign(static_cast<std::size_t>(nColours) + 1, 0);
+        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
+            const Label c = colour[A.column[k]];
+            if (c >= 0) taken[static_cast<std::size_t>(c)] = 1;
+        }
+        Label c = 0;
+        while (taken[static_cast<std::size_t>(c)]) ++c;
+        colour[i] = c;
+        nColours = std::max(nColours, c + 1);
+    }
+    colourStart.assign(nColours + 1, 0);
+    for (Label i = 0; i < A.n; ++i) ++colourStart[colour[i] + 1];
+    for (Label c = 0; c < nColours; ++c) colourStart[c + 1] += colourStart[c];
+    rows.resize(A.n);
+    LabelList next(colourStart.begin(), colourStart.end() - 1);
+    for (Label i = 0; i < A.n; ++i) rows[next[colour[i]]++] = i;
+}
+
+// One Gauss–Seidel sweep, colour by colour in increasing (forward) or decreasing order.
+void gaussSeidelSweep(const CsrMatrix& A, const LabelList& colourStart, const LabelList& rows,
+                      const ScalarList& b, ScalarList& x, bool forward)
+{
+    const auto nColours = static_cast<Label>(colourStart.size()) - 1;
+    for (Label n = 0; n < nColours; ++n) {
+        const Label c = forward ? n : nColours - 1 - n;
+#pragma omp parallel for schedule(static) if (A.n > kParallelRows)
+        for (Label m = colourStart[c]; m < colourStart[c + 1]; ++m) {
+            const Label i = rows[m];
+            Scalar s = b[i];
+            for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
+                s -= A.value[k] * x[A.column[k]];
+            }
+            x[i] = s / A.diagonal[i];
+        }
     }
 }
 
@@ -147,6 +182,7 @@ AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSiz
         levels_.push_back(std::move(coarse));
     }
     for (Level& level : levels_) {
+        colourRows(*level.A, level.colourStart, level.colourRows);
         level.x.assign(level.A->n, 0.0);
         level.b.assign(level.A->n, 0.0);
         level.r.assign(level.A->n, 0.0);
@@ -182,16 +218,17 @@ void AggregationMultigrid::cycle(std::size_t l) const
         return;
     }
     std::fill(level.x.begin(), level.x.end(), 0.0);
-    gaussSeidelSweep(A, level.b, level.x, true);
+    gaussSeidelSweep(A, level.colourStart, level.colourRows, level.b, level.x, true);
     A.multiply(level.x, level.r);
     const Level& coarse = levels_[l + 1];
     std::fill(coarse.b.begin(), coarse.b.end(), 0.0);
     for (Label i = 0; i < A.n; ++i) coarse.b[level.aggregate[i]] += level.b[i] - level.r[i];
     cycle(l + 1);
+#pragma omp parallel for schedule(static) if (A.n > kParallelRows)
     for (Label i = 0; i < A.n; ++i) {
         level.x[i] += kCoarseCorrectionScale * coarse.x[level.aggregate[i]];
     }
-    gaussSeidelSweep(A, level.b, level.x, false);
+    gaussSeidelSweep(A, level.colourStart, level.colourRows, level.b, level.x, false);
 }
 
 void AggregationMultigrid::apply(const ScalarList& r, ScalarList& z) const

@@ -17,7 +17,9 @@
 // `coarsestSize` cells remain, which are solved exactly (dense Cholesky).
 //
 // apply() is one V-cycle from a zero guess: a forward Gauss–Seidel sweep, the coarse-level
-// correction (over-corrected by a fixed factor, see the .cpp), a backward sweep. Forward before and backward after make the cycle a
+// correction (over-corrected by a fixed factor, see the .cpp), a backward sweep. The sweeps
+// go colour by colour (a greedy colouring of the rows), so that the rows of one colour are
+// updated in parallel and the result is the same for any number of threads. Forward before and backward after make the cycle a
 // symmetric positive-definite operator, as the conjugate-gradient method needs.
 
 #include <memory>
@@ -47,6 +49,7 @@ private:
         std::unique_ptr<CsrMatrix> owned;  // null on the finest level
         const CsrMatrix* A = nullptr;
         LabelList aggregate;  // cell -> cell of the next level (empty on the coarsest)
+        LabelList colourStart, colourRows;  // the rows grouped by colour (Gauss–Seidel)
         mutable ScalarList x, b, r;
     };
     void cycle(std::size_t level) const;

@@ -7,6 +7,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "solver/linearSolvers/AggregationMultigrid.h"
 #include "solver/linearSolvers/LinearSolver.h"
@@ -162,6 +163,22 @@ TEST(AggregationMultigrid, IterationsStayNearlyFlatUnderRefinementUnlikeIncomple
     EXPECT_LE(gamgLast, gamgFirst + gamgFirst / 2);  // sixteen times the cells
     EXPECT_GT(dicLast, 3 * dicFirst);                // about four times the iterations
     EXPECT_LT(5 * gamgLast, dicLast);                // and far fewer on the finest
+}
+
+TEST(AggregationMultigrid, TheCycleIsTheSameForAnyNumberOfThreads)
+{
+    // Rows of one colour are swept together; 10,000 rows take the parallel path.
+    const CsrMatrix A = gridLaplacian(100, 100, 1.5);
+    const AggregationMultigrid mg(A);
+    const ScalarList r = randomVector(A.n, 5);
+    ScalarList one, two;
+    const int threads = omp_get_max_threads();
+    omp_set_num_threads(1);
+    mg.apply(r, one);
+    omp_set_num_threads(2);
+    mg.apply(r, two);
+    omp_set_num_threads(threads);
+    EXPECT_EQ(one, two);
 }
 
 TEST(AggregationMultigrid, RefusesANonPositiveDiagonalAndAnUnknownPreconditioner)
