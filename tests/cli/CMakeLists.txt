@@ -49,4 +49,4 @@ keelson_cli_test(domainBox 0 "L_pp 2 m .*beam at the waterline 1 m, waterline z 
 keelson_cli_test(domainNoWaterline 12 "domainNoWaterline.json: /domain/waterline: no waterline; give /domain/waterline \\[m\\] or the hull's draft in /hydrostatics/draft" ${batch} domain ${cases}/domainNoWaterline.json)
 keelson_cli_test(domainMissing 12 "hydrostaticsBox.json: /domain: the case has no towing-tank domain" ${batch} domain ${cases}/hydrostaticsBox.json)
 # The water entry's axisymmetric wedge case (issue 6) sets up and takes its first steps.
-keelson_cli_test(waterEntryShortRun 0 "mesh: 8032 cells.*motion: translation free along earth z" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/waterEntry/waterEntry.json --end-time 0.01 --results ${work}/waterEntryShortRun)
+keelson_cli_test(waterEntryShortRun 0 "mesh: 11472 cells.*motion: translation free along earth z" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/waterEntry/waterEntry.json --end-time 0.01 --results ${work}/waterEntryShortRun)

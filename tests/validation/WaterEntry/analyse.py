@@ -16,8 +16,9 @@ wedge's share of the solid of revolution. For the reference run it checks, and p
               waterline z = 0 (half submerged; the 2 cm^3-per-m^2 rise of the water in the
               tank is 0.3 mm, negligible);
 and for the fixed-step runs (largest step first) the largest difference of z(t) from the
-reference run over 0 <= t <= end, which must shrink with the step (the study: the
-histories converge for steps of 1e-3 s and below).
+run with the smallest step, over the time they share, which must shrink with the step
+(the study: the histories converge for steps of 1e-3 s and below); it also prints each
+run's difference from the adaptive reference run.
 
 It writes DIR/<run>/history.csv (t, z, Fz of the whole sphere) for each run and
 DIR/freefall.csv (t, z0 - g t^2/2 up to contact) for the figures. Exit status 1 when a check
@@ -137,14 +138,23 @@ def main():
     if abs(mean) > 0.01 * R:
         failures.append("not floating half submerged")
 
-    # Time-step study.
+    # Time-step study: each step against the smallest one, over the time both cover.
     differences = []
+    finest = steps[-1] if steps else None
     for run in steps:
-        d = max(abs(z - interpolate(ref["t"], ref["z"], t)) for t, z in zip(run["t"], run["z"]))
         step = run["case"]["solver"]["deltaT"]
+        to_adaptive = max(abs(z - interpolate(ref["t"], ref["z"], t))
+                          for t, z in zip(run["t"], run["z"]))
+        if run is finest:
+            print("time step %.0e s: largest |z - z_adaptive| %.5f m (%.2f %% of R); the "
+                  "finest step, the others' reference" % (step, to_adaptive, 100 * to_adaptive / R))
+            continue
+        end = min(run["t"][-1], finest["t"][-1])
+        d = max(abs(z - interpolate(finest["t"], finest["z"], t))
+                for t, z in zip(run["t"], run["z"]) if t <= end)
         differences.append((step, d))
-        print("time step %.0e s: largest |z - z_reference| %.5f m (%.2f %% of R)"
-              % (step, d, 100 * d / R))
+        print("time step %.0e s: largest |z - z_finest| %.5f m (%.2f %% of R) over 0 to %.2f s; "
+              "largest |z - z_adaptive| %.5f m" % (step, d, 100 * d / R, end, to_adaptive))
     for (s1, d1), (s2, d2) in zip(differences, differences[1:]):
         if not d2 < d1:
             failures.append("step %.0e s not closer than %.0e s" % (s2, s1))

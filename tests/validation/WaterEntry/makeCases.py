@@ -5,8 +5,9 @@ A sphere of radius R = 0.1 m and density 500 kg/m^3 is released at rest with its
 point 1 m above still water (centre at z = 1.1 m): it falls freely, touches the water at
 t = sqrt(2 x 1 m / g) = 0.4515 s, is slammed, plunges, and ends floating half submerged.
 Axisymmetric: a 5-degree wedge of a cylindrical tank (mesh type axisymmetricSphereInTank)
-of radius 1.5 m (far boundaries instead of wave damping, as in the study), 4.5 m of water
-and 2.4 m of air above the still surface.
+of radius 4 m (far boundaries instead of wave damping, as in the study: in a 1.5 m tank the
+long waves of the splash came back and lifted the floating sphere 0.12 m at t = 2.7 s),
+4.5 m of water and 2.4 m of air above the still surface.
 
 The sphere travels 1.1 m to its floating position and about 0.2 m more when it plunges,
 so the mesh follows it by the point-displacement Laplacian with the 1/r^2 diffusivity:
@@ -17,11 +18,13 @@ few centimetres (measured: volume ratio 0.90 after 1 cm). The tank is deep so th
 cells the displacement compresses, at its bottom, keep a volume ratio of 0.39 after 1.3 m.
 
 The cases:
-  waterEntry.json         adaptive time step (maxCo 0.5): the reference run;
+  waterEntry.json         adaptive time step (maxCo 0.5), 5 s: the sphere pops up out of
+                          the water at 1.4 s and needs a few heave periods to settle;
   waterEntry-dt<D>.json   fixed time steps D = 1e-2, 5e-3, 1e-3, 5e-4 s, the study's
                           time-step study, with the semi-implicit MULES corrector for
                           interface Courant numbers above 1 (sub-cycling alpha is not
-                          available on a moving mesh).
+                          available on a moving mesh); 2 s, through the impact, the
+                          plunge and the first rebounds, where the histories differ.
 The study used six outer and four pressure correctors for the water entry; these use
 three and two, as the floating-sphere cases do, which halves the run time (not measured
 against six and four).
@@ -38,7 +41,8 @@ RADIUS = 0.1                 # R [m]
 SPHERE_DENSITY = 500.0       # [kg/m^3]
 DROP = 1.0                   # lowest point above the still water [m]
 WEDGE_ANGLE = 5.0            # [deg]
-END_TIME = 3.0               # [s]
+END_TIME = 5.0               # [s]
+STUDY_END_TIME = 2.0         # [s], the fixed-step runs
 # Fixed steps of the time-step study [s]: the speed at contact, sqrt(2 g DROP) = 4.43 m/s,
 # over the sphere's first cells (about 4 mm) gives a Courant number of 1.1 per
 # millisecond of step.
@@ -55,13 +59,13 @@ def base_case():
         "name": "waterEntry",
         "description": ("Water entry of a sphere (R = 0.1 m, 500 kg/m^3) released with its "
                         "lowest point 1 m above still water; axisymmetric 5-degree wedge of a "
-                        "1.5 m radius tank; written by tests/validation/WaterEntry/makeCases.py"),
+                        "4 m radius tank; written by tests/validation/WaterEntry/makeCases.py"),
         "mesh": {
             "type": "axisymmetricSphereInTank",
             "radius": RADIUS,
             "centreHeight": centre,
             "squareHalfWidth": 0.16,
-            "tankRadius": 1.5,
+            "tankRadius": 4.0,
             "tankBottom": -4.5,
             "tankTop": 2.4,
             "tangentialCells": 12,
@@ -69,7 +73,7 @@ def base_case():
             "radialExpansion": 3,
             "wedgeAngle": WEDGE_ANGLE,
             "walls": {
-                "side": {"patch": "walls", "cells": 40, "expansion": 6},
+                "side": {"patch": "walls", "cells": 60, "expansion": 12},
                 "bottom": {"patch": "walls", "cells": 130, "expansion": 3},
                 "top": {"patch": "atmosphere", "type": "patch", "cells": 30, "expansion": 2},
             },
@@ -141,6 +145,7 @@ def main():
         case["name"] = "waterEntry-dt" + label
         case["description"] += "; fixed time step %s s" % label
         case["solver"].update({"deltaT": step, "adjustTimeStep": False,
+                               "endTime": STUDY_END_TIME,
                                "alpha": {"mulesCorrector": True},
                                "divergence": {"maxCourant": 100}})
         case["figures"] = []

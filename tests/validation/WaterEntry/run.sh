@@ -84,10 +84,11 @@ if [ -n "$finest" ]; then
         "vertical force F_z [N]"
 fi
 for s in $steps; do
-    draw "waterEntry-dt$s" z "$output/waterEntry/history.csv" "adaptive step (maxCo 0.5)" \
+    [ "$s" != "$finest" ] || continue
+    draw "waterEntry-dt$s" z "$output/waterEntry-dt$finest/history.csv" "fixed step $finest s" \
         "waterEntry-dt$s-displacement.png" "Water entry, fixed step $s s: centre height" \
         "centre height z [m]"
-    draw "waterEntry-dt$s" Fz "$output/waterEntry/history.csv" "adaptive step (maxCo 0.5)" \
+    draw "waterEntry-dt$s" Fz "$output/waterEntry-dt$finest/history.csv" "fixed step $finest s" \
         "waterEntry-dt$s-force.png" "Water entry, fixed step $s s: vertical force" \
         "vertical force F_z [N]"
 done
