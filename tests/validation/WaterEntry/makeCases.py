@@ -90,7 +90,7 @@ def base_case():
             "p_rgh": 0,
             "hydrostaticPressure": True,
             "alpha": {"value": 0, "regions": [
-                {"box": {"min": [-2, -2, -5], "max": [2, 2, 0]}, "value": 1}]},
+                {"box": {"min": [-5, -5, -5], "max": [5, 5, 0]}, "value": 1}]},  # the whole tank
         },
         "boundaryConditions": {
             "body": {"U": {"type": "movingWallVelocity"}, "p_rgh": {"type": "fixedFluxPressure"},
