@@ -16,9 +16,10 @@ wedge's share of the solid of revolution. For the reference run it checks, and p
               waterline z = 0 (half submerged; the 2 cm^3-per-m^2 rise of the water in the
               tank is 0.3 mm, negligible);
 and for the fixed-step runs (largest step first) the largest difference of z(t) from the
-run with the smallest step, over the time they share, which must shrink with the step
-(the study: the histories converge for steps of 1e-3 s and below); it also prints each
-run's difference from the adaptive reference run.
+run with the smallest step, over the time they share, and each run's difference from the
+adaptive run. The study reports the histories converged for steps of 1e-3 s and below;
+from 1e-3 s on, each difference must be smaller than the one before, the smallest step's
+difference from the adaptive run last. The larger steps are reported, not judged.
 
 It writes DIR/<run>/history.csv (t, z, Fz of the whole sphere) for each run and
 DIR/freefall.csv (t, z0 - g t^2/2 up to contact) for the figures. Exit status 1 when a check
@@ -33,6 +34,7 @@ import pathlib
 import sys
 
 GRAVITY = 9.81
+CONVERGED_STEP = 1e-3  # [s], from which the study reports the histories converged
 
 
 class InputError(Exception):
@@ -141,11 +143,13 @@ def main():
     # Time-step study: each step against the smallest one, over the time both cover.
     differences = []
     finest = steps[-1] if steps else None
+    finest_to_adaptive = None
     for run in steps:
         step = run["case"]["solver"]["deltaT"]
         to_adaptive = max(abs(z - interpolate(ref["t"], ref["z"], t))
                           for t, z in zip(run["t"], run["z"]))
         if run is finest:
+            finest_to_adaptive = to_adaptive
             print("time step %.0e s: largest |z - z_adaptive| %.5f m (%.2f %% of R); the "
                   "finest step, the others' reference" % (step, to_adaptive, 100 * to_adaptive / R))
             continue
@@ -155,7 +159,13 @@ def main():
         differences.append((step, d))
         print("time step %.0e s: largest |z - z_finest| %.5f m (%.2f %% of R) over 0 to %.2f s; "
               "largest |z - z_adaptive| %.5f m" % (step, d, 100 * d / R, end, to_adaptive))
-    for (s1, d1), (s2, d2) in zip(differences, differences[1:]):
+    # The study reports the histories converging for steps of 1e-3 s and below: from there
+    # on, each step must come closer to the next smaller one, and the smallest to the
+    # adaptive run (Courant number 0.5, smaller steps still where the sphere is fast).
+    converging = [(s, d) for s, d in differences if s <= CONVERGED_STEP * (1 + 1e-9)]
+    if finest is not None:
+        converging.append((finest["case"]["solver"]["deltaT"], finest_to_adaptive))
+    for (s1, d1), (s2, d2) in zip(converging, converging[1:]):
         if not d2 < d1:
             failures.append("step %.0e s not closer than %.0e s" % (s2, s1))
     if failures:

@@ -86,10 +86,10 @@ fi
 for s in $steps; do
     [ "$s" != "$finest" ] || continue
     draw "waterEntry-dt$s" z "$output/waterEntry-dt$finest/history.csv" "fixed step $finest s" \
-        "waterEntry-dt$s-displacement.png" "Water entry, fixed step $s s: centre height" \
+        "waterEntry-dt$s-displacement.png" "Water entry with a fixed step of $s s: centre height" \
         "centre height z [m]"
     draw "waterEntry-dt$s" Fz "$output/waterEntry-dt$finest/history.csv" "fixed step $finest s" \
-        "waterEntry-dt$s-force.png" "Water entry, fixed step $s s: vertical force" \
+        "waterEntry-dt$s-force.png" "Water entry with a fixed step of $s s: vertical force" \
         "vertical force F_z [N]"
 done
 exit "$status"
