@@ -5,9 +5,11 @@ A sphere of radius R = 0.1 m and density 500 kg/m^3 is released at rest with its
 point 1 m above still water (centre at z = 1.1 m): it falls freely, touches the water at
 t = sqrt(2 x 1 m / g) = 0.4515 s, is slammed, plunges, and ends floating half submerged.
 Axisymmetric: a 5-degree wedge of a cylindrical tank (mesh type axisymmetricSphereInTank)
-of radius 4 m (far boundaries instead of wave damping, as in the study: in a 1.5 m tank the
-long waves of the splash came back and lifted the floating sphere 0.12 m at t = 2.7 s),
-4.5 m of water and 2.4 m of air above the still surface.
+of radius 4 m (far boundaries instead of wave damping, as in the study), 4.5 m of water
+and 2.4 m of air above the still surface. The tank still rings: after the sphere pops out
+of the water at 1.4 s it keeps bobbing at its heave period with a beat near the tank's
+first axisymmetric sloshing period (2.05 s here), lifted 0.10 m at 4.0 s (0.12 m at 2.7 s
+in a 1.5 m tank), so it has not settled by 5 s (the check in analyse.py fails there).
 
 The sphere travels 1.1 m to its floating position and about 0.2 m more when it plunges,
 so the mesh follows it by the point-displacement Laplacian with the 1/r^2 diffusivity:
