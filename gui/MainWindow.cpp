@@ -66,6 +66,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 
 MainWindow::~MainWindow()
 {
+    // The members are destroyed before QObject drops this window's connections, and the
+    // document's undo stack signals as it goes: nothing may reach the window's slots then
+    // (they use the run controller and the ship preview, destroyed before the document).
+    disconnect(document_.undoStack(), nullptr, this, nullptr);
+    disconnect(&document_, nullptr, this, nullptr);
+    disconnect(&run_, nullptr, this, nullptr);
     document_.setEditGuard({});
     run_.stopAndWait();
     if (geometryReader_ != nullptr) {

@@ -278,7 +278,8 @@ TEST_F(RunControllerTest, SnapshotsCarryTheDisksWhereTheMovingBodyHasTakenThem)
     RunController controller;
     watch(controller);
     ASSERT_TRUE(controller.start(caseJson, QString::fromStdString(boxCase.string()), options));
-    ASSERT_TRUE(waitFor([&] { return outcome.has_value(); }, 60000));
+    // About 3 s in a Release build; the sanitizer build (-O0, ASan) took 294 s.
+    ASSERT_TRUE(waitFor([&] { return outcome.has_value(); }, 900000));
     ASSERT_EQ(*outcome, RunOutcome::Completed) << finishMessage.toStdString();
     ASSERT_GE(snapshots.size(), 2u);
     const FieldSnapshot& last = *snapshots.back();
