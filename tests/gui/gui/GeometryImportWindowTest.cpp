@@ -36,16 +36,7 @@
 namespace keelson::gui {
 namespace {
 
-bool waitFor(const std::function<bool()>& done, int milliseconds)
-{
-    QElapsedTimer clock;
-    clock.start();
-    while (!done() && clock.elapsed() < milliseconds) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        QThread::msleep(2);
-    }
-    return done();
-}
+using test::waitFor;
 
 // Share of the pixels within 40 levels (summed over R, G, B) of a colour.
 double shareOf(const QImage& image, int r, int g, int b)

@@ -9,8 +9,13 @@
 #include <random>
 #include <string>
 
+#include <functional>
+
 #include <QApplication>
+#include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QSurfaceFormat>
+#include <QThread>
 
 #include <nlohmann/json.hpp>
 
@@ -28,6 +33,18 @@ extern "C" const char* __lsan_default_suppressions()
 #endif
 
 namespace keelson::gui::test {
+
+// Processes events until `done` holds or `milliseconds` pass; returns `done()`.
+inline bool waitFor(const std::function<bool()>& done, int milliseconds = 20000)
+{
+    QElapsedTimer clock;
+    clock.start();
+    while (!done() && clock.elapsed() < milliseconds) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+        QThread::msleep(1);
+    }
+    return done();
+}
 
 inline QApplication& application()
 {

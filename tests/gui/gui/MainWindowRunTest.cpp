@@ -34,16 +34,7 @@
 namespace keelson::gui {
 namespace {
 
-bool waitFor(const std::function<bool()>& done, int milliseconds)
-{
-    QElapsedTimer clock;
-    clock.start();
-    while (!done() && clock.elapsed() < milliseconds) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        QThread::msleep(2);
-    }
-    return done();
-}
+using test::waitFor;
 
 // Luminance statistics of an image against its most common colour (the background).
 struct ImageStatistics {

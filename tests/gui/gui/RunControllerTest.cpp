@@ -24,6 +24,8 @@
 namespace keelson::gui {
 namespace {
 
+using test::waitFor;
+
 using nlohmann::json;
 
 long processThreadCount()
@@ -31,18 +33,6 @@ long processThreadCount()
     long count = 0;
     for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator("/proc/self/task")) ++count;
     return count;
-}
-
-// Processes events until `done` holds or `milliseconds` pass; returns `done()`.
-bool waitFor(const std::function<bool()>& done, int milliseconds = 20000)
-{
-    QElapsedTimer clock;
-    clock.start();
-    while (!done() && clock.elapsed() < milliseconds) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-        QThread::msleep(1);
-    }
-    return done();
 }
 
 class RunControllerTest : public ::testing::Test {
