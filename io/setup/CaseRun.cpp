@@ -10,6 +10,7 @@
 #include "io/case/CaseFile.h"
 #include "io/results/ResultsLayout.h"
 #include "io/results/ResultsWriter.h"
+#include "io/setup/DampingFromCase.h"
 #include "io/setup/MeshFromCase.h"
 #include "io/setup/MonitorWriter.h"
 #include "io/setup/MotionFromCase.h"
@@ -298,6 +299,14 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
         log("motion: " + body_->dynamics().constraint().describe() + ", mass " +
             std::to_string(body_->properties().mass()) + " kg, mesh " +
             toString(body.meshMotion.mode));
+    }
+    if (doc.contains("waveDamping")) {
+        const json& zones = doc.at("waveDamping");
+        model_->setDampingZones(dampingZonesFromCase(zones, caseFile));
+        for (std::size_t i = 0; i < zones.size(); ++i) {
+            log(describeDampingZone(model_->dampingZones()[i],
+                                    zones[i].value("name", std::to_string(i))));
+        }
     }
     if (doc.contains("propulsion")) {
         propulsion_ = std::make_unique<CasePropulsion>(

@@ -266,6 +266,12 @@ Scalar TwoPhasePimple::interfaceCourantNumber(Scalar deltaT) const
     return courantNumber(deltaT, true);
 }
 
+void TwoPhasePimple::setDampingZones(std::vector<DampingZone> zones)
+{
+    for (std::size_t i = 0; i < zones.size(); ++i) checkDampingZone(zones[i], std::to_string(i));
+    dampingZones_ = std::move(zones);
+}
+
 void TwoPhasePimple::updateMomentumSource()
 {
     sourceFlux_.clear();
@@ -364,6 +370,18 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
     const Vec3& dirs = mesh_.solutionDirections();
     for (Vec3& v : explicitStress) v = v.cwiseProduct(dirs);
     UEqn.addSource(explicitStress);
+
+    // Wave damping: −ρ λ (U − U_ref), implicit in U.
+    const DampingCoefficients damping = dampingCoefficients(mesh_, dampingZones_);
+    if (!damping.empty()) {
+        VectorList dampingSource(mesh_.nCells());
+        for (Label c = 0; c < mesh_.nCells(); ++c) {
+            const Scalar rhoV = rho_[c] * mesh_.cellVolumes()[c];
+            UEqn.diag()[c] += rhoV * damping.implicitRate[c];
+            dampingSource[c] = (rhoV * damping.explicitVelocityRate[c]).cwiseProduct(dirs);
+        }
+        UEqn.addSource(dampingSource);
+    }
     return UEqn;
 }
 

@@ -19,6 +19,7 @@
 #include "solver/finiteVolume/FvMatrix.h"
 #include "solver/finiteVolume/Gradient.h"
 #include "solver/linearSolvers/LinearSolver.h"
+#include "solver/sources/WaveDamping.h"
 #include "solver/twoPhase/AlphaTransport.h"
 #include "solver/twoPhase/TwoPhaseMixture.h"
 
@@ -100,6 +101,12 @@ public:
     // The force per cell of the last evaluation (empty without a source).
     const VectorList& momentumSourceForces() const { return momentumSourceForces_; }
 
+    // Wave damping zones (solver/sources/WaveDamping.h): their momentum sink is added to the
+    // momentum matrix of every outer corrector, at the cells' current centres. Throws
+    // std::invalid_argument if a zone is not usable.
+    void setDampingZones(std::vector<DampingZone> zones);
+    const std::vector<DampingZone>& dampingZones() const { return dampingZones_; }
+
     // Mesh motion: called with Δt at the start of the first outer corrector of every time
     // step (and of every outer corrector with moveMeshOuterCorrectors), it moves the mesh
     // (held non-const by the caller) to its latest estimate of the position at the end of
@@ -163,6 +170,8 @@ private:
     MomentumSource momentumSource_;
     VectorList momentumSourceForces_;
     ScalarList sourceFlux_;  // f_f·S of the source's force density [N/m]
+
+    std::vector<DampingZone> dampingZones_;
 
     MeshMover meshMover_;
     ScalarList meshFlux_;          // φ_mesh of the current step

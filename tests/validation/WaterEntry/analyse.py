@@ -12,9 +12,10 @@ wedge's share of the solid of revolution. For the reference run it checks, and p
               (rho_air / rho_sphere = 1/500) and drag adds a little;
   impact      the peak of the vertical force, when, and over how many samples the force
               stays above half of it (resolved: at least 5);
-  floating    the mean centre height over the last 0.5 s within 1 % of R of the still
-              waterline z = 0 (half submerged; the 2 cm^3-per-m^2 rise of the water in the
-              tank is 0.3 mm, negligible);
+  floating    every centre height over the last second within 1 % of R of the still
+              waterline z = 0: settled at the half-submerged draft, the floating sphere's
+              limit in issue 6 (the rise of the water by the sphere's displacement, 1e-5 m
+              in the 8 m tank, is negligible);
 and for the fixed-step runs (largest step first) the largest difference of z(t) from the
 run with the smallest step, over the time they share, and each run's difference from the
 adaptive run. The study reports the histories converged for steps of 1e-3 s and below;
@@ -131,13 +132,14 @@ def main():
     if len(above) < 5:
         failures.append("impact peak not resolved")
 
-    # Floating at the end.
-    last = [z for t, z in zip(ref["t"], ref["z"]) if t >= ref["end"] - 0.5]
+    # Floating at the end: settled within 1 % of R over the last second.
+    last = [z for t, z in zip(ref["t"], ref["z"]) if t >= ref["end"] - 1.0]
     mean = sum(last) / len(last)
-    swing = max(last) - min(last)
-    print("end: mean centre height over the last 0.5 s %.5f m = %+.2f %% of R from the still "
-          "waterline (limit 1 %%), swing %.4f m" % (mean, 100 * mean / R, swing))
-    if abs(mean) > 0.01 * R:
+    worst = max(last, key=abs)
+    print("end: centre height over the last 1 s %+.5f m on average, at worst %+.5f m = %+.2f %% "
+          "of R from the still waterline (limit 1 %%), swing %.4f m"
+          % (mean, worst, 100 * worst / R, max(last) - min(last)))
+    if abs(worst) > 0.01 * R:
         failures.append("not floating half submerged")
 
     # Time-step study: each step against the smallest one, over the time both cover.

@@ -5,11 +5,15 @@ A sphere of radius R = 0.1 m and density 500 kg/m^3 is released at rest with its
 point 1 m above still water (centre at z = 1.1 m): it falls freely, touches the water at
 t = sqrt(2 x 1 m / g) = 0.4515 s, is slammed, plunges, and ends floating half submerged.
 Axisymmetric: a 5-degree wedge of a cylindrical tank (mesh type axisymmetricSphereInTank)
-of radius 4 m (far boundaries instead of wave damping, as in the study), 4.5 m of water
-and 2.4 m of air above the still surface. The tank still rings: after the sphere pops out
-of the water at 1.4 s it keeps bobbing at its heave period with a beat near the tank's
-first axisymmetric sloshing period (2.05 s here), lifted 0.10 m at 4.0 s (0.12 m at 2.7 s
-in a 1.5 m tank), so it has not settled by 5 s (the check in analyse.py fails there).
+of radius 8 m, 4.5 m of water and 2.4 m of air above the still surface, with a wave-damping
+zone from r = 3 m (30 R) to the wall. The study used far boundaries instead of wave damping
+in 3D; a closed axisymmetric tank of affordable size rings instead: in a 4 m tank without
+damping the sphere, after popping out of the water at 1.4 s, kept bobbing at its heave
+period with a beat at the tank's first axisymmetric sloshing period (2.05 s there), its
+mean height over 4.5-5 s 12.9 % of R above the waterline, swinging 7.6 cm. The zone's rate
+rises to 3 1/s, the angular frequency of the longest waves the impact sends out (the
+sloshing periods of 2-3 s), over 5 m, about half their length and many lengths of the
+sphere's own heave waves (0.55 m at 0.6 s); solver/sources/WaveDamping.h says why.
 
 The sphere travels 1.1 m to its floating position and about 0.2 m more when it plunges,
 so the mesh follows it by the point-displacement Laplacian with the 1/r^2 diffusivity:
@@ -20,7 +24,7 @@ few centimetres (measured: volume ratio 0.90 after 1 cm). The tank is deep so th
 cells the displacement compresses, at its bottom, keep a volume ratio of 0.39 after 1.3 m.
 
 The cases:
-  waterEntry.json         adaptive time step (maxCo 0.5), 5 s: the sphere pops up out of
+  waterEntry.json         adaptive time step (maxCo 0.5), 8 s: the sphere pops up out of
                           the water at 1.4 s and needs a few heave periods to settle;
   waterEntry-dt<D>.json   fixed time steps D = 1e-2, 5e-3, 1e-3, 5e-4 s, the study's
                           time-step study, with the semi-implicit MULES corrector for
@@ -43,11 +47,14 @@ RADIUS = 0.1                 # R [m]
 SPHERE_DENSITY = 500.0       # [kg/m^3]
 DROP = 1.0                   # lowest point above the still water [m]
 WEDGE_ANGLE = 5.0            # [deg]
-END_TIME = 5.0               # [s]
+END_TIME = 8.0               # [s]
 STUDY_END_TIME = 2.0         # [s], the fixed-step runs
 # Fixed steps of the time-step study [s]: the speed at contact, sqrt(2 g DROP) = 4.43 m/s,
 # over the sphere's first cells (about 4 mm) gives a Courant number of 1.1 per
 # millisecond of step.
+TANK_RADIUS = 8.0            # [m]
+DAMPING_START = 3.0          # [m] from the axis
+DAMPING_RATE = 3.0           # [1/s]
 FIXED_STEPS = {"1e-2": 1e-2, "5e-3": 5e-3, "1e-3": 1e-3, "5e-4": 5e-4}
 
 
@@ -60,14 +67,14 @@ def base_case():
         "keelson": 1,
         "name": "waterEntry",
         "description": ("Water entry of a sphere (R = 0.1 m, 500 kg/m^3) released with its "
-                        "lowest point 1 m above still water; axisymmetric 5-degree wedge of a "
-                        "4 m radius tank; written by tests/validation/WaterEntry/makeCases.py"),
+                        "lowest point 1 m above still water; axisymmetric 5-degree wedge of an "
+                        "8 m radius tank, waves damped beyond 3 m; written by tests/validation/WaterEntry/makeCases.py"),
         "mesh": {
             "type": "axisymmetricSphereInTank",
             "radius": RADIUS,
             "centreHeight": centre,
             "squareHalfWidth": 0.16,
-            "tankRadius": 4.0,
+            "tankRadius": TANK_RADIUS,
             "tankBottom": -4.5,
             "tankTop": 2.4,
             "tangentialCells": 12,
@@ -75,7 +82,8 @@ def base_case():
             "radialExpansion": 3,
             "wedgeAngle": WEDGE_ANGLE,
             "walls": {
-                "side": {"patch": "walls", "cells": 60, "expansion": 12},
+                # 60 cells growing by 4.3 % a cell reach 4 m; 76 reach 8 m.
+                "side": {"patch": "walls", "cells": 76, "expansion": 23.5},
                 "bottom": {"patch": "walls", "cells": 130, "expansion": 3},
                 "top": {"patch": "atmosphere", "type": "patch", "cells": 30, "expansion": 2},
             },
@@ -105,6 +113,9 @@ def base_case():
             "front": {"U": {"type": "wedge"}, "p_rgh": {"type": "wedge"}, "alpha": {"type": "wedge"}},
             "back": {"U": {"type": "wedge"}, "p_rgh": {"type": "wedge"}, "alpha": {"type": "wedge"}},
         },
+        "waveDamping": [{"name": "tankWall", "type": "radial", "origin": [0, 0, 0],
+                         "direction": [0, 0, 1], "start": DAMPING_START, "end": TANK_RADIUS,
+                         "rate": DAMPING_RATE}],
         "motion": {
             "patches": ["body"],
             "mass": SPHERE_DENSITY * volume * share,
