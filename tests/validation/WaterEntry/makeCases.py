@@ -100,7 +100,10 @@ def base_case():
             "p_rgh": 0,
             "hydrostaticPressure": True,
             "alpha": {"value": 0, "regions": [
-                {"box": {"min": [-5, -5, -5], "max": [5, 5, 0]}, "value": 1}]},  # the whole tank
+                # The whole tank below the still waterline: a tank left partly dry would
+                # empty its water sideways.
+                {"box": {"min": [-2 * TANK_RADIUS] * 3, "max": [2 * TANK_RADIUS] * 2 + [0]},
+                 "value": 1}]},
         },
         "boundaryConditions": {
             "body": {"U": {"type": "movingWallVelocity"}, "p_rgh": {"type": "fixedFluxPressure"},
