@@ -4,13 +4,6 @@
 
 namespace keelson {
 
-namespace {
-
-Scalar projectGradient(const Vec3& k, const Vec3& grad) { return k.dot(grad); }
-Vec3 projectGradient(const Vec3& k, const Tensor3& grad) { return grad.transpose() * k; }
-
-}  // namespace
-
 template <class T>
 FvMatrix<T> ddtEuler(VolField<T>& field, const std::vector<T>& oldValues, const ScalarList& rho,
                      const ScalarList& rhoOld, Scalar deltaT, const ScalarList* oldVolumes)
@@ -108,9 +101,32 @@ FvMatrix<T> convection(VolField<T>& field, const ScalarList& flux, ConvectionSch
     return m;
 }
 
+namespace {
+
+LaplacianCorrectionScheme schemeOf(bool nonOrthogonalCorrection)
+{
+    return nonOrthogonalCorrection ? LaplacianCorrectionScheme::SkewCorrected
+                                   : LaplacianCorrectionScheme::Uncorrected;
+}
+
+}  // namespace
+
 template <class T>
 FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
                               bool nonOrthogonalCorrection)
+{
+    return negativeLaplacian(field, gammaFace, schemeOf(nonOrthogonalCorrection));
+}
+
+ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
+                         bool nonOrthogonalCorrection)
+{
+    return laplacianFlux(field, gammaFace, schemeOf(nonOrthogonalCorrection));
+}
+
+template <class T>
+FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
+                              LaplacianCorrectionScheme correctionScheme)
 {
     const PolyMesh& mesh = field.mesh();
     FvMatrix<T> m(field);
@@ -137,31 +153,20 @@ FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
             m.boundaryCoeffs()[f - nInternal] += c * coeffs.boundary[i];
         }
     }
-    if (nonOrthogonalCorrection) {
-        const auto grad = gradient(field, GradientScheme::LeastSquares);
-        const auto gradFaces = interpolateCells(mesh, grad);
-        const auto& k = mesh.nonOrthCorrectionVectors();
+    if (correctionScheme != LaplacianCorrectionScheme::Uncorrected) {
+        const std::vector<T> correction =
+            laplacianCorrectionFlux(field, gammaFace, correctionScheme);
         for (Label f = 0; f < nInternal; ++f) {
-            const T correction = gammaFace[f] * magS[f] * projectGradient(k[f], gradFaces[f]);
-            m.source()[own[f]] += correction;
-            m.source()[nei[f]] -= correction;
+            m.source()[own[f]] += correction[f];
+            m.source()[nei[f]] -= correction[f];
         }
-        // On value-fixing patches d (cell centre to face centre) need not be normal
-        // either; the cell gradient carries the tangential part there.
-        for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
-            const Patch& patch = mesh.patches()[pi];
-            const auto* condition = field.condition(static_cast<Label>(pi));
-            if (patch.type == PatchType::Empty || !condition || !condition->fixesValue()) continue;
-            for (Label f = patch.start; f < patch.start + patch.size; ++f) {
-                m.source()[own[f]] += gammaFace[f] * magS[f] * projectGradient(k[f], grad[own[f]]);
-            }
-        }
+        for (Label f = nInternal; f < mesh.nFaces(); ++f) m.source()[own[f]] += correction[f];
     }
     return m;
 }
 
 ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
-                         bool nonOrthogonalCorrection)
+                         LaplacianCorrectionScheme correctionScheme)
 {
     const PolyMesh& mesh = field.mesh();
     ScalarList flux(mesh.nFaces(), 0.0);
@@ -170,18 +175,18 @@ ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFac
     const auto& magS = mesh.faceAreaMagnitudes();
     const auto& delta = mesh.deltaCoeffs();
     const auto& x = field.internal();
-    VectorList gradFaces;
-    if (nonOrthogonalCorrection) gradFaces = interpolateCells(mesh, gradient(field));
-    const auto& k = mesh.nonOrthCorrectionVectors();
     for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
         flux[f] = gammaFace[f] * magS[f] * delta[f] * (x[nei[f]] - x[own[f]]);
-        if (nonOrthogonalCorrection) flux[f] += gammaFace[f] * magS[f] * k[f].dot(gradFaces[f]);
     }
     for (const Patch& p : mesh.patches()) {
         if (p.type == PatchType::Empty) continue;
         for (Label f = p.start; f < p.start + p.size; ++f) {
             flux[f] = gammaFace[f] * magS[f] * delta[f] * (field.boundaryValue(f) - x[own[f]]);
         }
+    }
+    if (correctionScheme != LaplacianCorrectionScheme::Uncorrected) {
+        const ScalarList correction = laplacianCorrectionFlux(field, gammaFace, correctionScheme);
+        for (Label f = 0; f < mesh.nFaces(); ++f) flux[f] += correction[f];
     }
     return flux;
 }
@@ -202,5 +207,9 @@ template FvMatrix<Vec3> convection(VolField<Vec3>&, const ScalarList&, Convectio
                                    GradientScheme);
 template FvMatrix<Scalar> negativeLaplacian(VolField<Scalar>&, const ScalarList&, bool);
 template FvMatrix<Vec3> negativeLaplacian(VolField<Vec3>&, const ScalarList&, bool);
+template FvMatrix<Scalar> negativeLaplacian(VolField<Scalar>&, const ScalarList&,
+                                            LaplacianCorrectionScheme);
+template FvMatrix<Vec3> negativeLaplacian(VolField<Vec3>&, const ScalarList&,
+                                          LaplacianCorrectionScheme);
 
 }  // namespace keelson

@@ -6,6 +6,7 @@
 #include "solver/finiteVolume/FaceInterpolation.h"
 #include "solver/finiteVolume/FvMatrix.h"
 #include "solver/finiteVolume/Gradient.h"
+#include "solver/finiteVolume/LaplacianCorrection.h"
 
 namespace keelson {
 
@@ -38,14 +39,22 @@ template <class T>
 FvMatrix<T> convection(VolField<T>& field, const ScalarList& flux, ConvectionScheme scheme,
                        GradientScheme gradientScheme = GradientScheme::GaussLinear);
 
-// −∇·(Γ ∇φ) with Γ given on faces. The orthogonal part is implicit; with
-// `nonOrthogonalCorrection` the part along the correction vectors is explicit.
+// −∇·(Γ ∇φ) with Γ given on faces. The orthogonal (two-point) part is implicit; the
+// non-orthogonal and skewness parts are explicit (laplacianCorrectionFlux,
+// LaplacianCorrection.h). `nonOrthogonalCorrection` true is the SkewCorrected scheme,
+// false Uncorrected.
+template <class T>
+FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
+                              LaplacianCorrectionScheme correction);
 template <class T>
 FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
                               bool nonOrthogonalCorrection);
 
 // Face flux of Γ∇φ·S for the current field (the flux of the Laplacian that
-// negativeLaplacian discretises), e.g. the pressure flux after a pressure solve.
+// negativeLaplacian discretises, with the same correction), e.g. the pressure flux after
+// a pressure solve.
+ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
+                         LaplacianCorrectionScheme correction);
 ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
                          bool nonOrthogonalCorrection);
 

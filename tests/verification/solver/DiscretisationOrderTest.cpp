@@ -116,11 +116,14 @@ TEST(DiscretisationOrder, LaplacianSecondOrderOnUniformMesh)
 TEST(DiscretisationOrder, LaplacianSecondOrderOnSkewedMeshWithCorrection)
 {
     // Non-orthogonality up to ~25° and skewness that do not vanish under refinement. The
-    // non-orthogonal correction keeps the error near the uniform mesh's, but face values
-    // are interpolated without a skewness correction, so the observed order is between
-    // one and two: measured 1.27 then 1.52 on 8/16/32/64 cells (errors 7.0e-3, 2.9e-3,
-    // 1.0e-3). The bound 1.45 guards that; formal second order needs skew correction.
-    EXPECT_GT(observedOrder(Problem{}, 0.5, 8), 1.45);
+    // correction (LaplacianCorrection.h) shifts the two-point difference to the face
+    // centre by the skewness vector and takes the tangential part from point values.
+    // Measured: errors 8.25e-3, 2.39e-3, 6.36e-4 on 8/16/32 cells, orders 1.79 then 1.91
+    // (1.97 to 64 cells). With the interpolated least-squares cell gradient in the
+    // tangential part instead it was 7.0e-3, 2.9e-3, 1.0e-3: orders 1.27 then 1.52,
+    // second order only from 64 cells on (1.82, 1.94, 1.98 up to 256). 1.8 leaves the
+    // same room for the pre-asymptotic range as on the uniform mesh.
+    EXPECT_GT(observedOrder(Problem{}, 0.5, 8), 1.8);
 }
 
 TEST(DiscretisationOrder, UpwindConvectionIsFirstOrder)
@@ -139,8 +142,12 @@ TEST(DiscretisationOrder, LinearUpwindConvectionIsSecondOrder)
 
 TEST(DiscretisationOrder, LinearUpwindSecondOrderOnSkewedMesh)
 {
+    // Measured: errors 6.66e-2, 1.74e-2, 3.72e-3, orders 1.93 then 2.23 (6.68e-2,
+    // 1.76e-2, 3.78e-3 with the earlier Laplacian correction): convection dominates
+    // at Γ = 1e-3, and linearUpwind's gradient extrapolation from the cell centre to the
+    // face centre has no skewness error. 1.8 as for the Laplacian.
     Problem p{1e-3, Vec3(1.0, 0.6, 0), ConvectionScheme::LinearUpwind};
-    EXPECT_GT(observedOrder(p, 0.5, 8), 1.6);
+    EXPECT_GT(observedOrder(p, 0.5, 8), 1.8);
 }
 
 TEST(DiscretisationOrder, VanLeerConvergesFasterThanUpwind)
