@@ -40,7 +40,9 @@ std::vector<DampingZone> dampingZonesFromCase(const nlohmann::json& zones,
         zone.rate = spec.at("rate").get<double>();
         if (spec.contains("referenceVelocity")) zone.referenceVelocity = vec3(spec.at("referenceVelocity"));
         try {
-            checkDampingZone(zone, "'" + spec.value("name", std::to_string(i)) + "'");
+            std::ostringstream name;  // (not "'" + std::string: GCC 12's -Wrestrict misfires)
+            name << "'" << spec.value("name", std::to_string(i)) << "'";
+            checkDampingZone(zone, name.str());
         } catch (const std::invalid_argument& e) {
             throw CaseSetupError(caseFile.filename().string() + ": " + pointer + ": " + e.what());
         }
