@@ -12,6 +12,7 @@
 #include "solver/finiteVolume/PointInterpolation.h"
 #include "solver/mesh/AxisymmetricWedge.h"
 #include "solver/mesh/BlockMesher.h"
+#include "tests/support/UnitCubeMesh.h"
 #include "tests/support/UnitSquareMesh.h"
 
 using namespace keelson;
@@ -48,26 +49,8 @@ private:
     std::function<T(const Vec3&)> f_;
 };
 
-// The unit cube of n³ cells with its inner points displaced smoothly (non-orthogonal,
-// skewed hexahedra with non-planar faces); x = 0 and x = 1 form patch "ends", the other
-// four sides patch "sides".
-PolyMesh distortedCube(int n)
-{
-    BlockMeshDescription d;
-    d.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0),
-                  Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(1, 1, 1), Vec3(0, 1, 1)};
-    d.blocks = {{{0, 1, 2, 3, 4, 5, 6, 7}, {n, n, n}, {1, 1, 1}}};
-    d.patches = {
-        {"ends", PatchType::Patch, {{0, 4, 7, 3}, {1, 2, 6, 5}}},
-        {"sides", PatchType::Wall, {{0, 1, 5, 4}, {3, 7, 6, 2}, {0, 3, 2, 1}, {4, 5, 6, 7}}}};
-    const PolyMesh mesh = generateBlockMesh(d);
-    VectorList points = mesh.points();
-    for (Vec3& p : points) {
-        const double s = std::sin(pi * p.x()) * std::sin(pi * p.y()) * std::sin(pi * p.z()) / 8;
-        p += s * Vec3(std::sin(2 * pi * p.y()), std::sin(2 * pi * p.z()), std::sin(2 * pi * p.x()));
-    }
-    return PolyMesh(points, mesh.faces(), mesh.owner(), mesh.neighbour(), mesh.patches());
-}
+// A distorted unit cube (non-orthogonal, skewed hexahedra with non-planar faces).
+PolyMesh distortedCube(int n) { return test::unitCubeMesh(n, 0.5); }
 
 // The function's values in the cells and on every non-empty patch but
 // `zeroGradientPatch`, which is zeroGradient (its values then not the function's).

@@ -7,6 +7,7 @@
 
 #include "solver/finiteVolume/ImplicitOperators.h"
 #include "solver/linearSolvers/LinearSolver.h"
+#include "tests/support/UnitCubeMesh.h"
 #include "tests/support/UnitSquareMesh.h"
 
 using namespace keelson;
@@ -93,11 +94,12 @@ double solveError(const PolyMesh& mesh, const Problem& problem)
     return std::sqrt(sum / volume);
 }
 
-double observedOrder(const Problem& problem, double skew, int n0)
+double observedOrder(const Problem& problem, double skew, int n0,
+                     PolyMesh (*meshOf)(int, double) = test::unitSquareMesh)
 {
-    const double e1 = solveError(test::unitSquareMesh(n0, skew), problem);
-    const double e2 = solveError(test::unitSquareMesh(2 * n0, skew), problem);
-    const double e3 = solveError(test::unitSquareMesh(4 * n0, skew), problem);
+    const double e1 = solveError(meshOf(n0, skew), problem);
+    const double e2 = solveError(meshOf(2 * n0, skew), problem);
+    const double e3 = solveError(meshOf(4 * n0, skew), problem);
     const double order = std::log(e2 / e3) / std::log(2.0);
     std::printf("errors %.3e %.3e %.3e, observed order %.2f (previous pair %.2f)\n", e1, e2, e3,
                 order, std::log(e1 / e2) / std::log(2.0));
@@ -124,6 +126,15 @@ TEST(DiscretisationOrder, LaplacianSecondOrderOnSkewedMeshWithCorrection)
     // second order only from 64 cells on (1.82, 1.94, 1.98 up to 256). 1.8 leaves the
     // same room for the pre-asymptotic range as on the uniform mesh.
     EXPECT_GT(observedOrder(Problem{}, 0.5, 8), 1.8);
+}
+
+TEST(DiscretisationOrder, LaplacianSecondOrderOnDistortedCube)
+{
+    // The same solution (constant in z) on hexahedra distorted in all three directions,
+    // with non-planar faces. Measured: errors 1.64e-2, 4.19e-3, 1.12e-3 on 4/8/16 cells,
+    // orders 1.97 then 1.90 (the cell-gradient correction: 1.85e-2, 4.82e-3, 1.38e-3,
+    // orders 1.94 then 1.80).
+    EXPECT_GT(observedOrder(Problem{}, 0.5, 4, test::unitCubeMesh), 1.8);
 }
 
 TEST(DiscretisationOrder, UpwindConvectionIsFirstOrder)
