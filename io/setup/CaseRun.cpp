@@ -11,6 +11,7 @@
 #include "io/results/ResultsLayout.h"
 #include "io/results/ResultsWriter.h"
 #include "io/setup/DampingFromCase.h"
+#include "io/setup/InitialWaterCheck.h"
 #include "io/setup/MeshFromCase.h"
 #include "io/setup/MonitorWriter.h"
 #include "io/setup/MotionFromCase.h"
@@ -277,6 +278,9 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
         *mesh_, TwoPhaseMixture(water, air, fluids.value("surfaceTension", 0.07)), gravity,
         std::move(settings), std::move(alpha), std::move(U), std::move(pRgh));
     if (ic.value("hydrostaticPressure", false)) {
+        if (auto warning = unlevelInitialWaterWarning(*mesh_, model_->alpha().internal(), gravity)) {
+            log(*warning);
+        }
         model_->solveHydrostaticPressure();
         log("initial pressure: hydrostatic for the initial water");
     }
