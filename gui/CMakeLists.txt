@@ -7,7 +7,7 @@ add_library(keelson_gui STATIC ${KEELSON_GUI_SOURCES})
 target_include_directories(keelson_gui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_include_directories(keelson_gui SYSTEM PUBLIC "${QCUSTOMPLOT_INCLUDE_DIR}")
 target_link_libraries(keelson_gui
-  PUBLIC keelson_io Qt5::Widgets Qt5::PrintSupport VTK::GUISupportQt ${QCUSTOMPLOT_LIBRARY}
+  PUBLIC keelson_render keelson_io Qt5::Widgets Qt5::PrintSupport VTK::GUISupportQt ${QCUSTOMPLOT_LIBRARY}
   PRIVATE keelson_warnings)
 # Every VTK module of the build (the scene's rendering modules and the Qt one) registers its
 # object factories in the GUI, whose 3D view draws through io/render.

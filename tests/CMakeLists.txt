@@ -26,6 +26,10 @@ function(keelson_add_gtests label layer)
     endif()
     target_link_libraries(${exe} PRIVATE ${target_lib} GTest::gtest GTest::gmock
       ${test_main} keelson_warnings)
+    # io tests also cover io/render, which is its own library (io/CMakeLists.txt).
+    if(layer STREQUAL "io")
+      target_link_libraries(${exe} PRIVATE keelson_render)
+    endif()
     target_compile_definitions(${exe} PRIVATE
       KEELSON_TEST_DATA_DIR="${KEELSON_TEST_DATA_DIR}"
       KEELSON_SHARED_DIR="${KEELSON_SHARED_DIR}"

@@ -9,9 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/batch/FigureProcess.h"
 #include "io/case/CaseFile.h"
-#include "io/render/FigureSpec.h"
-#include "io/render/RenderFigure.h"
 #include "io/results/ResultsLayout.h"
 #include "io/setup/CaseRun.h"
 
@@ -165,9 +164,9 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
                                          : name + "_t" + std::to_string(time).substr(0, 6) + ".png");
         try {
             fs::create_directories(out.parent_path());
-            render::renderFigure(run->resultsDirectory(),
-                                 render::parseFigureSpec(figureSpecText(figure, time, run->monitorsFile())), out);
-            figureFiles.push_back(out);
+            const std::string spec = figureSpecText(figure, time, run->monitorsFile());
+            figureFiles.push_back(
+                batch::drawFigure(run->resultsDirectory(), spec, FigureTarget::file(out)));
         } catch (const std::exception& e) {
             ++figureFailures;
             logLine("figure '" + name + "' failed: " + e.what());
@@ -243,12 +242,9 @@ int renderCommand(const std::vector<std::string>& args)
     int status = 0;
     for (const std::string& text : specs) {
         try {
-            const render::FigureSpec spec = render::parseFigureSpec(text);
-            fs::create_directories(outputDir);
-            const fs::path out = outputDir / (render::defaultFigureName(spec) + ".png");
             std::fprintf(stderr, "keelson-batch: drawing %s\n", text.c_str());
-            render::renderFigure(resultsDir, spec, out);
-            std::printf("figure: %s\n", fs::absolute(out).string().c_str());
+            const fs::path out = drawFigure(resultsDir, text, FigureTarget::folder(outputDir));
+            std::printf("figure: %s\n", out.string().c_str());
         } catch (const std::invalid_argument& e) {
             std::fprintf(stderr, "keelson-batch render: %s\n", e.what());
             status = 1;

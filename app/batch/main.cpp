@@ -1,5 +1,6 @@
-// keelson-batch: the headless front end. Runs cases, draws figures off-screen (OSMesa)
-// and converts cases, with progress on stderr and documented exit codes (--help).
+// keelson-batch: the headless front end. Runs cases, draws figures off-screen (OSMesa, in
+// the child keelson-figures: app/batch/FigureProcess.h) and converts cases, with progress
+// on stderr and documented exit codes (--help).
 #include <atomic>
 #include <csignal>
 #include <cstdio>

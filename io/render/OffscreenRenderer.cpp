@@ -74,7 +74,7 @@ void checkLinkage()
     if (display == nullptr || display() == nullptr) {
         throw std::runtime_error(
             "off-screen rendering: this executable lacks the GLX stand-ins GLEW needs "
-            "(app/batch/GlxStandIns.cpp); link it with keelson_link_osmesa() "
+            "(app/figures/GlxStandIns.cpp); link it with keelson_link_osmesa() "
             "(cmake/KeelsonOsmesa.cmake)");
     }
     // The library glGetString binds to must be the one OSMesaCreateContextAttribs is in.

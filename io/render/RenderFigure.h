@@ -1,8 +1,9 @@
 #pragma once
 // Draws one figure of a results folder (layout in io/results/ResultsLayout.h) to a PNG,
-// off-screen through OSMesa. This is what `keelson-batch render RESULTS --figure SPEC`
-// and `keelson-batch run CASE --figures` call. Only executables linked through
-// keelson_link_osmesa() (cmake/KeelsonOsmesa.cmake) may call it.
+// off-screen through OSMesa. keelson-figures (app/figures/main.cpp) calls it for
+// `keelson-batch render RESULTS --figure SPEC` and `keelson-batch run CASE --figures`.
+// Only executables linked through keelson_link_osmesa() (cmake/KeelsonOsmesa.cmake) may
+// call it.
 //
 // Example:
 //   renderFigure("runs/damBreak", parseFigureSpec("kind=slice,field=U,vectors=on,time=0.4"),

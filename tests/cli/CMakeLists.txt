@@ -51,3 +51,21 @@ keelson_cli_test(domainMissing 12 "hydrostaticsBox.json: /domain: the case has n
 # The water entry's axisymmetric wedge case (issue 6) sets up, with its wave-damping zone,
 # and takes its first steps.
 keelson_cli_test(waterEntryShortRun 0 "mesh: 14224 cells.*motion: translation free along earth z.*wave damping 'tankWall': distance from the axis through .0, 0, 0. m along .0, 0, 1., from 3 m to 8 m, rate up to 3 1/s" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/waterEntry/waterEntry.json --end-time 0.01 --results ${work}/waterEntryShortRun)
+# Figures are drawn by the child keelson-figures, so that keelson-batch maps no OpenGL
+# library (issue 3, peak memory): the child's pictures, its errors, and the libraries.
+add_test(NAME cli.batchLoadsNoRenderingLibrary
+  COMMAND ${CMAKE_COMMAND} -DBATCH=${batch} -DFIGURES=$<TARGET_FILE:keelson-figures>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckNoOpenGl.cmake)
+add_test(NAME cli.renderInChild
+  COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
+          ${CMAKE_COMMAND} -DBATCH=${batch} -DRENDER_TEST=$<TARGET_FILE:keelson-render-test>
+          -DBASELINE=${PROJECT_SOURCE_DIR}/tests/baselines/damBreakSliceAlpha.png
+          -DTHRESHOLD=0.01 -DWORKDIR=${work} -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderInChild.cmake)
+add_test(NAME cli.runWithFigures
+  COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
+          ${CMAKE_COMMAND} -DBATCH=${batch}
+          -DCASE=${PROJECT_SOURCE_DIR}/resources/cases/damBreak/damBreak.json
+          -DWORKDIR=${work} -P ${CMAKE_CURRENT_SOURCE_DIR}/RunWithFigures.cmake)
+set_tests_properties(cli.batchLoadsNoRenderingLibrary PROPERTIES LABELS unit)
+set_tests_properties(cli.renderInChild cli.runWithFigures PROPERTIES LABELS image TIMEOUT 60
+  ENVIRONMENT "OMP_NUM_THREADS=1;LP_NUM_THREADS=2")

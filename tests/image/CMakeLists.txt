@@ -64,7 +64,7 @@ add_test(NAME image.offscreen.noContextIsAnError
   COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:keelson-render-test> no-context)
 # An executable linked without keelson_link_osmesa() must get an explanation, not a crash.
 add_executable(keelson-render-unlinked-test WithoutStandInsMain.cpp)
-target_link_libraries(keelson-render-unlinked-test PRIVATE keelson_io keelson_warnings
+target_link_libraries(keelson-render-unlinked-test PRIVATE keelson_offscreen keelson_warnings
   "${OSMESA_LIBRARY}")
 add_test(NAME image.offscreen.wrongLinkIsAnError
   COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:keelson-render-unlinked-test>)
