@@ -95,6 +95,7 @@ void CaseTree::rebuild()
     addItem(physics, tr("Fluids"), CaseSection::Properties, "/fluids");
     addItem(physics, tr("Turbulence"), CaseSection::Properties, "/turbulence");
     addItem(physics, tr("Initial conditions"), CaseSection::Properties, "/initialConditions");
+    addItem(physics, tr("Wave damping"), CaseSection::Properties, "/waveDamping");
     QTreeWidgetItem* conditions = addItem(nullptr, tr("Boundary Conditions"), CaseSection::BoundaryConditions,
                                           "/boundaryConditions");
     for (const CasePatch& patch : casePatches(doc)) {
