@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "solver/finiteVolume/ImplicitOperators.h"
+#include "solver/mesh/CellFaceGather.h"
 
 namespace keelson {
 
@@ -19,10 +20,10 @@ ScalarList snGrad(const PolyMesh& mesh, const ScalarList& cells, const ScalarLis
     const auto& nei = mesh.neighbour();
     const auto& delta = mesh.deltaCoeffs();
     const Label nInternal = mesh.nInternalFaces();
-    for (Label f = 0; f < nInternal; ++f) g[f] = delta[f] * (cells[nei[f]] - cells[own[f]]);
-    for (Label f = nInternal; f < mesh.nFaces(); ++f) {
-        g[f] = delta[f] * (boundary[f - nInternal] - cells[own[f]]);
-    }
+    parallelFor(mesh.nFaces(), [&](Label f) {
+        const Scalar other = f < nInternal ? cells[nei[f]] : boundary[f - nInternal];
+        g[f] = delta[f] * (other - cells[own[f]]);
+    });
     return g;
 }
 
@@ -66,9 +67,11 @@ void TwoPhasePimple::updateGeometryTerms()
     }
     const Vec3& x0 = settings_.hydrostaticReference;
     gh_.resize(mesh_.nCells());
-    for (Label c = 0; c < mesh_.nCells(); ++c) gh_[c] = gravity_.dot(mesh_.cellCentres()[c] - x0);
+    parallelFor(mesh_.nCells(),
+                [&](Label c) { gh_[c] = gravity_.dot(mesh_.cellCentres()[c] - x0); });
     ghf_.resize(mesh_.nFaces());
-    for (Label f = 0; f < mesh_.nFaces(); ++f) ghf_[f] = gravity_.dot(mesh_.faceCentres()[f] - x0);
+    parallelFor(mesh_.nFaces(),
+                [&](Label f) { ghf_[f] = gravity_.dot(mesh_.faceCentres()[f] - x0); });
 }
 
 ScalarList TwoPhasePimple::densityGradientNormal() const
@@ -80,15 +83,17 @@ ScalarList TwoPhasePimple::densityGradientNormal() const
     const Scalar drho = mixture_.fluid1().density - mixture_.fluid2().density;
     const VectorList gradAlphaFaces = interpolateCells(mesh_, gradient(alpha_));
     const auto& k = mesh_.nonOrthCorrectionVectors();
-    for (Label f = 0; f < mesh_.nInternalFaces(); ++f) g[f] += drho * k[f].dot(gradAlphaFaces[f]);
+    parallelFor(mesh_.nInternalFaces(),
+                [&](Label f) { g[f] += drho * k[f].dot(gradAlphaFaces[f]); });
     return g;
 }
 
 ScalarList TwoPhasePimple::relativeFlux() const
 {
     if (meshFlux_.empty()) return phi_;
-    ScalarList relative(phi_);
-    for (std::size_t f = 0; f < relative.size(); ++f) relative[f] -= meshFlux_[f];
+    ScalarList relative(phi_.size());
+    parallelFor(static_cast<Label>(relative.size()),
+                [&](Label f) { relative[f] = phi_[f] - meshFlux_[f]; });
     return relative;
 }
 
@@ -113,22 +118,22 @@ void TwoPhasePimple::moveMesh(Scalar deltaT, int outerCorrector)
     }
     // Moves within a step add up: each is exact for its increment, so their sum is the
     // volume swept from the start of the step to the latest position.
-    for (Label f = 0; f < mesh_.nFaces(); ++f) sweptThisStep_[f] += swept[f];
+    parallelFor(mesh_.nFaces(), [&](Label f) { sweptThisStep_[f] += swept[f]; });
     // Space conservation: Σ φ_mesh Δt over a cell's faces equals the change of its volume
     // as the time scheme differentiates it. α (always Euler) and the walls use the swept
     // volume over the step; the backward momentum derivative needs
     // c V − c0 V⁰ + c00 V⁰⁰ = c (V − V⁰) − c00 (V⁰ − V⁰⁰), so its convecting flux carries
     // the difference of the two mesh fluxes.
     meshFlux_.resize(mesh_.nFaces());
-    for (Label f = 0; f < mesh_.nFaces(); ++f) meshFlux_[f] = sweptThisStep_[f] / deltaT;
+    parallelFor(mesh_.nFaces(), [&](Label f) { meshFlux_[f] = sweptThisStep_[f] / deltaT; });
     backwardMeshFluxCorrection_.clear();
     if (backward && sweptOld_.size() == sweptThisStep_.size()) {
         const auto coeffs = backwardCoefficients(deltaT, deltaTOld_);
         backwardMeshFluxCorrection_.resize(mesh_.nFaces());
-        for (Label f = 0; f < mesh_.nFaces(); ++f) {
+        parallelFor(mesh_.nFaces(), [&](Label f) {
             backwardMeshFluxCorrection_[f] =
                 ((coeffs.c - 1.0) * sweptThisStep_[f] - coeffs.c00 * sweptOld_[f]) / deltaT;
-        }
+        });
     }
     updateGeometryTerms();
     // The fluxes keep their part that differs from the interpolated velocity (the time
@@ -136,10 +141,10 @@ void TwoPhasePimple::moveMesh(Scalar deltaT, int outerCorrector)
     const auto& S = mesh_.faceAreas();
     auto turnWithFaces = [&](ScalarList& flux, const VectorList& cells) {
         const VectorList faces = interpolateCells(mesh_, cells);
-        for (Label f = 0; f < mesh_.nFaces(); ++f) {
+        parallelFor(mesh_.nFaces(), [&](Label f) {
             const Vec3& uf = f < mesh_.nInternalFaces() ? faces[f] : U_.boundaryValue(f);
             flux[f] += uf.dot(S[f] - areasBefore[f]);
-        }
+        });
     };
     turnWithFaces(phiOld_, UOld_);
     if (firstMove) {
@@ -231,7 +236,10 @@ void TwoPhasePimple::updatePressureBoundary()
 Scalar TwoPhasePimple::waterVolume() const
 {
     Scalar v = 0;
-    for (Label c = 0; c < mesh_.nCells(); ++c) v += alpha_[c] * mesh_.cellVolumes()[c];
+    const Label nCells = mesh_.nCells();
+    const auto& V = mesh_.cellVolumes();
+#pragma omp parallel for schedule(static) reduction(+ : v) if (nCells > kMinParallelLoop)
+    for (Label c = 0; c < nCells; ++c) v += alpha_[c] * V[c];
     return v;
 }
 
@@ -242,19 +250,19 @@ Scalar TwoPhasePimple::courantNumber(Scalar deltaT, bool interfaceOnly) const
     const auto magRelative = [&](Label f) {
         return std::abs(moving ? phi_[f] - meshFlux_[f] : phi_[f]);
     };
-    ScalarList s(mesh_.nCells(), 0.0);
-    for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
-        const Scalar m = magRelative(f);
-        s[mesh_.owner()[f]] += m;
-        s[mesh_.neighbour()[f]] += m;
-    }
-    for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
-        s[mesh_.owner()[f]] += magRelative(f);
-    }
+    // Faces of empty patches carry no flux (correctPressure zeroes it) and are left out.
+    const CellFaceAddressing& cellFaces = mesh_.cellFaceAddressing();
+    const Label nCells = mesh_.nCells();
     Scalar co = 0;
-    for (Label c = 0; c < mesh_.nCells(); ++c) {
+#pragma omp parallel for schedule(static) reduction(max : co) if (nCells > kMinParallelLoop)
+    for (Label c = 0; c < nCells; ++c) {
         if (interfaceOnly && !(alpha_[c] > 0.01 && alpha_[c] < 0.99)) continue;
-        co = std::max(co, 0.5 * s[c] / mesh_.cellVolumes()[c] * deltaT);
+        Scalar s = 0.0;
+        for (Label k = cellFaces.start[c]; k < cellFaces.start[c + 1]; ++k) {
+            const Label entry = cellFaces.entries[k];
+            s += magRelative(entry >= 0 ? entry : ~entry);
+        }
+        co = std::max(co, 0.5 * s / mesh_.cellVolumes()[c] * deltaT);
     }
     return co;
 }
@@ -286,9 +294,9 @@ void TwoPhasePimple::updateMomentumSource()
     // Balanced like gravity: the force density enters on faces, f_f·S, next to the
     // pressure gradient, so that a force a pressure jump can hold adds no velocity.
     VectorList density(mesh_.nCells());
-    for (Label c = 0; c < mesh_.nCells(); ++c) {
+    parallelFor(mesh_.nCells(), [&](Label c) {
         density[c] = momentumSourceForces_[c] / mesh_.cellVolumes()[c];
-    }
+    });
     const VectorList faces = interpolateCells(mesh_, density);
     sourceFlux_ = faceFlux(mesh_, faces);
 }
@@ -301,10 +309,11 @@ ScalarList TwoPhasePimple::surfaceTensionFlux() const
     if (sigma == 0) return force;
     const ScalarList nHatFlux = interfaceNormalFlux(alpha_);
     ScalarList kappa = divergence(mesh_, nHatFlux);
-    for (Scalar& k : kappa) k = -k;
+    parallelFor(mesh_.nCells(), [&](Label c) { kappa[c] = -kappa[c]; });
     const ScalarList kappaFaces = interpolateCells(mesh_, kappa);
     const ScalarList gradAlpha = snGrad(mesh_, alpha_.internal(), alpha_.boundaryValues());
-    for (Label f = 0; f < mesh_.nFaces(); ++f) force[f] = sigma * kappaFaces[f] * gradAlpha[f];
+    parallelFor(mesh_.nFaces(),
+                [&](Label f) { force[f] = sigma * kappaFaces[f] * gradAlpha[f]; });
     return force;
 }
 
@@ -320,23 +329,22 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
     if (backwardMeshFluxCorrection_.empty() || !backward) {
         UEqn += convection(U_, rhoPhi_, settings_.momentumScheme, settings_.gradientScheme);
     } else {
-        ScalarList rhoFaces = interpolateCells(mesh_, rho_);
-        for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
-            rhoFaces[f] = rhoBoundary_[f - mesh_.nInternalFaces()];
-        }
-        ScalarList rhoPhiRelative = rhoPhi_;
-        for (Label f = 0; f < mesh_.nFaces(); ++f) {
-            rhoPhiRelative[f] -= rhoFaces[f] * backwardMeshFluxCorrection_[f];
-        }
+        const ScalarList rhoFaces = interpolateCells(mesh_, rho_);
+        const Label nInternal = mesh_.nInternalFaces();
+        ScalarList rhoPhiRelative(mesh_.nFaces());
+        parallelFor(mesh_.nFaces(), [&](Label f) {
+            const Scalar rhoFace = f < nInternal ? rhoFaces[f] : rhoBoundary_[f - nInternal];
+            rhoPhiRelative[f] = rhoPhi_[f] - rhoFace * backwardMeshFluxCorrection_[f];
+        });
         UEqn += convection(U_, rhoPhiRelative, settings_.momentumScheme, settings_.gradientScheme);
     }
 
     // Viscous stress: −∇·(μ∇U) implicit, −∇·(μ dev2(∇Uᵀ)) explicit.
     ScalarList muFaces = interpolateCells(mesh_, mu_);
     const ScalarList muBoundary = mixture_.dynamicViscosity(alpha_.boundaryValues());
-    for (Label f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
-        muFaces[f] = muBoundary[f - mesh_.nInternalFaces()];
-    }
+    const Label nInternal = mesh_.nInternalFaces();
+    parallelFor(mesh_.nFaces() - nInternal,
+                [&](Label b) { muFaces[nInternal + b] = muBoundary[b]; });
     UEqn += negativeLaplacian(U_, muFaces, settings_.laplacianCorrected && nonOrthogonal_);
     const std::vector<Tensor3> gradU = gradient(U_, settings_.gradientScheme);
     std::vector<Tensor3> gradUFaces = interpolateCells(mesh_, gradU);
@@ -350,25 +358,21 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
             gradUFaces[f] = R * gradUFaces[f] * R.transpose();
         }
     }
-    VectorList explicitStress(mesh_.nCells(), Vec3::Zero());
     const auto& S = mesh_.faceAreas();
-    auto faceStress = [&](Label f) {
+    VectorList faceStress(mesh_.nFaces());
+    const std::vector<char> emptyFace = emptyFaceMask(mesh_);
+    parallelFor(mesh_.nFaces(), [&](Label f) {
+        if (emptyFace[f]) return;
         const Tensor3& g = gradUFaces[f];
-        return Vec3(muFaces[f] * (g * S[f] - (2.0 / 3.0) * g.trace() * S[f]));
-    };
-    for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
-        const Vec3 t = faceStress(f);
-        explicitStress[mesh_.owner()[f]] += t;
-        explicitStress[mesh_.neighbour()[f]] -= t;
-    }
-    for (const Patch& patch : mesh_.patches()) {
-        if (patch.type == PatchType::Empty) continue;
-        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
-            explicitStress[mesh_.owner()[f]] += faceStress(f);
-        }
-    }
+        faceStress[f] = muFaces[f] * (g * S[f] - (2.0 / 3.0) * g.trace() * S[f]);
+    });
     const Vec3& dirs = mesh_.solutionDirections();
-    for (Vec3& v : explicitStress) v = v.cwiseProduct(dirs);
+    const CellFaceAddressing& cellFaces = mesh_.cellFaceAddressing();
+    const VectorList explicitStress = forEachCell<Vec3>(mesh_, [&](Label c) {
+        const Vec3 sum = gatherSigned(cellFaces, c, Vec3(Vec3::Zero()),
+                                      [&](Label f) -> const Vec3& { return faceStress[f]; });
+        return Vec3(sum.cwiseProduct(dirs));
+    });
     UEqn.addSource(explicitStress);
 
     // Wave damping: −ρ λ (U − U_ref), implicit in U.
@@ -395,15 +399,16 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     const std::vector<char> emptyFace = emptyFaceMask(mesh_);
     const Vec3& dirs = mesh_.solutionDirections();
 
+    const Label nCells = mesh_.nCells(), nFaces = mesh_.nFaces();
     const ScalarList A = UEqn.A();
     ScalarList rAU(A.size());
-    for (std::size_t c = 0; c < A.size(); ++c) rAU[c] = 1.0 / A[c];
+    parallelFor(nCells, [&](Label c) { rAU[c] = 1.0 / A[c]; });
     const ScalarList rAUf = interpolateCells(mesh_, rAU);
 
     // HbyA takes the boundary velocity where U is prescribed and the cell value elsewhere.
     const VectorList H = UEqn.H();
-    VectorList HbyA(mesh_.nCells());
-    for (Label c = 0; c < mesh_.nCells(); ++c) HbyA[c] = rAU[c] * H[c];
+    VectorList HbyA(nCells);
+    parallelFor(nCells, [&](Label c) { HbyA[c] = rAU[c] * H[c]; });
     VectorList HbyAFaces = interpolateCells(mesh_, HbyA);
     // On slip and symmetry patches only the normal component is prescribed (zero): HbyA
     // loses it there, so no flux crosses them whatever the pressure condition is. On the
@@ -415,16 +420,18 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
         const bool fixed = condition->fixesValue();
         const bool slip = dynamic_cast<const SlipCondition*>(condition) != nullptr;
         const bool wedge = patch.type == PatchType::Wedge;
-        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
+        if (!fixed && !wedge && !slip) continue;
+        parallelFor(patch.size, [&](Label i) {
+            const Label f = patch.start + i;
             if (fixed) {
                 HbyAFaces[f] = U_.boundaryValue(f);
             } else if (wedge) {
                 HbyAFaces[f] = wedgeSideRotation(S[f] / magS[f]) * HbyAFaces[f];
-            } else if (slip) {
+            } else {
                 const Vec3 n = S[f] / magS[f];
                 HbyAFaces[f] -= n * n.dot(HbyAFaces[f]);
             }
-        }
+        });
     }
     ScalarList phiHbyA = faceFlux(mesh_, HbyAFaces);
 
@@ -432,30 +439,30 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     // ρ_f A_f⁻¹ c_ddt (φ⁰ − U⁰_f·S)/Δt on internal faces.
     {
         const VectorList UOldFaces = interpolateCells(mesh_, UOld_);
-        ScalarList rhoRAU(mesh_.nCells());
-        for (Label c = 0; c < mesh_.nCells(); ++c) rhoRAU[c] = rho_[c] * rAU[c];
+        ScalarList rhoRAU(nCells);
+        parallelFor(nCells, [&](Label c) { rhoRAU[c] = rho_[c] * rAU[c]; });
         const ScalarList rhoRAUf = interpolateCells(mesh_, rhoRAU);
-        for (Label f = 0; f < nInternal; ++f) {
+        parallelFor(nInternal, [&](Label f) {
             const Scalar phiCorr = phiOld_[f] - UOldFaces[f].dot(S[f]);
             const Scalar coupling =
                 1.0 - std::min(std::abs(phiCorr) / (std::abs(phiOld_[f]) + 1e-300), 1.0);
             phiHbyA[f] += rhoRAUf[f] * coupling * phiCorr / deltaT;
-        }
+        });
     }
 
     // Buoyancy and surface tension enter as the face flux φ_g.
     const ScalarList& stf = surfaceTensionFlux_;
     const ScalarList snGradRho = densityGradientNormal();
-    ScalarList phig(mesh_.nFaces(), 0.0);
-    for (Label f = 0; f < mesh_.nFaces(); ++f) {
-        if (emptyFace[f]) continue;
+    ScalarList phig(nFaces, 0.0);
+    parallelFor(nFaces, [&](Label f) {
+        if (emptyFace[f]) {
+            phiHbyA[f] = 0;
+            return;
+        }
         phig[f] = (stf[f] - ghf_[f] * snGradRho[f]) * rAUf[f] * magS[f];
         if (!sourceFlux_.empty()) phig[f] += rAUf[f] * sourceFlux_[f];
         phiHbyA[f] += phig[f];
-    }
-    for (Label f = nInternal; f < mesh_.nFaces(); ++f) {
-        if (emptyFace[f]) phiHbyA[f] = 0;
-    }
+    });
 
     // fixedFluxPressure: the gradient that makes the boundary flux equal U_b·S.
     for (std::size_t pi = 0; pi < mesh_.patches().size(); ++pi) {
@@ -479,52 +486,52 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
         FvScalarMatrix pEqn = negativeLaplacian(pRgh_, rAUf, false);
         // Non-orthogonal part of the Laplacian, explicit from the current p_rgh; the same
         // face values go into the corrected flux so that it matches the matrix exactly.
-        ScalarList correctionFlux(mesh_.nFaces(), 0.0);
+        ScalarList correctionFlux(nFaces, 0.0);
         if (correctNonOrth) {
             const VectorList gradP = interpolateCells(mesh_, gradient(pRgh_));
             const auto& k = mesh_.nonOrthCorrectionVectors();
-            for (Label f = 0; f < nInternal; ++f) {
+            parallelFor(nInternal, [&](Label f) {
                 correctionFlux[f] = rAUf[f] * magS[f] * k[f].dot(gradP[f]);
-            }
+            });
         }
         const ScalarList divPhiHbyA = surfaceSum(mesh_, phiHbyA);
         const ScalarList divCorrection = surfaceSum(mesh_, correctionFlux);
-        for (Label c = 0; c < mesh_.nCells(); ++c) {
-            pEqn.source()[c] += divCorrection[c] - divPhiHbyA[c];
-        }
+        parallelFor(nCells,
+                    [&](Label c) { pEqn.source()[c] += divCorrection[c] - divPhiHbyA[c]; });
         if (needsReference) {
             pEqn.setReference(settings_.pressureReferenceCell, settings_.pressureReferenceValue);
         }
         const bool finalSolve = finalOuter && nonOrth == nNonOrth;
-        SolverPerformance perf =
-            pEqn.solve(finalSolve ? settings_.pressureFinal : settings_.pressure);
+        SolverPerformance perf = pEqn.solve(
+            finalSolve ? settings_.pressureFinal : settings_.pressure, &pressureWorkspace_);
         diagnostics.solves.push_back(perf);
         updatePressureBoundary();
         if (nonOrth == nNonOrth) {
             pressureFlux = laplacianFlux(pRgh_, rAUf, false);
-            for (Label f = 0; f < nInternal; ++f) pressureFlux[f] += correctionFlux[f];
+            parallelFor(nInternal, [&](Label f) { pressureFlux[f] += correctionFlux[f]; });
         }
     }
 
-    for (Label f = 0; f < mesh_.nFaces(); ++f) phi_[f] = phiHbyA[f] - pressureFlux[f];
-    for (Label f = nInternal; f < mesh_.nFaces(); ++f) {
-        if (emptyFace[f]) phi_[f] = 0;
-    }
-    ScalarList velocityFlux(mesh_.nFaces(), 0.0);
-    for (Label f = 0; f < mesh_.nFaces(); ++f) {
-        if (!emptyFace[f]) velocityFlux[f] = (phig[f] - pressureFlux[f]) / rAUf[f];
-    }
+    ScalarList velocityFlux(nFaces, 0.0);
+    parallelFor(nFaces, [&](Label f) {
+        if (emptyFace[f]) {
+            phi_[f] = 0;
+            return;
+        }
+        phi_[f] = phiHbyA[f] - pressureFlux[f];
+        velocityFlux[f] = (phig[f] - pressureFlux[f]) / rAUf[f];
+    });
     const VectorList correction = reconstruct(mesh_, velocityFlux);
     auto& u = U_.internal();
-    for (Label c = 0; c < mesh_.nCells(); ++c) {
-        u[c] = (HbyA[c] + rAU[c] * correction[c]).cwiseProduct(dirs);
-    }
+    parallelFor(nCells,
+                [&](Label c) { u[c] = (HbyA[c] + rAU[c] * correction[c]).cwiseProduct(dirs); });
     updateVelocityBoundary();
 
     // Continuity error of the corrected flux.
     const ScalarList div = surfaceSum(mesh_, phi_);
     Scalar sumError = 0;
-    for (Label c = 0; c < mesh_.nCells(); ++c) sumError += std::abs(div[c]);
+#pragma omp parallel for schedule(static) reduction(+ : sumError) if (nCells > kMinParallelLoop)
+    for (Label c = 0; c < nCells; ++c) sumError += std::abs(div[c]);
     diagnostics.continuityError = deltaT * sumError / mesh_.totalVolume();
     (void)own;
 }
@@ -555,9 +562,9 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
         updateMixture();
         const Scalar rho1 = mixture_.fluid1().density;
         const Scalar rho2 = mixture_.fluid2().density;
-        for (Label f = 0; f < mesh_.nFaces(); ++f) {
+        parallelFor(mesh_.nFaces(), [&](Label f) {
             rhoPhi_[f] = alphaPhi[f] * (rho1 - rho2) + phiRelative[f] * rho2;
-        }
+        });
         checkFinite("alpha transport");
         // α is fixed for the rest of the outer iteration, and so is the CSF force.
         surfaceTensionFlux_ = surfaceTensionFlux();
@@ -598,15 +605,23 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
         for (int corr = 0; corr < nCorr; ++corr) {
             correctPressure(UEqn, deltaT, finalOuter && corr == nCorr - 1, diagnostics);
         }
-        for (Label c = 0; c < mesh_.nCells(); ++c) p_[c] = pRgh_[c] + rho_[c] * gh_[c];
+        parallelFor(mesh_.nCells(), [&](Label c) { p_[c] = pRgh_[c] + rho_[c] * gh_[c]; });
         checkFinite("pressure correction");
     }
     if (meshMover_) sweptOld_ = sweptThisStep_;
     deltaTOld_ = deltaT;
     ++stepsTaken_;
-    const auto [mn, mx] = std::minmax_element(alpha_.internal().begin(), alpha_.internal().end());
-    diagnostics.alphaMin = *mn;
-    diagnostics.alphaMax = *mx;
+    const auto& a = alpha_.internal();
+    Scalar mn = a.empty() ? 0.0 : a[0], mx = mn;
+    const auto nCells = static_cast<Label>(a.size());
+#pragma omp parallel for schedule(static) reduction(min : mn) reduction(max : mx) \
+    if (nCells > kMinParallelLoop)
+    for (Label c = 0; c < nCells; ++c) {
+        mn = std::min(mn, a[c]);
+        mx = std::max(mx, a[c]);
+    }
+    diagnostics.alphaMin = mn;
+    diagnostics.alphaMax = mx;
     return diagnostics;
 }
 
@@ -619,11 +634,19 @@ void TwoPhasePimple::checkFinite(const std::string& stage) const
           << c.x() << ", " << c.y() << ", " << c.z() << ") m";
         throw std::runtime_error(s.str());
     };
-    for (Label c = 0; c < mesh_.nCells(); ++c) {
-        if (!std::isfinite(alpha_[c])) report("alpha", c);
-        if (!std::isfinite(pRgh_[c])) report("p_rgh", c);
-        if (!U_[c].allFinite()) report("U", c);
+    // The first cell with a non-finite value, found by all threads, reported by one.
+    const Label nCells = mesh_.nCells();
+    Label first = nCells;
+#pragma omp parallel for schedule(static) reduction(min : first) if (nCells > kMinParallelLoop)
+    for (Label c = 0; c < nCells; ++c) {
+        if (!std::isfinite(alpha_[c]) || !std::isfinite(pRgh_[c]) || !U_[c].allFinite()) {
+            first = std::min(first, c);
+        }
     }
+    if (first == nCells) return;
+    if (!std::isfinite(alpha_[first])) report("alpha", first);
+    if (!std::isfinite(pRgh_[first])) report("p_rgh", first);
+    report("U", first);
 }
 
 }  // namespace keelson

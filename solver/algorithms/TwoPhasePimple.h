@@ -159,6 +159,7 @@ private:
     ScalarList gh_;       // g·x at cell centres [m²/s²]
     ScalarList ghf_;      // g·x at face centres
     ScalarList surfaceTensionFlux_;  // σ κ_f snGrad(α) for the current α
+    LinearSolverWorkspace pressureWorkspace_;  // the p_rgh matrix's multigrid, once a step
     bool nonOrthogonal_ = false;
 
     // Old-time levels.

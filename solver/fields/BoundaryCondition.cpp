@@ -1,5 +1,6 @@
 #include "solver/fields/BoundaryCondition.h"
 
+#include "solver/mesh/CellFaceGather.h"
 #include "solver/mesh/PolyMesh.h"
 
 namespace keelson {
@@ -20,10 +21,10 @@ void FixedValueCondition<T>::update(const PolyMesh&, const Patch& patch, const s
                                     const BoundaryContext&, BoundaryCoefficients<T>& coeffs)
 {
     resize(patch, coeffs);
-    for (Label i = 0; i < patch.size; ++i) {
+    parallelFor(patch.size, [&](Label i) {
         coeffs.internal[i] = zeroValue<T>();
         coeffs.boundary[i] = value_;
-    }
+    });
 }
 
 template <class T>
@@ -32,10 +33,10 @@ void ZeroGradientCondition<T>::update(const PolyMesh&, const Patch& patch,
                                       BoundaryCoefficients<T>& coeffs)
 {
     resize(patch, coeffs);
-    for (Label i = 0; i < patch.size; ++i) {
+    parallelFor(patch.size, [&](Label i) {
         coeffs.internal[i] = oneValue<T>();
         coeffs.boundary[i] = zeroValue<T>();
-    }
+    });
 }
 
 template <class T>
@@ -44,12 +45,12 @@ void InletOutletCondition<T>::update(const PolyMesh&, const Patch& patch,
                                      BoundaryCoefficients<T>& coeffs)
 {
     resize(patch, coeffs);
-    for (Label i = 0; i < patch.size; ++i) {
+    parallelFor(patch.size, [&](Label i) {
         const Scalar flux = context.faceFlux ? (*context.faceFlux)[patch.start + i] : 0.0;
         const bool inflow = flux < 0;
         coeffs.internal[i] = inflow ? zeroValue<T>() : oneValue<T>();
         coeffs.boundary[i] = inflow ? inletValue_ : zeroValue<T>();
-    }
+    });
 }
 
 template <class T>
@@ -58,10 +59,10 @@ void EmptyCondition<T>::update(const PolyMesh&, const Patch& patch, const std::v
 {
     // The face value mirrors the cell (for output); operators skip empty patches.
     resize(patch, coeffs);
-    for (Label i = 0; i < patch.size; ++i) {
+    parallelFor(patch.size, [&](Label i) {
         coeffs.internal[i] = oneValue<T>();
         coeffs.boundary[i] = zeroValue<T>();
-    }
+    });
 }
 
 Tensor3 wedgeSideRotation(const Vec3& faceNormal)

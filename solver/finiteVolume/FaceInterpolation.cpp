@@ -6,7 +6,23 @@
 
 #include <Eigen/LU>
 
+#include "solver/mesh/CellFaceGather.h"
+
 namespace keelson {
+
+namespace {
+
+template <class T>
+void copyBoundaryValues(const VolField<T>& field, std::vector<T>& faces)
+{
+    const auto& boundary = field.boundaryValues();
+    const Label nInternal = field.mesh().nInternalFaces();
+    const auto nBoundary = static_cast<Label>(boundary.size());
+#pragma omp parallel for schedule(static) if (nBoundary > kMinParallelLoop)
+    for (Label b = 0; b < nBoundary; ++b) faces[nInternal + b] = boundary[b];
+}
+
+}  // namespace
 
 template <class T>
 std::vector<T> interpolateCells(const PolyMesh& mesh, const std::vector<T>& cells)
@@ -15,11 +31,12 @@ std::vector<T> interpolateCells(const PolyMesh& mesh, const std::vector<T>& cell
     const auto& w = mesh.weights();
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
-#pragma omp parallel for schedule(static)
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
-        faces[f] = w[f] * cells[own[f]] + (1.0 - w[f]) * cells[nei[f]];
+    const Label nInternal = mesh.nInternalFaces(), nFaces = mesh.nFaces();
+#pragma omp parallel for schedule(static) if (nFaces > kMinParallelLoop)
+    for (Label f = 0; f < nFaces; ++f) {
+        faces[f] = f < nInternal ? T(w[f] * cells[own[f]] + (1.0 - w[f]) * cells[nei[f]])
+                                 : cells[own[f]];
     }
-    for (Label f = mesh.nInternalFaces(); f < mesh.nFaces(); ++f) faces[f] = cells[own[f]];
     return faces;
 }
 
@@ -28,7 +45,7 @@ std::vector<T> interpolateLinear(const VolField<T>& field)
 {
     const PolyMesh& mesh = field.mesh();
     std::vector<T> faces = interpolateCells(mesh, field.internal());
-    for (Label f = mesh.nInternalFaces(); f < mesh.nFaces(); ++f) faces[f] = field.boundaryValue(f);
+    copyBoundaryValues(field, faces);
     return faces;
 }
 
@@ -42,8 +59,9 @@ ScalarList faceFlux(const PolyMesh& mesh, const VectorList& faceValues)
 {
     ScalarList flux(mesh.nFaces());
     const auto& S = mesh.faceAreas();
-#pragma omp parallel for schedule(static)
-    for (Label f = 0; f < mesh.nFaces(); ++f) flux[f] = faceValues[f].dot(S[f]);
+    const Label nFaces = mesh.nFaces();
+#pragma omp parallel for schedule(static) if (nFaces > kMinParallelLoop)
+    for (Label f = 0; f < nFaces; ++f) flux[f] = faceValues[f].dot(S[f]);
     return flux;
 }
 
@@ -64,60 +82,42 @@ std::vector<char> emptyFaceMask(const PolyMesh& mesh)
 
 ScalarList surfaceSum(const PolyMesh& mesh, const ScalarList& faceValues)
 {
-    ScalarList sum(mesh.nCells(), 0.0);
-    const auto& own = mesh.owner();
-    const auto& nei = mesh.neighbour();
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
-        sum[own[f]] += faceValues[f];
-        sum[nei[f]] -= faceValues[f];
-    }
-    for (const Patch& p : mesh.patches()) {
-        if (p.type == PatchType::Empty) continue;
-        for (Label f = p.start; f < p.start + p.size; ++f) sum[own[f]] += faceValues[f];
-    }
-    return sum;
+    const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
+    return forEachCell<Scalar>(mesh, [&](Label c) {
+        return gatherSigned(cellFaces, c, 0.0, [&](Label f) { return faceValues[f]; });
+    });
 }
 
 ScalarList divergence(const PolyMesh& mesh, const ScalarList& faceValues)
 {
-    ScalarList d = surfaceSum(mesh, faceValues);
+    const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
     const auto& V = mesh.cellVolumes();
-    for (Label c = 0; c < mesh.nCells(); ++c) d[c] /= V[c];
-    return d;
+    return forEachCell<Scalar>(mesh, [&](Label c) {
+        return gatherSigned(cellFaces, c, 0.0, [&](Label f) { return faceValues[f]; }) / V[c];
+    });
 }
 
 VectorList reconstruct(const PolyMesh& mesh, const ScalarList& faceValues)
 {
-    std::vector<Tensor3> T(mesh.nCells(), Tensor3::Zero());
-    VectorList rhs(mesh.nCells(), Vec3::Zero());
     const auto& S = mesh.faceAreas();
     const auto& magS = mesh.faceAreaMagnitudes();
-    const auto& own = mesh.owner();
-    const auto& nei = mesh.neighbour();
-    auto add = [&](Label c, Label f) {
-        T[c] += S[f] * S[f].transpose() / magS[f];
-        rhs[c] += S[f] * (faceValues[f] / magS[f]);
-    };
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
-        add(own[f], f);
-        add(nei[f], f);
-    }
-    for (const Patch& p : mesh.patches()) {
-        if (p.type == PatchType::Empty) continue;
-        for (Label f = p.start; f < p.start + p.size; ++f) add(own[f], f);
-    }
+    const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
     // In 2D the face projections span only the solved plane; the unit diagonal in the
     // empty direction makes the tensor invertible and keeps that component zero.
     const Vec3 emptyDirections = Vec3::Ones() - mesh.solutionDirections();
-    VectorList U(mesh.nCells());
-#pragma omp parallel for schedule(static)
-    for (Label c = 0; c < mesh.nCells(); ++c) {
-        Tensor3 t = T[c];
+    return forEachCell<Vec3>(mesh, [&](Label c) {
+        Tensor3 t = Tensor3::Zero();
+        Vec3 rhs = Vec3::Zero();
+        // Both sides of a face add the same terms (S Sᵀ and S F are even in the sign of S).
+        auto add = [&](Label f) {
+            t += S[f] * S[f].transpose() / magS[f];
+            rhs += S[f] * (faceValues[f] / magS[f]);
+        };
+        forEachCellFace(cellFaces, c, add, add);
         for (int k = 0; k < 3; ++k) t(k, k) += emptyDirections[k];
-        U[c] = t.inverse() * rhs[c];
-        U[c] = U[c].cwiseProduct(mesh.solutionDirections());
-    }
-    return U;
+        const Vec3 U = t.inverse() * rhs;
+        return Vec3(U.cwiseProduct(mesh.solutionDirections()));
+    });
 }
 
 ConvectionScheme convectionSchemeFromString(const std::string& name)
@@ -185,14 +185,15 @@ ScalarList convectedFaceValues(const VolScalarField& field, const ScalarList& fl
     static const Vec3 zeroGrad = Vec3::Zero();
     const bool needsGradient =
         scheme != ConvectionScheme::Upwind && scheme != ConvectionScheme::Linear;
-#pragma omp parallel for schedule(static)
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
+    const Label nInternal = mesh.nInternalFaces();
+#pragma omp parallel for schedule(static) if (nInternal > kMinParallelLoop)
+    for (Label f = 0; f < nInternal; ++f) {
         const Label P = own[f], N = nei[f];
         faces[f] = faceValue(scheme, w[f], flux[f], x[P], x[N],
                              needsGradient ? gradient[P] : zeroGrad,
                              needsGradient ? gradient[N] : zeroGrad, C[P], C[N], Cf[f]);
     }
-    for (Label f = mesh.nInternalFaces(); f < mesh.nFaces(); ++f) faces[f] = field.boundaryValue(f);
+    copyBoundaryValues(field, faces);
     return faces;
 }
 
@@ -209,8 +210,9 @@ VectorList convectedFaceValues(const VolVectorField& field, const ScalarList& fl
     const auto& x = field.internal();
     const bool needsGradient =
         scheme != ConvectionScheme::Upwind && scheme != ConvectionScheme::Linear;
-#pragma omp parallel for schedule(static)
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
+    const Label nInternal = mesh.nInternalFaces();
+#pragma omp parallel for schedule(static) if (nInternal > kMinParallelLoop)
+    for (Label f = 0; f < nInternal; ++f) {
         const Label P = own[f], N = nei[f];
         for (int k = 0; k < 3; ++k) {
             // (∇U)_ij = ∂U_j/∂x_i: column k is the gradient of component k.
@@ -220,7 +222,7 @@ VectorList convectedFaceValues(const VolVectorField& field, const ScalarList& fl
                                     Cf[f]);
         }
     }
-    for (Label f = mesh.nInternalFaces(); f < mesh.nFaces(); ++f) faces[f] = field.boundaryValue(f);
+    copyBoundaryValues(field, faces);
     return faces;
 }
 

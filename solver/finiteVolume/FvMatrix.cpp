@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "solver/linearSolvers/LinearSolver.h"
+#include "solver/mesh/CellFaceGather.h"
 
 namespace keelson {
 
@@ -35,17 +36,26 @@ template <class T>
 FvMatrix<T>& FvMatrix<T>::operator+=(const FvMatrix& other)
 {
     if (other.field_ != field_) throw std::logic_error("adding matrices of different fields");
-    for (std::size_t i = 0; i < diag_.size(); ++i) {
-        diag_[i] += other.diag_[i];
-        source_[i] += other.source_[i];
-    }
-    for (std::size_t f = 0; f < upper_.size(); ++f) {
-        upper_[f] += other.upper_[f];
-        lower_[f] += other.lower_[f];
-    }
-    for (std::size_t b = 0; b < internalCoeffs_.size(); ++b) {
-        internalCoeffs_[b] += other.internalCoeffs_[b];
-        boundaryCoeffs_[b] += other.boundaryCoeffs_[b];
+    const auto nCells = static_cast<Label>(diag_.size());
+    const auto nInternal = static_cast<Label>(upper_.size());
+    const auto nBoundary = static_cast<Label>(internalCoeffs_.size());
+#pragma omp parallel if (nInternal > kMinParallelLoop)
+    {
+#pragma omp for schedule(static) nowait
+        for (Label i = 0; i < nCells; ++i) {
+            diag_[i] += other.diag_[i];
+            source_[i] += other.source_[i];
+        }
+#pragma omp for schedule(static) nowait
+        for (Label f = 0; f < nInternal; ++f) {
+            upper_[f] += other.upper_[f];
+            lower_[f] += other.lower_[f];
+        }
+#pragma omp for schedule(static) nowait
+        for (Label b = 0; b < nBoundary; ++b) {
+            internalCoeffs_[b] += other.internalCoeffs_[b];
+            boundaryCoeffs_[b] += other.boundaryCoeffs_[b];
+        }
     }
     symmetric_ = symmetric_ && other.symmetric_;
     return *this;
@@ -54,21 +64,28 @@ FvMatrix<T>& FvMatrix<T>::operator+=(const FvMatrix& other)
 template <class T>
 void FvMatrix<T>::addSource(const std::vector<T>& integratedSource)
 {
-    for (std::size_t i = 0; i < source_.size(); ++i) source_[i] += integratedSource[i];
+    const auto n = static_cast<Label>(source_.size());
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
+    for (Label i = 0; i < n; ++i) source_[i] += integratedSource[i];
 }
 
+// Boundary coefficients sit on boundary faces: each cell gathers those of its own faces
+// (empty patches, which carry none, are not visited), in face order as a face loop would.
 template <class T>
 ScalarList FvMatrix<T>::A() const
 {
     const PolyMesh& m = mesh();
-    ScalarList a(diag_);
     const Label nInternal = m.nInternalFaces();
-    for (Label f = nInternal; f < m.nFaces(); ++f) {
-        a[m.owner()[f]] += componentAverage(internalCoeffs_[f - nInternal]);
-    }
+    const CellFaceAddressing& cellFaces = m.cellFaceAddressing();
     const ScalarList& V = m.cellVolumes();
-    for (Label c = 0; c < m.nCells(); ++c) a[c] /= V[c];
-    return a;
+    return forEachCell<Scalar>(m, [&](Label c) {
+        Scalar a = diag_[c];
+        for (Label k = cellFaces.start[c]; k < cellFaces.start[c + 1]; ++k) {
+            const Label f = cellFaces.entries[k];
+            if (f >= nInternal) a += componentAverage(internalCoeffs_[f - nInternal]);
+        }
+        return a / V[c];
+    });
 }
 
 template <class T>
@@ -76,30 +93,32 @@ std::vector<T> FvMatrix<T>::H() const
 {
     const PolyMesh& m = mesh();
     const auto& x = field_->internal();
-    std::vector<T> h(source_);
     const auto& own = m.owner();
     const auto& nei = m.neighbour();
-    for (Label f = 0; f < m.nInternalFaces(); ++f) {
-        h[own[f]] -= upper_[f] * x[nei[f]];
-        h[nei[f]] -= lower_[f] * x[own[f]];
-    }
     const Label nInternal = m.nInternalFaces();
-    for (Label f = nInternal; f < m.nFaces(); ++f) {
-        const Label b = f - nInternal;
-        const Label c = own[f];
-        h[c] += boundaryCoeffs_[b];
-        // The component-averaged part of the implicit boundary coefficient went into A;
-        // the remainder acts on the current value explicitly.
-        const T& ic = internalCoeffs_[b];
-        for (int k = 0; k < nComponents<T>(); ++k) {
-            setComponent(h[c], k,
-                         component(h[c], k) +
-                             (componentAverage(ic) - component(ic, k)) * component(x[c], k));
-        }
-    }
+    const CellFaceAddressing& cellFaces = m.cellFaceAddressing();
     const ScalarList& V = m.cellVolumes();
-    for (Label c = 0; c < m.nCells(); ++c) h[c] /= V[c];
-    return h;
+    return forEachCell<T>(m, [&](Label c) {
+        T h = source_[c];
+        const auto onOwner = [&](Label f) {
+            if (f < nInternal) {
+                h -= upper_[f] * x[nei[f]];
+                return;
+            }
+            const Label b = f - nInternal;
+            h += boundaryCoeffs_[b];
+            // The component-averaged part of the implicit boundary coefficient went into
+            // A; the remainder acts on the current value explicitly.
+            const T& ic = internalCoeffs_[b];
+            for (int k = 0; k < nComponents<T>(); ++k) {
+                setComponent(h, k,
+                             component(h, k) +
+                                 (componentAverage(ic) - component(ic, k)) * component(x[c], k));
+            }
+        };
+        forEachCellFace(cellFaces, c, onOwner, [&](Label f) { h -= lower_[f] * x[own[f]]; });
+        return T(h / V[c]);
+    });
 }
 
 template <class T>
@@ -112,37 +131,45 @@ void FvMatrix<T>::setReference(Label cell, Scalar value)
 }
 
 template <class T>
-SolverPerformance FvMatrix<T>::solve(const LinearSolverSettings& settings)
+SolverPerformance FvMatrix<T>::solve(const LinearSolverSettings& settings,
+                                     LinearSolverWorkspace* workspace)
 {
     const PolyMesh& m = mesh();
     const Label nInternal = m.nInternalFaces();
-    const LduAddressing addressing(m.nCells(), m.owner(), m.neighbour());
-    CsrMatrix csr;
-    addressing.fill(diag_, upper_, lower_, csr);
+    LinearSolverWorkspace local;
+    LinearSolverWorkspace& w = workspace ? *workspace : local;
+    CsrMatrix& csr = w.matrix(m.nCells(), m.owner(), m.neighbour(), diag_, upper_, lower_);
     LinearSolverSettings s = settings;
     if (!symmetric_ && s.method == "PCG") s.method = "PBiCGStab";
 
     SolverPerformance worst;
     auto& x = field_->internal();
+    const CellFaceAddressing& cellFaces = m.cellFaceAddressing();
+    const Label nCells = m.nCells();
+    ScalarList b(nCells), xk(nCells);
     for (int k = 0; k < nComponents<T>(); ++k) {
         // Skip the component normal to a 2D mesh's empty plane.
         if constexpr (nComponents<T>() == 3) {
             if (m.solutionDirections()[k] == 0) continue;
         }
-        ScalarList diagK = diag_;
-        ScalarList b(m.nCells()), xk(m.nCells());
-        for (Label c = 0; c < m.nCells(); ++c) {
-            b[c] = component(source_[c], k);
+        // The boundary coefficients of each cell's own faces, in face order.
+#pragma omp parallel for schedule(static) if (nCells > kMinParallelLoop)
+        for (Label c = 0; c < nCells; ++c) {
+            Scalar d = diag_[c];
+            Scalar bc = component(source_[c], k);
+            for (Label e = cellFaces.start[c]; e < cellFaces.start[c + 1]; ++e) {
+                const Label f = cellFaces.entries[e];
+                if (f < nInternal) continue;
+                d += component(internalCoeffs_[f - nInternal], k);
+                bc += component(boundaryCoeffs_[f - nInternal], k);
+            }
+            csr.diagonal[c] = d;
+            b[c] = bc;
             xk[c] = component(x[c], k);
         }
-        for (Label f = nInternal; f < m.nFaces(); ++f) {
-            const Label bf = f - nInternal;
-            diagK[m.owner()[f]] += component(internalCoeffs_[bf], k);
-            b[m.owner()[f]] += component(boundaryCoeffs_[bf], k);
-        }
-        csr.diagonal = diagK;
-        SolverPerformance perf = solveLinearSystem(csr, xk, b, s);
-        for (Label c = 0; c < m.nCells(); ++c) setComponent(x[c], k, xk[c]);
+        SolverPerformance perf = solveLinearSystem(csr, xk, b, s, &w);
+#pragma omp parallel for schedule(static) if (nCells > kMinParallelLoop)
+        for (Label c = 0; c < nCells; ++c) setComponent(x[c], k, xk[c]);
         if (perf.initialResidual >= worst.initialResidual) {
             worst.initialResidual = perf.initialResidual;
         }

@@ -13,6 +13,7 @@
 namespace keelson {
 
 struct LinearSolverSettings;
+class LinearSolverWorkspace;
 
 template <class T>
 class FvMatrix {
@@ -50,8 +51,12 @@ public:
     // Fixes the value of one cell (a pressure reference for closed domains).
     void setReference(Label cell, Scalar value);
 
-    // Solves for the field's internal values; returns initial/final residuals.
-    SolverPerformance solve(const LinearSolverSettings& settings);
+    // Solves for the field's internal values; returns initial/final residuals. Repeated
+    // solves of one equation on one mesh may share a workspace (LinearSolver.h), which
+    // keeps the matrix addressing and a multigrid hierarchy while the coefficients stay
+    // the same; the result is the same with or without it.
+    SolverPerformance solve(const LinearSolverSettings& settings,
+                            LinearSolverWorkspace* workspace = nullptr);
 
 private:
     VolField<T>* field_;

@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 
 #include "solver/finiteVolume/FaceInterpolation.h"
+#include "solver/mesh/CellFaceGather.h"
 
 namespace keelson {
 
@@ -18,23 +19,16 @@ GradientScheme gradientSchemeFromString(const std::string& name)
 
 VectorList gaussGradient(const PolyMesh& mesh, const ScalarList& faceValues)
 {
-    VectorList g(mesh.nCells(), Vec3::Zero());
+    // Gauss: ∇φ = Σ_f ±φ_f S_f / V, each cell gathering its own faces in face order.
     const auto& S = mesh.faceAreas();
-    const auto& own = mesh.owner();
-    const auto& nei = mesh.neighbour();
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
-        const Vec3 s = faceValues[f] * S[f];
-        g[own[f]] += s;
-        g[nei[f]] -= s;
-    }
-    for (const Patch& p : mesh.patches()) {
-        if (p.type == PatchType::Empty) continue;
-        for (Label f = p.start; f < p.start + p.size; ++f) g[own[f]] += faceValues[f] * S[f];
-    }
     const auto& V = mesh.cellVolumes();
     const Vec3& dirs = mesh.solutionDirections();
-    for (Label c = 0; c < mesh.nCells(); ++c) g[c] = (g[c] / V[c]).cwiseProduct(dirs);
-    return g;
+    const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
+    return forEachCell<Vec3>(mesh, [&](Label c) {
+        const Vec3 sum = gatherSigned(cellFaces, c, Vec3(Vec3::Zero()),
+                                      [&](Label f) { return Vec3(faceValues[f] * S[f]); });
+        return Vec3((sum / V[c]).cwiseProduct(dirs));
+    });
 }
 
 namespace {
@@ -108,23 +102,16 @@ std::vector<Tensor3> gradient(const VolVectorField& field, GradientScheme scheme
     if (scheme == GradientScheme::LeastSquares) return leastSquaresGradient<Vec3, Tensor3>(field);
     const PolyMesh& mesh = field.mesh();
     const VectorList Uf = interpolateLinear(field);
-    std::vector<Tensor3> g(mesh.nCells(), Tensor3::Zero());
     const auto& S = mesh.faceAreas();
-    const auto& own = mesh.owner();
-    const auto& nei = mesh.neighbour();
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
-        const Tensor3 t = S[f] * Uf[f].transpose();
-        g[own[f]] += t;
-        g[nei[f]] -= t;
-    }
-    for (const Patch& p : mesh.patches()) {
-        if (p.type == PatchType::Empty) continue;
-        for (Label f = p.start; f < p.start + p.size; ++f) g[own[f]] += S[f] * Uf[f].transpose();
-    }
     const auto& V = mesh.cellVolumes();
     const auto dirs = mesh.solutionDirections().asDiagonal();
-    for (Label c = 0; c < mesh.nCells(); ++c) g[c] = dirs * (g[c] / V[c]);
-    return g;
+    const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
+    return forEachCell<Tensor3>(mesh, [&](Label c) {
+        const Tensor3 sum =
+            gatherSigned(cellFaces, c, Tensor3(Tensor3::Zero()),
+                         [&](Label f) { return Tensor3(S[f] * Uf[f].transpose()); });
+        return Tensor3(dirs * (sum / V[c]));
+    });
 }
 
 }  // namespace keelson

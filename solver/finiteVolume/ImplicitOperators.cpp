@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "solver/mesh/CellFaceGather.h"
+
 namespace keelson {
 
 template <class T>
@@ -12,10 +14,10 @@ FvMatrix<T> ddtEuler(VolField<T>& field, const std::vector<T>& oldValues, const 
     const auto& V = field.mesh().cellVolumes();
     const auto& V0 = oldVolumes ? *oldVolumes : V;
     const Scalar rDeltaT = 1.0 / deltaT;
-    for (Label c = 0; c < field.mesh().nCells(); ++c) {
+    parallelFor(field.mesh().nCells(), [&](Label c) {
         m.diag()[c] = rho[c] * V[c] * rDeltaT;
         m.source()[c] = rhoOld[c] * V0[c] * rDeltaT * oldValues[c];
-    }
+    });
     return m;
 }
 
@@ -39,11 +41,11 @@ FvMatrix<T> ddtBackward(VolField<T>& field, const std::vector<T>& old, const std
     const auto& V0 = oldVolumes ? *oldVolumes : V;
     const auto& V00 = oldOldVolumes ? *oldOldVolumes : V0;
     const Scalar rDeltaT = 1.0 / deltaT;
-    for (Label i = 0; i < field.mesh().nCells(); ++i) {
+    parallelFor(field.mesh().nCells(), [&](Label i) {
         m.diag()[i] = c * rho[i] * V[i] * rDeltaT;
         m.source()[i] =
             rDeltaT * (c0 * rhoOld[i] * V0[i] * old[i] - c00 * rhoOldOld[i] * V00[i] * oldOld[i]);
-    }
+    });
     return m;
 }
 
@@ -57,24 +59,33 @@ FvMatrix<T> convection(VolField<T>& field, const ScalarList& flux, ConvectionSch
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
     const Label nInternal = mesh.nInternalFaces();
-    for (Label f = 0; f < nInternal; ++f) {
-        const Scalar F = flux[f];
-        const Scalar wUp = F >= 0 ? 1.0 : 0.0;
-        // Owner row gains F φ_f, neighbour row loses it; φ_f = w φ_P + (1 − w) φ_N.
-        m.diag()[own[f]] += F * wUp;
-        m.upper()[f] += F * (1.0 - wUp);
-        m.diag()[nei[f]] -= F * (1.0 - wUp);
-        m.lower()[f] -= F * wUp;
-    }
+    const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
+    // Owner row gains F φ_f, neighbour row loses it; φ_f = w φ_P + (1 − w) φ_N with the
+    // upwind weight w. The diagonal is gathered cell by cell, in face order.
+    const auto upwindWeight = [&](Label f) { return flux[f] >= 0 ? 1.0 : 0.0; };
+    parallelFor(nInternal, [&](Label f) {
+        m.upper()[f] += flux[f] * (1.0 - upwindWeight(f));
+        m.lower()[f] -= flux[f] * upwindWeight(f);
+    });
+    parallelFor(mesh.nCells(), [&](Label c) {
+        Scalar d = m.diag()[c];
+        forEachCellFace(
+            cellFaces, c,
+            [&](Label f) {
+                if (f < nInternal) d += flux[f] * upwindWeight(f);
+            },
+            [&](Label f) { d -= flux[f] * (1.0 - upwindWeight(f)); });
+        m.diag()[c] = d;
+    });
     for (const Patch& p : mesh.patches()) {
         if (p.type == PatchType::Empty) continue;
         const Label pi = mesh.findPatch(p.name);
         const auto& coeffs = field.coefficients(pi);
-        for (Label i = 0; i < p.size; ++i) {
+        parallelFor(p.size, [&](Label i) {
             const Label f = p.start + i;
             m.internalCoeffs()[f - nInternal] += flux[f] * coeffs.internal[i];
             m.boundaryCoeffs()[f - nInternal] -= flux[f] * coeffs.boundary[i];
-        }
+        });
     }
     if (scheme != ConvectionScheme::Upwind) {
         // Deferred correction: the higher-order minus the upwind face value, explicit.
@@ -91,12 +102,21 @@ FvMatrix<T> convection(VolField<T>& field, const ScalarList& flux, ConvectionSch
             high = convectedFaceValues(field, flux, scheme, g);
         }
         const auto& x = field.internal();
-        for (Label f = 0; f < nInternal; ++f) {
+        std::vector<T> correction(nInternal);
+        parallelFor(nInternal, [&](Label f) {
             const T& upwind = flux[f] >= 0 ? x[own[f]] : x[nei[f]];
-            const T correction = flux[f] * (high[f] - upwind);
-            m.source()[own[f]] -= correction;
-            m.source()[nei[f]] += correction;
-        }
+            correction[f] = flux[f] * (high[f] - upwind);
+        });
+        parallelFor(mesh.nCells(), [&](Label c) {
+            T s = m.source()[c];
+            forEachCellFace(
+                cellFaces, c,
+                [&](Label f) {
+                    if (f < nInternal) s -= correction[f];
+                },
+                [&](Label f) { s += correction[f]; });
+            m.source()[c] = s;
+        });
     }
     return m;
 }
@@ -135,23 +155,31 @@ FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
     const auto& magS = mesh.faceAreaMagnitudes();
     const auto& delta = mesh.deltaCoeffs();
     const Label nInternal = mesh.nInternalFaces();
-    for (Label f = 0; f < nInternal; ++f) {
-        const Scalar c = gammaFace[f] * magS[f] * delta[f];
-        m.diag()[own[f]] += c;
-        m.diag()[nei[f]] += c;
-        m.upper()[f] -= c;
-        m.lower()[f] -= c;
-    }
+    const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
+    const auto coefficient = [&](Label f) { return gammaFace[f] * magS[f] * delta[f]; };
+    parallelFor(nInternal, [&](Label f) {
+        m.upper()[f] -= coefficient(f);
+        m.lower()[f] -= coefficient(f);
+    });
+    // Both rows of a face gain its coefficient; each cell gathers its own, in face order.
+    parallelFor(mesh.nCells(), [&](Label c) {
+        Scalar d = m.diag()[c];
+        const auto add = [&](Label f) {
+            if (f < nInternal) d += coefficient(f);
+        };
+        forEachCellFace(cellFaces, c, add, add);
+        m.diag()[c] = d;
+    });
     for (const Patch& p : mesh.patches()) {
         if (p.type == PatchType::Empty) continue;
         const auto& coeffs = field.coefficients(mesh.findPatch(p.name));
-        for (Label i = 0; i < p.size; ++i) {
+        parallelFor(p.size, [&](Label i) {
             const Label f = p.start + i;
             // −Γ|S| snGrad with snGrad = δ((a − 1) φ_P + b).
-            const Scalar c = gammaFace[f] * magS[f] * delta[f];
+            const Scalar c = coefficient(f);
             m.internalCoeffs()[f - nInternal] += c * (oneValue<T>() - coeffs.internal[i]);
             m.boundaryCoeffs()[f - nInternal] += c * coeffs.boundary[i];
-        }
+        });
     }
     if (correctionScheme != LaplacianCorrectionScheme::Uncorrected) {
         const std::vector<T> correction =
@@ -175,18 +203,19 @@ ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFac
     const auto& magS = mesh.faceAreaMagnitudes();
     const auto& delta = mesh.deltaCoeffs();
     const auto& x = field.internal();
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
+    parallelFor(mesh.nInternalFaces(), [&](Label f) {
         flux[f] = gammaFace[f] * magS[f] * delta[f] * (x[nei[f]] - x[own[f]]);
-    }
+    });
     for (const Patch& p : mesh.patches()) {
         if (p.type == PatchType::Empty) continue;
-        for (Label f = p.start; f < p.start + p.size; ++f) {
+        parallelFor(p.size, [&](Label i) {
+            const Label f = p.start + i;
             flux[f] = gammaFace[f] * magS[f] * delta[f] * (field.boundaryValue(f) - x[own[f]]);
-        }
+        });
     }
     if (correctionScheme != LaplacianCorrectionScheme::Uncorrected) {
         const ScalarList correction = laplacianCorrectionFlux(field, gammaFace, correctionScheme);
-        for (Label f = 0; f < mesh.nFaces(); ++f) flux[f] += correction[f];
+        parallelFor(mesh.nFaces(), [&](Label f) { flux[f] += correction[f]; });
     }
     return flux;
 }

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include <omp.h>
+
 namespace keelson {
 
 namespace {
@@ -55,56 +57,88 @@ Label pairwiseAggregation(const CsrMatrix& A, LabelList& aggregate)
     return count;
 }
 
+// Levels smaller than this are swept by one thread: below it, starting threads costs
+// more than the sweep.
+constexpr Label kParallelRows = 4096;
+
+// The fine cells of each aggregate in ascending order (a counting sort): aggregate I holds
+// members[start[I]] ... members[start[I + 1] - 1].
+void aggregateMembers(const LabelList& aggregate, Label nCoarse, LabelList& start,
+                      LabelList& members)
+{
+    start.assign(nCoarse + 1, 0);
+    for (Label a : aggregate) ++start[a + 1];
+    for (Label I = 0; I < nCoarse; ++I) start[I + 1] += start[I];
+    members.resize(aggregate.size());
+    LabelList next(start.begin(), start.end() - 1);
+    for (Label i = 0; i < static_cast<Label>(aggregate.size()); ++i) {
+        members[next[aggregate[i]]++] = i;
+    }
+}
+
 // P^T A P for the piecewise-constant prolongation of `aggregate` (nCoarse aggregates).
+// Every coarse row is summed over its members in ascending order by one thread, and the
+// rows are laid out in order, so the product is the same for any number of threads.
 CsrMatrix galerkinProduct(const CsrMatrix& A, const LabelList& aggregate, Label nCoarse)
 {
-    // The fine cells of each aggregate, by counting sort.
-    LabelList start(nCoarse + 1, 0), members(A.n);
-    for (Label i = 0; i < A.n; ++i) ++start[aggregate[i] + 1];
-    for (Label I = 0; I < nCoarse; ++I) start[I + 1] += start[I];
-    {
-        LabelList next(start.begin(), start.end() - 1);
-        for (Label i = 0; i < A.n; ++i) members[next[aggregate[i]]++] = i;
-    }
+    LabelList start, members;
+    aggregateMembers(aggregate, nCoarse, start, members);
     CsrMatrix C;
     C.n = nCoarse;
     C.diagonal.assign(nCoarse, 0.0);
     C.rowStart.assign(nCoarse + 1, 0);
-    C.column.reserve(A.column.size() / 2);
-    C.value.reserve(A.column.size() / 2);
-    LabelList slot(nCoarse, -1);  // where coarse column J sits in the row being built
-    std::vector<std::pair<Label, Scalar>> row;
-    for (Label I = 0; I < nCoarse; ++I) {
-        row.clear();
-        for (Label m = start[I]; m < start[I + 1]; ++m) {
-            const Label i = members[m];
-            C.diagonal[I] += A.diagonal[i];
-            for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
-                const Label J = aggregate[A.column[k]];
-                if (J == I) {
-                    C.diagonal[I] += A.value[k];
-                } else if (slot[J] < 0) {
-                    slot[J] = static_cast<Label>(row.size());
-                    row.emplace_back(J, A.value[k]);
-                } else {
-                    row[slot[J]].second += A.value[k];
+    // Each thread builds a contiguous block of rows into its own lists; the blocks are
+    // then joined in order.
+    const int maxThreads = omp_get_max_threads();
+    std::vector<LabelList> blockColumns(static_cast<std::size_t>(maxThreads));
+    std::vector<ScalarList> blockValues(static_cast<std::size_t>(maxThreads));
+#pragma omp parallel if (A.n > kParallelRows)
+    {
+        const int thread = omp_get_thread_num();
+        const int nThreads = omp_get_num_threads();
+        const Label first = static_cast<Label>(std::int64_t(nCoarse) * thread / nThreads);
+        const Label last = static_cast<Label>(std::int64_t(nCoarse) * (thread + 1) / nThreads);
+        LabelList& columns = blockColumns[thread];
+        ScalarList& values = blockValues[thread];
+        columns.reserve(A.column.size() / 2 / nThreads);
+        values.reserve(A.column.size() / 2 / nThreads);
+        LabelList slot(nCoarse, -1);  // where coarse column J sits in the row being built
+        std::vector<std::pair<Label, Scalar>> row;
+        for (Label I = first; I < last; ++I) {
+            row.clear();
+            for (Label m = start[I]; m < start[I + 1]; ++m) {
+                const Label i = members[m];
+                C.diagonal[I] += A.diagonal[i];
+                for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
+                    const Label J = aggregate[A.column[k]];
+                    if (J == I) {
+                        C.diagonal[I] += A.value[k];
+                    } else if (slot[J] < 0) {
+                        slot[J] = static_cast<Label>(row.size());
+                        row.emplace_back(J, A.value[k]);
+                    } else {
+                        row[slot[J]].second += A.value[k];
+                    }
                 }
             }
+            for (const auto& [J, v] : row) slot[J] = -1;
+            std::sort(row.begin(), row.end());
+            for (const auto& [J, v] : row) {
+                columns.push_back(J);
+                values.push_back(v);
+            }
+            C.rowStart[I + 1] = static_cast<Label>(row.size());
         }
-        for (const auto& [J, v] : row) slot[J] = -1;
-        std::sort(row.begin(), row.end());
-        for (const auto& [J, v] : row) {
-            C.column.push_back(J);
-            C.value.push_back(v);
-        }
-        C.rowStart[I + 1] = static_cast<Label>(C.column.size());
+    }
+    for (Label I = 0; I < nCoarse; ++I) C.rowStart[I + 1] += C.rowStart[I];
+    C.column.reserve(C.rowStart[nCoarse]);
+    C.value.reserve(C.rowStart[nCoarse]);
+    for (int t = 0; t < maxThreads; ++t) {
+        C.column.insert(C.column.end(), blockColumns[t].begin(), blockColumns[t].end());
+        C.value.insert(C.value.end(), blockValues[t].begin(), blockValues[t].end());
     }
     return C;
 }
-
-// Levels smaller than this are swept by one thread: below it, starting threads costs
-// more than the sweep.
-constexpr Label kParallelRows = 4096;
 
 // A greedy colouring of the rows (the smallest colour no earlier neighbour has), as rows
 // grouped by colour: rows of one colour are never coupled, so a Gauss–Seidel sweep may
@@ -181,6 +215,10 @@ AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSiz
         coarse.A = coarse.owned.get();
         levels_.push_back(std::move(coarse));
     }
+    for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
+        aggregateMembers(levels_[l].aggregate, levels_[l + 1].A->n, levels_[l].memberStart,
+                         levels_[l].members);
+    }
     for (Level& level : levels_) {
         colourRows(*level.A, level.colourStart, level.colourRows);
         level.x.assign(level.A->n, 0.0);
@@ -217,12 +255,22 @@ void AggregationMultigrid::cycle(std::size_t l) const
                              : Eigen::VectorXd(coarsest_.solve(b));
         return;
     }
-    std::fill(level.x.begin(), level.x.end(), 0.0);
+#pragma omp parallel for schedule(static) if (A.n > kParallelRows)
+    for (Label i = 0; i < A.n; ++i) level.x[i] = 0.0;
     gaussSeidelSweep(A, level.colourStart, level.colourRows, level.b, level.x, true);
     A.multiply(level.x, level.r);
     const Level& coarse = levels_[l + 1];
-    std::fill(coarse.b.begin(), coarse.b.end(), 0.0);
-    for (Label i = 0; i < A.n; ++i) coarse.b[level.aggregate[i]] += level.b[i] - level.r[i];
+    // Restriction: each coarse cell sums the residuals of its members in ascending order.
+    const Label nCoarse = coarse.A->n;
+#pragma omp parallel for schedule(static) if (A.n > kParallelRows)
+    for (Label I = 0; I < nCoarse; ++I) {
+        Scalar sum = 0.0;
+        for (Label m = level.memberStart[I]; m < level.memberStart[I + 1]; ++m) {
+            const Label i = level.members[m];
+            sum += level.b[i] - level.r[i];
+        }
+        coarse.b[I] = sum;
+    }
     cycle(l + 1);
 #pragma omp parallel for schedule(static) if (A.n > kParallelRows)
     for (Label i = 0; i < A.n; ++i) {
@@ -234,9 +282,13 @@ void AggregationMultigrid::cycle(std::size_t l) const
 void AggregationMultigrid::apply(const ScalarList& r, ScalarList& z) const
 {
     const Level& finest = levels_.front();
-    std::copy(r.begin(), r.end(), finest.b.begin());
+    const Label n = finest.A->n;
+    z.resize(finest.x.size());
+#pragma omp parallel for schedule(static) if (n > kParallelRows)
+    for (Label i = 0; i < n; ++i) finest.b[i] = r[i];
     cycle(0);
-    z.assign(finest.x.begin(), finest.x.end());
+#pragma omp parallel for schedule(static) if (n > kParallelRows)
+    for (Label i = 0; i < n; ++i) z[i] = finest.x[i];
 }
 
 }  // namespace keelson

@@ -7,8 +7,8 @@
 // only smooths the error locally; a multigrid cycle also removes its smooth, long-wave
 // part on coarser levels, so the count stays nearly flat as the mesh is refined.
 //
-// Setup (every solve, since the coefficients change each step; it costs a few matrix-vector
-// products): on each level, cells are paired with the free neighbour they are most strongly
+// Setup (whenever the coefficients change, LinearSolverWorkspace; it costs a few matrix-
+// vector products): on each level, cells are paired with the free neighbour they are most strongly
 // coupled to (the most negative off-diagonal coefficient), twice in a row, so a coarse cell
 // gathers about four fine ones; a cell without a free neighbour joins the aggregate of its
 // strongest neighbour. The coarse matrix is the Galerkin product P^T A P for the piecewise-
@@ -49,6 +49,7 @@ private:
         std::unique_ptr<CsrMatrix> owned;  // null on the finest level
         const CsrMatrix* A = nullptr;
         LabelList aggregate;  // cell -> cell of the next level (empty on the coarsest)
+        LabelList memberStart, members;  // the cells of each next-level cell, ascending
         LabelList colourStart, colourRows;  // the rows grouped by colour (Gauss–Seidel)
         mutable ScalarList x, b, r;
     };

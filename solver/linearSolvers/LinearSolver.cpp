@@ -9,10 +9,17 @@
 
 namespace keelson {
 
+namespace {
+
+// Vectors shorter than this are processed by one thread (waking the team costs more).
+constexpr Label kMinParallelRows = 4096;
+
+}  // namespace
+
 void CsrMatrix::multiply(const ScalarList& x, ScalarList& y) const
 {
     y.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
     for (Label i = 0; i < n; ++i) {
         Scalar sum = diagonal[i] * x[i];
         for (Label k = rowStart[i]; k < rowStart[i + 1]; ++k) sum += value[k] * x[column[k]];
@@ -71,8 +78,9 @@ void LduAddressing::fill(const ScalarList& diag, const ScalarList& upper, const 
     }
     matrix.diagonal = diag;
     matrix.value.resize(column.size());
-#pragma omp parallel for schedule(static)
-    for (Label k = 0; k < static_cast<Label>(column.size()); ++k) {
+    const auto nEntries = static_cast<Label>(column.size());
+#pragma omp parallel for schedule(static) if (nEntries > kMinParallelRows)
+    for (Label k = 0; k < nEntries; ++k) {
         matrix.value[k] = entryIsUpper[k] ? upper[entryFace[k]] : lower[entryFace[k]];
     }
 }
@@ -82,9 +90,19 @@ namespace {
 Scalar sumMagnitude(const ScalarList& v)
 {
     Scalar s = 0;
-#pragma omp parallel for reduction(+ : s) schedule(static)
-    for (Label i = 0; i < static_cast<Label>(v.size()); ++i) s += std::abs(v[i]);
+    const auto n = static_cast<Label>(v.size());
+#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kMinParallelRows)
+    for (Label i = 0; i < n; ++i) s += std::abs(v[i]);
     return s;
+}
+
+// r = b − q, element by element.
+void difference(const ScalarList& b, const ScalarList& q, ScalarList& r)
+{
+    const auto n = static_cast<Label>(b.size());
+    r.resize(b.size());
+#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
+    for (Label i = 0; i < n; ++i) r[i] = b[i] - q[i];
 }
 
 // OpenFOAM-style normalisation factor, so residuals are independent of the scale of the
@@ -94,12 +112,14 @@ Scalar normFactor(const CsrMatrix& A, const ScalarList& x, const ScalarList& b,
 {
     const Label n = A.n;
     Scalar mean = 0;
+#pragma omp parallel for reduction(+ : mean) schedule(static) if (n > kMinParallelRows)
     for (Label i = 0; i < n; ++i) mean += x[i];
     mean = n > 0 ? mean / n : 0;
     ScalarList rowSum(n);
     ScalarList meanVec(n, mean);
     A.multiply(meanVec, rowSum);
     Scalar s = 0;
+#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kMinParallelRows)
     for (Label i = 0; i < n; ++i) s += std::abs(Ax[i] - rowSum[i]) + std::abs(b[i] - rowSum[i]);
     return s + 1e-20;
 }
@@ -147,8 +167,9 @@ void applyIncompletePreconditioner(const CsrMatrix& A, const ScalarList& rD, con
 Scalar dot(const ScalarList& a, const ScalarList& b)
 {
     Scalar s = 0;
-#pragma omp parallel for reduction(+ : s) schedule(static)
-    for (Label i = 0; i < static_cast<Label>(a.size()); ++i) s += a[i] * b[i];
+    const auto n = static_cast<Label>(a.size());
+#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kMinParallelRows)
+    for (Label i = 0; i < n; ++i) s += a[i] * b[i];
     return s;
 }
 
@@ -160,7 +181,8 @@ bool converged(const SolverPerformance& perf, const LinearSolverSettings& settin
 
 SolverPerformance preconditionedConjugateGradient(const CsrMatrix& A, ScalarList& x,
                                                   const ScalarList& b,
-                                                  const LinearSolverSettings& settings)
+                                                  const LinearSolverSettings& settings,
+                                                  LinearSolverWorkspace* workspace)
 {
     SolverPerformance perf;
     perf.solver = "PCG";
@@ -168,16 +190,17 @@ SolverPerformance preconditionedConjugateGradient(const CsrMatrix& A, ScalarList
     ScalarList r(n), z(n), p(n), q(n);
     A.multiply(x, q);
     const Scalar norm = normFactor(A, x, b, q);
-    for (Label i = 0; i < n; ++i) r[i] = b[i] - q[i];
+    difference(b, q, r);
     perf.initialResidual = perf.finalResidual = sumMagnitude(r) / norm;
     if (perf.finalResidual < settings.tolerance && settings.minIterations == 0) {
         perf.converged = true;
         return perf;
     }
-    std::optional<AggregationMultigrid> multigrid;
+    std::optional<AggregationMultigrid> ownMultigrid;
+    const AggregationMultigrid* multigrid = nullptr;
     ScalarList rD;
     if (settings.preconditioner == "GAMG") {
-        multigrid.emplace(A);
+        multigrid = workspace ? &workspace->multigrid(A) : &ownMultigrid.emplace(A);
     } else if (settings.preconditioner == "DIC") {
         rD = incompleteDiagonal(A);
     } else {
@@ -196,6 +219,7 @@ SolverPerformance preconditionedConjugateGradient(const CsrMatrix& A, ScalarList
             p = z;
         } else {
             const Scalar beta = rz / rzOld;
+#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
             for (Label i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
         }
         rzOld = rz;
@@ -203,6 +227,7 @@ SolverPerformance preconditionedConjugateGradient(const CsrMatrix& A, ScalarList
         const Scalar pq = dot(p, q);
         if (pq == 0) break;
         const Scalar alpha = rz / pq;
+#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
         for (Label i = 0; i < n; ++i) {
             x[i] += alpha * p[i];
             r[i] -= alpha * q[i];
@@ -225,7 +250,7 @@ SolverPerformance biConjugateGradientStabilised(const CsrMatrix& A, ScalarList& 
     ScalarList r(n), r0(n), p(n, 0.0), v(n, 0.0), y(n), s(n), zs(n), t(n);
     A.multiply(x, t);
     const Scalar norm = normFactor(A, x, b, t);
-    for (Label i = 0; i < n; ++i) r[i] = b[i] - t[i];
+    difference(b, t, r);
     perf.initialResidual = perf.finalResidual = sumMagnitude(r) / norm;
     if (perf.finalResidual < settings.tolerance && settings.minIterations == 0) {
         perf.converged = true;
@@ -239,16 +264,19 @@ SolverPerformance biConjugateGradientStabilised(const CsrMatrix& A, ScalarList& 
         if (rhoNew == 0) break;
         const Scalar beta = (rhoNew / rho) * (alpha / omega);
         rho = rhoNew;
+#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
         for (Label i = 0; i < n; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
         applyIncompletePreconditioner(A, rD, p, y);
         A.multiply(y, v);
         const Scalar r0v = dot(r0, v);
         if (r0v == 0) break;
         alpha = rho / r0v;
+#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
         for (Label i = 0; i < n; ++i) s[i] = r[i] - alpha * v[i];
         ++perf.iterations;
         perf.finalResidual = sumMagnitude(s) / norm;
         if (perf.iterations >= settings.minIterations && converged(perf, settings)) {
+#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
             for (Label i = 0; i < n; ++i) x[i] += alpha * y[i];
             break;
         }
@@ -256,6 +284,7 @@ SolverPerformance biConjugateGradientStabilised(const CsrMatrix& A, ScalarList& 
         A.multiply(zs, t);
         const Scalar tt = dot(t, t);
         omega = tt > 0 ? dot(t, s) / tt : 0;
+#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
         for (Label i = 0; i < n; ++i) {
             x[i] += alpha * y[i] + omega * zs[i];
             r[i] = s[i] - omega * t[i];
@@ -277,7 +306,7 @@ SolverPerformance symmetricGaussSeidel(const CsrMatrix& A, ScalarList& x, const 
     ScalarList Ax(n), r(n);
     A.multiply(x, Ax);
     const Scalar norm = normFactor(A, x, b, Ax);
-    for (Label i = 0; i < n; ++i) r[i] = b[i] - Ax[i];
+    difference(b, Ax, r);
     perf.initialResidual = perf.finalResidual = sumMagnitude(r) / norm;
     auto sweep = [&](Label i) {
         Scalar s = b[i];
@@ -290,7 +319,7 @@ SolverPerformance symmetricGaussSeidel(const CsrMatrix& A, ScalarList& x, const 
         for (Label i = n - 1; i >= 0; --i) sweep(i);
         ++perf.iterations;
         A.multiply(x, Ax);
-        for (Label i = 0; i < n; ++i) r[i] = b[i] - Ax[i];
+        difference(b, Ax, r);
         perf.finalResidual = sumMagnitude(r) / norm;
     }
     perf.converged = converged(perf, settings);
@@ -299,10 +328,64 @@ SolverPerformance symmetricGaussSeidel(const CsrMatrix& A, ScalarList& x, const 
 
 }  // namespace
 
-SolverPerformance solveLinearSystem(const CsrMatrix& A, ScalarList& x, const ScalarList& b,
-                                    const LinearSolverSettings& settings)
+LinearSolverWorkspace::LinearSolverWorkspace() = default;
+LinearSolverWorkspace::~LinearSolverWorkspace() = default;
+LinearSolverWorkspace::LinearSolverWorkspace(const LinearSolverWorkspace&) {}
+
+LinearSolverWorkspace& LinearSolverWorkspace::operator=(const LinearSolverWorkspace& other)
 {
-    if (settings.method == "PCG") return preconditionedConjugateGradient(A, x, b, settings);
+    if (this == &other) return *this;
+    addressing_ = LduAddressing();
+    owner_ = neighbour_ = nullptr;
+    matrix_ = CsrMatrix();
+    multigrid_.reset();
+    multigridMatrix_ = nullptr;
+    multigridCoefficients_ = CsrMatrix();
+    return *this;
+}
+
+CsrMatrix& LinearSolverWorkspace::matrix(Label nCells, const LabelList& owner,
+                                         const LabelList& neighbour, const ScalarList& diag,
+                                         const ScalarList& upper, const ScalarList& lower)
+{
+    if (addressing_.nCells != nCells || owner_ != owner.data() ||
+        neighbour_ != neighbour.data() ||
+        addressing_.entryFace.size() != 2 * neighbour.size()) {
+        addressing_ = LduAddressing(nCells, owner, neighbour);
+        owner_ = owner.data();
+        neighbour_ = neighbour.data();
+        matrix_ = CsrMatrix();
+    }
+    addressing_.fill(diag, upper, lower, matrix_);
+    return matrix_;
+}
+
+const AggregationMultigrid& LinearSolverWorkspace::multigrid(const CsrMatrix& A)
+{
+    const CsrMatrix& built = multigridCoefficients_;
+    const bool same = multigrid_ && multigridMatrix_ == &A && built.n == A.n &&
+                      built.rowStart == A.rowStart && built.column == A.column &&
+                      built.diagonal == A.diagonal && built.value == A.value;
+    if (!same) {
+        multigrid_ = std::make_unique<AggregationMultigrid>(A);
+        multigridMatrix_ = &A;
+        multigridCoefficients_.n = A.n;
+        multigridCoefficients_.rowStart = A.rowStart;
+        multigridCoefficients_.column = A.column;
+        multigridCoefficients_.diagonal = A.diagonal;
+        multigridCoefficients_.value = A.value;
+        ++multigridBuilds_;
+    }
+    return *multigrid_;
+}
+
+SolverPerformance solveLinearSystem(const CsrMatrix& A, ScalarList& x, const ScalarList& b,
+                                    const LinearSolverSettings& settings,
+                                    LinearSolverWorkspace* workspace)
+{
+    if (settings.method == "PCG") {
+        return preconditionedConjugateGradient(A, x, b, settings, workspace);
+    }
     if (settings.method == "PBiCGStab") return biConjugateGradientStabilised(A, x, b, settings);
     if (settings.method == "symGaussSeidel") return symmetricGaussSeidel(A, x, b, settings);
     throw std::invalid_argument("unknown linear solver '" + settings.method +

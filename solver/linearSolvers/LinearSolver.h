@@ -2,6 +2,7 @@
 // Sparse linear solvers for the matrices of FvMatrix, in compressed-row form so rows can
 // be processed in parallel and swept in order.
 
+#include <memory>
 #include <string>
 
 #include "solver/core/Types.h"
@@ -48,7 +49,47 @@ struct LduAddressing {
               CsrMatrix& matrix) const;
 };
 
+class AggregationMultigrid;
+
+// What repeated solves of one equation on one mesh can share: the CSR addressing of the
+// LDU matrix, the CSR matrix itself, and the multigrid preconditioner, which is rebuilt
+// only when the coefficients differ from those it was built for. The pressure matrix of a
+// PIMPLE step is the same in all its correctors (A⁻¹ is fixed for the step), so its
+// hierarchy is built once a step instead of once a solve. Results are bit for bit those
+// of solves without a workspace. One workspace serves one solve at a time; a copy starts
+// empty.
+class LinearSolverWorkspace {
+public:
+    LinearSolverWorkspace();
+    ~LinearSolverWorkspace();
+    LinearSolverWorkspace(const LinearSolverWorkspace&);
+    LinearSolverWorkspace& operator=(const LinearSolverWorkspace&);
+
+    // The CSR form of the LDU matrix (one upper and one lower coefficient per internal
+    // face); the addressing is built on the first call for these owner/neighbour lists.
+    CsrMatrix& matrix(Label nCells, const LabelList& owner, const LabelList& neighbour,
+                      const ScalarList& diag, const ScalarList& upper, const ScalarList& lower);
+    // A multigrid hierarchy for A, kept while A's structure and coefficients stay the
+    // same. A must stay alive and unchanged while the hierarchy is used.
+    const AggregationMultigrid& multigrid(const CsrMatrix& A);
+    // How many hierarchies have been built (a measure of the reuse).
+    int multigridBuilds() const { return multigridBuilds_; }
+
+private:
+    LduAddressing addressing_;
+    const Label* owner_ = nullptr;
+    const Label* neighbour_ = nullptr;
+    CsrMatrix matrix_;
+    std::unique_ptr<AggregationMultigrid> multigrid_;
+    const CsrMatrix* multigridMatrix_ = nullptr;
+    CsrMatrix multigridCoefficients_;  // a copy of the matrix the hierarchy was built for
+    int multigridBuilds_ = 0;
+};
+
+// Solves A x = b from the initial x. A workspace (optional) lends its multigrid hierarchy
+// to PCG with the GAMG preconditioner.
 SolverPerformance solveLinearSystem(const CsrMatrix& A, ScalarList& x, const ScalarList& b,
-                                    const LinearSolverSettings& settings);
+                                    const LinearSolverSettings& settings,
+                                    LinearSolverWorkspace* workspace = nullptr);
 
 }  // namespace keelson

@@ -86,8 +86,34 @@ PolyMesh::PolyMesh(VectorList points, std::vector<Face> faces, LabelList owner,
     for (Label c : owner_) nCells_ = std::max(nCells_, c + 1);
     for (Label c : neighbour_) nCells_ = std::max(nCells_, c + 1);
     checkTopology();
+    buildCellFaceAddressing();
     computeGeometry();
     computeSolutionDirections();
+}
+
+void PolyMesh::buildCellFaceAddressing()
+{
+    LabelList& start = cellFaceAddressing_.start;
+    LabelList& entries = cellFaceAddressing_.entries;
+    std::vector<char> empty(faces_.size(), 0);
+    for (const Patch& p : patches_) {
+        if (p.type != PatchType::Empty) continue;
+        std::fill(empty.begin() + p.start, empty.begin() + p.start + p.size, 1);
+    }
+    start.assign(static_cast<std::size_t>(nCells_) + 1, 0);
+    for (Label f = 0; f < nFaces(); ++f) {
+        if (!empty[f]) ++start[owner_[f] + 1];
+    }
+    for (Label f = 0; f < nInternalFaces(); ++f) ++start[neighbour_[f] + 1];
+    for (Label c = 0; c < nCells_; ++c) start[c + 1] += start[c];
+    entries.resize(start[nCells_]);
+    // Visiting the faces in ascending order fills every row in ascending order.
+    LabelList next(start.begin(), start.end() - 1);
+    for (Label f = 0; f < nFaces(); ++f) {
+        if (empty[f]) continue;
+        entries[next[owner_[f]]++] = f;
+        if (f < nInternalFaces()) entries[next[neighbour_[f]]++] = ~f;
+    }
 }
 
 void PolyMesh::checkTopology() const

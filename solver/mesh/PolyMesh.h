@@ -26,6 +26,17 @@ enum class PatchType {
 const char* toString(PatchType type);
 std::optional<PatchType> patchTypeFromString(const std::string& name);
 
+// The faces of every cell in compressed rows (cell c's entries are start[c] ... start[c+1]),
+// ascending, without the faces of empty patches. An entry is f where the cell owns face f
+// and ~f (= -f - 1) where it is the face's neighbour. Ascending is the order in which a loop
+// over the faces (internal, then patch by patch) reaches a cell, so a sum gathered cell by
+// cell over these entries adds its terms in the order of the face loop that scatters them:
+// the same result to the last bit, and cells can be gathered in parallel.
+struct CellFaceAddressing {
+    LabelList start;    // nCells + 1 offsets
+    LabelList entries;  // f (owner side) or ~f (neighbour side)
+};
+
 struct Patch {
     std::string name;
     PatchType type = PatchType::Patch;
@@ -63,6 +74,9 @@ public:
     const std::vector<LabelList>& cellFaces() const;
     // Cells around each point (lazily built).
     const std::vector<LabelList>& pointCells() const;
+    // Faces of each cell for gathers (built with the topology, so safe to share between
+    // threads).
+    const CellFaceAddressing& cellFaceAddressing() const { return cellFaceAddressing_; }
 
     // Geometry
     const VectorList& faceCentres() const { return faceCentres_; }
@@ -93,6 +107,7 @@ public:
 
 private:
     void checkTopology() const;
+    void buildCellFaceAddressing();
     void computeGeometry();
     void computeSolutionDirections();
 
@@ -114,6 +129,7 @@ private:
     int nSolvedDimensions_ = 3;
     Vec3 solutionDirections_ = Vec3::Ones();
 
+    CellFaceAddressing cellFaceAddressing_;
     mutable std::vector<LabelList> cellFaces_;
     mutable std::vector<LabelList> pointCells_;
 };

@@ -6,6 +6,7 @@
 
 #include "solver/finiteVolume/Gradient.h"
 #include "solver/finiteVolume/ImplicitOperators.h"
+#include "solver/mesh/CellFaceGather.h"
 #include "solver/twoPhase/MulesLimiter.h"
 
 namespace keelson {
@@ -20,7 +21,9 @@ ScalarList interfaceNormalFlux(const VolScalarField& alpha)
     const Scalar deltaN = 1e-8 / std::cbrt(meanVolume);
     ScalarList nHatFlux(mesh.nFaces(), 0.0);
     const auto& S = mesh.faceAreas();
-    for (Label f = 0; f < mesh.nFaces(); ++f) {
+    const Label nFaces = mesh.nFaces();
+#pragma omp parallel for schedule(static) if (nFaces > kMinParallelLoop)
+    for (Label f = 0; f < nFaces; ++f) {
         nHatFlux[f] = gradAlphaFaces[f].dot(S[f]) / (gradAlphaFaces[f].norm() + deltaN);
     }
     return nHatFlux;
@@ -52,11 +55,11 @@ ScalarList implicitUpwindPredictor(VolScalarField& alpha, const ScalarList& alph
     const auto& nei = mesh.neighbour();
     const auto& a = alpha.internal();
     ScalarList flux(mesh.nFaces(), 0.0);
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
-        flux[f] = phi[f] * (phi[f] >= 0 ? a[own[f]] : a[nei[f]]);
-    }
-    for (Label f = mesh.nInternalFaces(); f < mesh.nFaces(); ++f) {
-        flux[f] = phi[f] * alpha.boundaryValue(f);
+    const Label nInternal = mesh.nInternalFaces(), nFaces = mesh.nFaces();
+#pragma omp parallel for schedule(static) if (nFaces > kMinParallelLoop)
+    for (Label f = 0; f < nFaces; ++f) {
+        flux[f] = f < nInternal ? phi[f] * (phi[f] >= 0 ? a[own[f]] : a[nei[f]])
+                                : phi[f] * alpha.boundaryValue(f);
     }
     return flux;
 }
@@ -67,11 +70,13 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
 {
     const PolyMesh& mesh = alpha.mesh();
     const Label nInternal = mesh.nInternalFaces();
+    const Label nFaces = mesh.nFaces();
+    const bool parallel = nFaces > kMinParallelLoop;
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
     const auto& magS = mesh.faceAreaMagnitudes();
 
-    ScalarList alphaFlux(mesh.nFaces(), 0.0);
+    ScalarList alphaFlux(nFaces, 0.0);
     ScalarList implicitFlux;
     if (settings.semiImplicit) {
         implicitFlux = implicitUpwindPredictor(alpha, alphaStart, phi, dt, settings, oldVolumes);
@@ -84,10 +89,12 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
         const ScalarList nHatFlux = interfaceNormalFlux(alpha);
 
         Scalar maxPhic = 0;
-        for (Label f = 0; f < mesh.nFaces(); ++f) {
+#pragma omp parallel for schedule(static) reduction(max : maxPhic) if (parallel)
+        for (Label f = 0; f < nFaces; ++f) {
             if (magS[f] > 0) maxPhic = std::max(maxPhic, std::abs(phi[f]) / magS[f]);
         }
-        ScalarList lowFlux(mesh.nFaces()), antidiffusive(mesh.nFaces(), 0.0);
+        ScalarList lowFlux(nFaces), antidiffusive(nFaces, 0.0);
+#pragma omp parallel for schedule(static) if (parallel)
         for (Label f = 0; f < nInternal; ++f) {
             const Scalar phic = std::min(settings.cAlpha * std::abs(phi[f]) / magS[f], maxPhic);
             const Scalar phir = phic * nHatFlux[f];
@@ -102,6 +109,7 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
         for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
             const Patch& patch = mesh.patches()[pi];
             const auto& coeffs = alpha.coefficients(static_cast<Label>(pi));
+#pragma omp parallel for schedule(static) if (patch.size > kMinParallelLoop)
             for (Label i = 0; i < patch.size; ++i) {
                 const Label f = patch.start + i;
                 const Scalar alphaBoundaryStart =
@@ -113,14 +121,16 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
         if (settings.semiImplicit) {
             // The low-order flux is the implicit predictor's; its update from alphaStart is
             // the (bounded) predictor itself.
-            for (Label f = 0; f < mesh.nFaces(); ++f) {
+#pragma omp parallel for schedule(static) if (parallel)
+            for (Label f = 0; f < nFaces; ++f) {
                 antidiffusive[f] += lowFlux[f] - implicitFlux[f];
                 lowFlux[f] = implicitFlux[f];
             }
         }
         const ScalarList lambda = mulesLimiter(mesh, alphaStart, lowFlux, antidiffusive, dt,
                                                MulesBounds{0.0, 1.0}, settings.nLimiterIter, oldVolumes);
-        for (Label f = 0; f < mesh.nFaces(); ++f) {
+#pragma omp parallel for schedule(static) if (parallel)
+        for (Label f = 0; f < nFaces; ++f) {
             alphaFlux[f] = lowFlux[f] + lambda[f] * antidiffusive[f];
         }
         // α = (α⁰ V⁰ − Δt Σ ±φ_α) / V, restarting from the start of the step each
@@ -128,7 +138,9 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
         const ScalarList divFlux = divergence(mesh, alphaFlux);
         const auto& V = mesh.cellVolumes();
         auto& x = alpha.internal();
-        for (Label c = 0; c < mesh.nCells(); ++c) {
+        const Label nCells = mesh.nCells();
+#pragma omp parallel for schedule(static) if (nCells > kMinParallelLoop)
+        for (Label c = 0; c < nCells; ++c) {
             const Scalar volumeRatio = oldVolumes ? (*oldVolumes)[c] / V[c] : 1.0;
             x[c] = alphaStart[c] * volumeRatio - dt * divFlux[c];
         }
@@ -155,7 +167,9 @@ ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const
     ScalarList start = alphaOld;
     for (int s = 0; s < nSub; ++s) {
         const ScalarList flux = mulesStep(alpha, start, phi, dt, settings, nullptr);
-        for (std::size_t f = 0; f < total.size(); ++f) total[f] += flux[f] / nSub;
+        const auto n = static_cast<Label>(total.size());
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
+        for (Label f = 0; f < n; ++f) total[f] += flux[f] / nSub;
         start = alpha.internal();
     }
     return total;

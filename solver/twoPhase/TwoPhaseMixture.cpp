@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "solver/mesh/CellFaceGather.h"
+
 namespace keelson {
 
 TwoPhaseMixture::TwoPhaseMixture(FluidProperties water, FluidProperties air, Scalar surfaceTension)
@@ -33,14 +35,18 @@ Scalar TwoPhaseMixture::dynamicViscosity(Scalar alpha) const
 ScalarList TwoPhaseMixture::density(const ScalarList& alpha) const
 {
     ScalarList r(alpha.size());
-    for (std::size_t i = 0; i < alpha.size(); ++i) r[i] = density(alpha[i]);
+    const auto n = static_cast<Label>(alpha.size());
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
+    for (Label i = 0; i < n; ++i) r[i] = density(alpha[i]);
     return r;
 }
 
 ScalarList TwoPhaseMixture::dynamicViscosity(const ScalarList& alpha) const
 {
     ScalarList r(alpha.size());
-    for (std::size_t i = 0; i < alpha.size(); ++i) r[i] = dynamicViscosity(alpha[i]);
+    const auto n = static_cast<Label>(alpha.size());
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
+    for (Label i = 0; i < n; ++i) r[i] = dynamicViscosity(alpha[i]);
     return r;
 }
 

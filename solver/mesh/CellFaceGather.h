@@ -1,0 +1,65 @@
+#pragma once
+// Face-to-cell sums as gathers, so that cells can be processed by several threads at once.
+//
+// A face loop that scatters (sum[owner] += F_f, sum[neighbour] -= F_f) cannot run in
+// parallel: two faces of one cell would write to it at the same time. A gather lets each
+// cell add up the terms of its own faces instead; visiting them in ascending order
+// (PolyMesh::cellFaceAddressing) adds every cell's terms in the order of the face loop,
+// so the sums are the same to the last bit as the serial scatter's, for any number of
+// threads. Faces of empty patches are not visited (they take no part in the
+// discretisation).
+
+#include "solver/mesh/PolyMesh.h"
+
+namespace keelson {
+
+// Loops shorter than this run on one thread: below it, waking the team costs more than
+// the loop (a few microseconds against ~1 ns a cell).
+constexpr Label kMinParallelLoop = 4096;
+
+// Calls onOwner(f) for every face f cell c owns and onNeighbour(f) for every internal face
+// it neighbours, in ascending face order.
+template <class OnOwner, class OnNeighbour>
+inline void forEachCellFace(const CellFaceAddressing& cellFaces, Label c, OnOwner&& onOwner,
+                            OnNeighbour&& onNeighbour)
+{
+    for (Label k = cellFaces.start[c]; k < cellFaces.start[c + 1]; ++k) {
+        const Label entry = cellFaces.entries[k];
+        if (entry >= 0) {
+            onOwner(entry);
+        } else {
+            onNeighbour(~entry);
+        }
+    }
+}
+
+// Σ_f ±term(f) over the faces of cell c (+ where it owns the face, − where it is the
+// neighbour), starting from `sum`.
+template <class T, class Term>
+inline T gatherSigned(const CellFaceAddressing& cellFaces, Label c, T sum, Term&& term)
+{
+    forEachCellFace(
+        cellFaces, c, [&](Label f) { sum += term(f); }, [&](Label f) { sum -= term(f); });
+    return sum;
+}
+
+// body(i) for i = 0 ... n − 1, shared out among the threads (body must not throw).
+template <class Body>
+void parallelFor(Label n, Body&& body)
+{
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
+    for (Label i = 0; i < n; ++i) body(i);
+}
+
+// One value per cell from cellValue(c), the cells shared out among the threads.
+template <class T, class CellValue>
+std::vector<T> forEachCell(const PolyMesh& mesh, CellValue&& cellValue)
+{
+    std::vector<T> result(mesh.nCells());
+    const Label n = mesh.nCells();
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
+    for (Label c = 0; c < n; ++c) result[c] = cellValue(c);
+    return result;
+}
+
+}  // namespace keelson
