@@ -1,5 +1,5 @@
 #pragma once
-// Runs resources/cases/floatingSphereWedge/ cases in process (io's CaseRun, as keelson-batch
+// Runs resources/cases/floatingSphereWedge/floatingSphereWedge.json in process (io's CaseRun, as keelson-batch
 // runs them) and records the sphere's heave, for the floating-sphere checks of issue 6.
 #include <algorithm>
 #include <cmath>
@@ -22,12 +22,6 @@ struct HeaveHistory {
     long cells = 0;
 };
 
-inline std::filesystem::path floatingSphereWedgeCase(const std::string& name)
-{
-    return std::filesystem::path(KEELSON_SOURCE_DIR) / "resources" / "cases" /
-           "floatingSphereWedge" / (name + ".json");
-}
-
 // The case's mesh made coarser (the tangential, radial and wall cell counts halved), the
 // small version that CI affords.
 inline void halveTheCells(nlohmann::json& document)
@@ -39,12 +33,20 @@ inline void halveTheCells(nlohmann::json& document)
     for (auto& wall : mesh["walls"]) wall["cells"] = wall["cells"].get<int>() / 2;
 }
 
+// The case released at its draft instead of above it: centre (and centre of mass) on the
+// still waterline, which the mesh is generated around.
+inline void releaseAtDraft(nlohmann::json& document)
+{
+    document["mesh"]["centreHeight"] = 0.0;
+    document["motion"]["centreOfMass"] = nlohmann::json::array({0.0, 0.0, 0.0});
+}
+
 // `edit` may change the loaded case (end time, mesh) before it is set up.
 template <class Edit>
-HeaveHistory runFloatingSphereWedge(const std::string& name, const std::string& scratch,
-                                    Edit edit)
+HeaveHistory runFloatingSphereWedge(const std::string& scratch, Edit edit)
 {
-    const std::filesystem::path file = floatingSphereWedgeCase(name);
+    const std::filesystem::path file = std::filesystem::path(KEELSON_SOURCE_DIR) / "resources" /
+                                       "cases" / "floatingSphereWedge" / "floatingSphereWedge.json";
     nlohmann::json document = loadCase(file);
     edit(document);
     CaseRunOptions options;

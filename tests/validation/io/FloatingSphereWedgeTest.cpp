@@ -1,4 +1,4 @@
-// Floating sphere on the axisymmetric wedge (issue 6, validation): the cases
+// Floating sphere on the axisymmetric wedge (issue 6, validation): the case
 // resources/cases/floatingSphereWedge (4,080 cells; the sphere's radiated waves damped from
 // 10 R to the tank wall at 30 R). Released 0.2 R above its floating position it must settle
 // at the half-submerged draft within 1 % of R, with a heave period in the range of
@@ -17,7 +17,7 @@ using namespace keelson;
 TEST(FloatingSphereWedge, ReleasedAboveItsDraftItSettlesHalfSubmerged)
 {
     const test::HeaveHistory h = test::runFloatingSphereWedge(
-        "floatingSphereWedge", "FloatingSphereWedge-released-above", [](nlohmann::json&) {});
+        "FloatingSphereWedge-released-above", [](nlohmann::json&) {});
     const std::vector<Scalar> crossings = test::downwardCrossings(h);
     ASSERT_GE(crossings.size(), 2u);
     // The first oscillation's period: T_n = 2π √((2/3) R (1 + a)/g) with a = A33/M between
@@ -37,7 +37,10 @@ TEST(FloatingSphereWedge, ReleasedAboveItsDraftItSettlesHalfSubmerged)
 TEST(FloatingSphereWedge, ReleasedAtItsDraftItStaysThereFor2s)
 {
     const test::HeaveHistory h = test::runFloatingSphereWedge(
-        "floatingSphereWedgeAtDraft", "FloatingSphereWedge-at-draft", [](nlohmann::json&) {});
+        "FloatingSphereWedge-at-draft", [](nlohmann::json& d) {
+            test::releaseAtDraft(d);
+            d["solver"]["endTime"] = 2.0;  // the issue's 2 s
+        });
     const Scalar worst = test::largestDeparture(h);
     std::printf("%ld cells: released at its draft, within %.3f %% of R for %.2f s\n", h.cells,
                 100 * worst / h.radius, h.time.back());

@@ -13,7 +13,7 @@ using namespace keelson;
 TEST(FloatingSphereWedgeShort, FirstHeavePeriodLiesInTheTheorysRange)
 {
     const test::HeaveHistory h = test::runFloatingSphereWedge(
-        "floatingSphereWedge", "FloatingSphereWedgeShort-period", [](nlohmann::json& d) {
+        "FloatingSphereWedgeShort-period", [](nlohmann::json& d) {
             test::halveTheCells(d);
             d["solver"]["endTime"] = 0.85;  // two downward crossings, at 0.16 and 0.80 s
         });
@@ -32,7 +32,8 @@ TEST(FloatingSphereWedgeShort, FirstHeavePeriodLiesInTheTheorysRange)
 TEST(FloatingSphereWedgeShort, ReleasedAtItsDraftItStaysThere)
 {
     const test::HeaveHistory h = test::runFloatingSphereWedge(
-        "floatingSphereWedgeAtDraft", "FloatingSphereWedgeShort-draft", [](nlohmann::json& d) {
+        "FloatingSphereWedgeShort-draft", [](nlohmann::json& d) {
+            test::releaseAtDraft(d);
             test::halveTheCells(d);
             d["solver"]["endTime"] = 0.5;
         });
