@@ -83,6 +83,13 @@ MeshMotionSettings meshMotionSettings(const json& spec, const std::vector<std::s
     }
     s.innerDistance = spec.value("innerDistance", 0.0);
     s.outerDistance = spec.value("outerDistance", 0.0);
+    if (spec.contains("innerRegionAxis")) {
+        const auto axis = spec.at("innerRegionAxis").get<std::vector<Scalar>>();
+        s.innerRegionAxis = Vec3(axis.at(0), axis.at(1), axis.at(2));
+        if (s.innerRegionAxis.norm() == 0) {
+            motionError(file, "/meshMotion/innerRegionAxis", "the axis must not be zero");
+        }
+    }
     return s;
 }
 

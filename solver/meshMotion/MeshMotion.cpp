@@ -29,6 +29,7 @@ void validateSettings(const MeshMotionSettings& s)
                  std::to_string(s.innerDistance) + " and " + std::to_string(s.outerDistance) +
                  " m)");
         }
+        if (!s.innerRegionAxis.allFinite()) fail("innerRegionAxis is not finite");
         if (!(s.innerDistance < s.outerDistance)) {
             fail("innerDistance " + std::to_string(s.innerDistance) +
                  " m must be less than outerDistance " + std::to_string(s.outerDistance) +
@@ -129,13 +130,27 @@ MeshMotion::MeshMotion(const PolyMesh& referenceMesh, MeshMotionSettings setting
             settings_.maxSolverIterations);
     } else if (settings_.mode == Mode::InnerRegion) {
         const PatchDistance body(mesh_, boundary_.movingPatches);
+        const bool alongAxis = settings_.innerRegionAxis.squaredNorm() > 0;
+        const Vec3 axis = alongAxis ? settings_.innerRegionAxis.normalized() : Vec3::Zero();
+        // The band of heights (along the axis) the body's points span.
+        Scalar bodyLow = std::numeric_limits<Scalar>::max(), bodyHigh = -bodyLow;
+        for (Label p = 0; p < mesh_.nPoints(); ++p) {
+            if (boundary_.role[p] != PointMotionRole::Moving) continue;
+            bodyLow = std::min(bodyLow, axis.dot(referencePoints_[p]));
+            bodyHigh = std::max(bodyHigh, axis.dot(referencePoints_[p]));
+        }
+        auto distanceFromBody = [&](const Vec3& x) {
+            if (!alongAxis) return body.distance(x);
+            const Scalar h = axis.dot(x);
+            return std::max({Scalar(0), h - bodyHigh, bodyLow - h});
+        };
         rigidFractions_.resize(mesh_.nPoints());
         Label nearestFixedPoint = -1;
         Scalar nearestFixedDistance = std::numeric_limits<Scalar>::max();
         for (Label p = 0; p < mesh_.nPoints(); ++p) {
             const PointMotionRole role = boundary_.role[p];
             const Scalar r =
-                role == PointMotionRole::Moving ? 0 : body.distance(referencePoints_[p]);
+                role == PointMotionRole::Moving ? 0 : distanceFromBody(referencePoints_[p]);
             if (role == PointMotionRole::Fixed && r < nearestFixedDistance) {
                 nearestFixedDistance = r;
                 nearestFixedPoint = p;
@@ -149,8 +164,9 @@ MeshMotion::MeshMotion(const PolyMesh& referenceMesh, MeshMotionSettings setting
             std::ostringstream message;
             message << "mesh motion settings: fixed patch '"
                     << mesh_.patches()[fixedPatchOf(mesh_, boundary_, nearestFixedPoint)].name
-                    << "' comes within " << nearestFixedDistance
-                    << " m of the moving patches (point " << nearestFixedPoint
+                    << "' comes within " << nearestFixedDistance << " m of the moving patches"
+                    << (alongAxis ? " along innerRegionAxis" : "") << " (point "
+                    << nearestFixedPoint
                     << "), inside outerDistance " << settings_.outerDistance
                     << " m; fixed points must lie beyond outerDistance (reduce it, or name the "
                        "patch a slip patch)";

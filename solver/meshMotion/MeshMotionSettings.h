@@ -8,7 +8,13 @@
 //  - SolidBody: every point moves with the body (the whole domain is carried along).
 //  - InnerRegion: points within innerDistance of the moving patches move rigidly, points
 //    beyond outerDistance stay put, and in between the rigid transform is applied by a
-//    fraction that falls smoothly from 1 to 0 with the distance (BodyPose.h).
+//    fraction that falls smoothly from 1 to 0 with the distance (BodyPose.h). With an
+//    innerRegionAxis the distance is measured along that axis only, from the band of
+//    heights the body spans: the whole layer of the mesh level with the body moves with it
+//    and the layers above and below stretch. A body that heaves along the axis then moves
+//    every column of a tank alike, so no cell is sheared and a level free surface stays
+//    level in the cells it crosses (the water entry: a sheared far field made interface
+//    currents).
 //
 // Boundaries: patches named in movingPatches follow the body; patches named in
 // slipPatches and every empty patch (front and back of a 2D mesh) let their points slide
@@ -45,6 +51,9 @@ struct MeshMotionSettings {
     // InnerRegion only [m]: 0 <= innerDistance < outerDistance.
     Scalar innerDistance = 0;
     Scalar outerDistance = 0;
+    // InnerRegion only: zero for the distance to the body's faces, else the direction along
+    // which the distance is measured (normalised when used).
+    Vec3 innerRegionAxis = Vec3::Zero();
 
     // Quality watch: the motion is refused if a cell's volume falls below this fraction of
     // its reference volume, or a tetrahedron of its decomposition is not positive.

@@ -81,6 +81,23 @@ class VtuFile:
     def time_value(self):
         return self._array('FieldData', 'TimeValue')[0]
 
+    def cell_points(self):
+        """Per cell the coordinates of its points, [(x, y, z), ...], any cell type."""
+        points = self._array('Points', 'Points')
+        connectivity = self._array('Cells', 'connectivity')
+        offsets = self._array('Cells', 'offsets')
+        cells, start = [], 0
+        for end in offsets:
+            cells.append([(points[3 * i], points[3 * i + 1], points[3 * i + 2])
+                          for i in connectivity[start:end]])
+            start = end
+        return cells
+
+    def cell_vectors(self, name):
+        """A three-component cell array as [(x, y, z), ...]."""
+        values = self._array('CellData', name)
+        return [tuple(values[3 * i:3 * i + 3]) for i in range(len(values) // 3)]
+
     def cell_point_means(self):
         """Per cell the mean of its points: for a hexahedron (the only cell type checked
         here) its centre when it is a box."""

@@ -1,7 +1,9 @@
 // Mesh motion (issue 6, item 4): settings, solid-body and inner-region modes, the quality
 // watch and the geometric helpers (pose blend, distance to the body).
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <map>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -22,6 +24,16 @@ constexpr Scalar degree = std::numbers::pi / 180;
 Tensor3 rotationAbout(const Vec3& axis, Scalar angle)
 {
     return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+}
+
+// The unit body in a 6 m box of 0.25 m cells.
+PolyMesh sixMetreBoxAroundBody()
+{
+    BoxAroundBody box;
+    box.outerLo = Vec3(-3, -3, -3);
+    box.outerHi = Vec3(3, 3, 3);
+    box.cellSize = 0.25;
+    return boxAroundBodyMesh(box);
 }
 
 MeshMotionSettings settingsFor(MeshMotionSettings::Mode mode)
@@ -211,11 +223,7 @@ TEST(MeshMotionSolidBody, ReproducesTheRigidTransformAndConservesSpace)
 
 TEST(MeshMotionInnerRegion, RigidInsideFixedOutsideAndValidAt30Degrees)
 {
-    BoxAroundBody box;
-    box.outerLo = Vec3(-3, -3, -3);
-    box.outerHi = Vec3(3, 3, 3);
-    box.cellSize = 0.25;
-    const PolyMesh mesh = boxAroundBodyMesh(box);
+    const PolyMesh mesh = sixMetreBoxAroundBody();
     MeshMotionSettings s = settingsFor(MeshMotionSettings::Mode::InnerRegion);
     s.innerDistance = 0.3;
     s.outerDistance = 2.0;
@@ -268,6 +276,69 @@ TEST(MeshMotionInnerRegion, TwoDimensionalRotationKeepsTheLayersAndThePlane)
     }
     EXPECT_GT(moved.quality.minTetVolumeFraction, 0);
     std::printf("2D inner region, 30 deg: %s\n", moved.quality.summary().c_str());
+}
+
+TEST(MeshMotionInnerRegion, AlongAnAxisEveryColumnMovesAlikeUnderAHeave)
+{
+    // A body heaving in a tank with the mesh moved in layers (innerRegionAxis): a point's
+    // displacement depends on its height alone, so the columns of cells move alike, no
+    // face turns, and a level surface crossing the cells stays level in them (the water
+    // entry's case, tests/validation/WaterEntry).
+    const PolyMesh mesh = sixMetreBoxAroundBody();
+    MeshMotionSettings s = settingsFor(MeshMotionSettings::Mode::InnerRegion);
+    s.innerRegionAxis = Vec3(0, 0, 2);  // any length: the direction is what counts
+    s.slipPatches = {"xMin", "xMax", "yMin", "yMax"};
+    s.innerDistance = 0.3;
+    s.outerDistance = 2.4;  // the fixed top and bottom lie 2.5 m beyond the body's heights
+    const MeshMotion motion(mesh, s);
+    const Vec3 heave(0, 0, 0.4);
+    const MeshMotionResult moved = motion.pointsFor(Tensor3::Identity(), Vec3::Zero(), heave);
+
+    std::map<Scalar, Scalar> displacementAtHeight;
+    Label nRigid = 0, nFixed = 0;
+    for (Label p = 0; p < mesh.nPoints(); ++p) {
+        const Vec3& x = mesh.points()[p];
+        const Vec3 d = moved.points[p] - x;
+        // Round-off of the blended identity rotation: a few ulps of 3 m coordinates.
+        EXPECT_NEAR(d.x(), 0, 1e-14) << "point " << p;
+        EXPECT_NEAR(d.y(), 0, 1e-14) << "point " << p;
+        // The same height, the same displacement, to the bit (one fraction per height).
+        const auto [it, first] = displacementAtHeight.emplace(x.z(), d.z());
+        if (!first) {
+            EXPECT_EQ(d.z(), it->second) << "point " << p << " at z = " << x.z();
+        }
+        const Scalar beyond = std::max({0.0, x.z() - 0.5, -0.5 - x.z()});
+        if (beyond <= s.innerDistance) {
+            ++nRigid;
+            EXPECT_NEAR(d.z(), heave.z(), 1e-14) << "point " << p;
+        } else if (beyond >= s.outerDistance) {
+            ++nFixed;
+            EXPECT_EQ(d.z(), 0) << "point " << p;
+        } else {
+            // The cosine blend of innerRegionFraction, by the height alone.
+            EXPECT_NEAR(d.z(),
+                        heave.z() * innerRegionFraction(beyond, s.innerDistance, s.outerDistance),
+                        1e-14)
+                << "point " << p;
+        }
+    }
+    std::printf("inner region along z: %zu heights, %d rigid points, %d fixed; %s\n",
+                displacementAtHeight.size(), nRigid, nFixed, moved.quality.summary().c_str());
+    EXPECT_GT(nRigid, 500);   // the layer level with the body, out to the side walls
+    EXPECT_GT(nFixed, 100);   // the top and bottom
+    EXPECT_GT(moved.quality.minTetVolumeFraction, 0);
+    EXPECT_LT(moved.quality.maxNonOrthogonality, 1e-6);  // [deg]: no face turned
+
+    // Fixed points inside the blend are refused, the distance measured along the axis.
+    s.outerDistance = 2.6;
+    const std::string message = invalidArgumentMessage([&] { MeshMotion(mesh, s); });
+    EXPECT_NE(message.find("within 2.5 m of the moving patches along innerRegionAxis"),
+              std::string::npos)
+        << message;
+    s.outerDistance = 2.4;
+    s.innerRegionAxis = Vec3(0, 0, std::nan(""));
+    EXPECT_NE(invalidArgumentMessage([&] { MeshMotion(mesh, s); }).find("innerRegionAxis"),
+              std::string::npos);
 }
 
 TEST(MeshMotionQualityWatch, FoldedCellIsRefusedWithItsLocation)

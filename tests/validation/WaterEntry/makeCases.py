@@ -15,12 +15,17 @@ rises to 3 1/s, the angular frequency of the longest waves the impact sends out 
 sloshing periods of 2-3 s), over 5 m, about half their length and many lengths of the
 sphere's own heave waves (0.55 m at 0.6 s); solver/sources/WaveDamping.h says why.
 
-The sphere travels 1.1 m to its floating position and about 0.4 m more when it plunges,
-so the mesh follows it by the point-displacement Laplacian with the 1/r^2 diffusivity:
-around a 3D body that diffusivity makes the displacement fall off linearly with the
-distance (d'' = 0 for div(r^-2 grad d) = 0 in spherical symmetry), where the uniform one
-gives the potential's R/r fall-off that crushes the first cells under the sphere after a
-few centimetres (measured: volume ratio 0.90 after 1 cm).
+The sphere travels 1.1 m to its floating position and about 0.4 m more when it plunges.
+The mesh follows it in layers (meshMotion innerRegion along innerRegionAxis z): the layer
+of the whole tank within LAYER_RIGID of the sphere's heights moves with it, the layers
+above and below stretch and shrink, and the top and bottom stay put, so every column of
+the tank moves alike and no cell is sheared. The point-displacement Laplacian (1/r^2
+diffusivity) used until December 2026 carried the far field along too (64 % of the
+sphere's travel at r = 3 m, the tank's height setting the fall-off), shearing the cells a
+level free surface crossed: the imbalance of pressure and buoyancy in them drove the air
+over the surface to 8 m/s, and the water took up 94 J of kinetic energy in the wedge by
+1.5 s (the falling sphere brings 0.29 J); with the layers 0.03 J
+(tests/validation/WaterEntry/README.md, "Mesh motion").
 
 The mesh is made with the sphere where it ends, floating half submerged (centre on the
 waterline), and the sphere starts 1.1 m above it (/motion/initialDisplacement): the mesh
@@ -66,6 +71,13 @@ TANK_RADIUS = 8.0            # [m]
 DAMPING_START = 3.0          # [m] from the axis
 DAMPING_RATE = 3.0           # [1/s]
 FIXED_STEPS = {"1e-2": 1e-2, "5e-3": 5e-3, "1e-3": 1e-3, "5e-4": 5e-4}
+# Mesh motion layers [m, from the band of heights the sphere spans]: rigid within 2 R, so
+# the sphere's own blocks and the waterline band around it move unchanged; fixed beyond
+# 4.2 m, as far as the tank allows (its bottom lies 4.4 m below the sphere, its top 4.9 m
+# above), so the 1.1 m travel is spread over 4 m of cells (the cosine blend's steepest part
+# shrinks or stretches them by pi/2 x 1.1 / 4 = 43 %).
+LAYER_RIGID = 2 * RADIUS
+LAYER_FIXED = 4.2
 
 
 def base_case():
@@ -111,9 +123,12 @@ def base_case():
             "hydrostaticPressure": True,
             "alpha": {"value": 0, "regions": [
                 # The whole tank below the still waterline: a tank left partly dry would
-                # empty its water sideways.
+                # empty its water sideways. By volume fraction: the start pose stretches the
+                # rows the waterline crosses alike in every column, so taking whole cells by
+                # their centres would set the level off by up to half a row everywhere
+                # (measured: 14 mm, 0.039 m^3 too much water in the wedge).
                 {"box": {"min": [-2 * TANK_RADIUS] * 3, "max": [2 * TANK_RADIUS] * 2 + [0]},
-                 "value": 1}]},
+                 "value": 1, "fill": "volumeFraction"}]},
         },
         "boundaryConditions": {
             "body": {"U": {"type": "movingWallVelocity"}, "p_rgh": {"type": "fixedFluxPressure"},
@@ -138,7 +153,8 @@ def base_case():
             "freeDOFs": ["heave"],
             "integrator": "crankNicolson",
             "accelerationRelaxation": 0.55,
-            "meshMotion": {"mode": "laplacian", "diffusivity": "quadraticInverseDistance",
+            "meshMotion": {"mode": "innerRegion", "innerRegionAxis": [0, 0, 1],
+                           "innerDistance": LAYER_RIGID, "outerDistance": LAYER_FIXED,
                            "slipPatches": ["walls"]},
         },
         "solver": {
