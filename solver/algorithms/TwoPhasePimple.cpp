@@ -558,7 +558,7 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
         const ScalarList phiRelative = relativeFlux();
         const ScalarList alphaPhi =
             advanceAlpha(alpha_, alphaOld_, phiRelative, deltaT, settings_.alpha,
-                         meshFlux_.empty() ? nullptr : &volumesOld_);
+                         meshFlux_.empty() ? nullptr : &volumesOld_, &alphaWorkspace_);
         updateMixture();
         const Scalar rho1 = mixture_.fluid1().density;
         const Scalar rho2 = mixture_.fluid2().density;
@@ -598,7 +598,7 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
                 integrated[c] = force[c] * mesh_.cellVolumes()[c];
             }
             predictor.addSource(integrated);
-            diagnostics.solves.push_back(predictor.solve(settings_.velocity));
+            diagnostics.solves.push_back(predictor.solve(settings_.velocity, &velocityWorkspace_));
             updateVelocityBoundary();
         }
         const int nCorr = std::max(settings_.nCorrectors, 1);

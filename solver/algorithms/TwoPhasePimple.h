@@ -160,6 +160,8 @@ private:
     ScalarList ghf_;      // g·x at face centres
     ScalarList surfaceTensionFlux_;  // σ κ_f snGrad(α) for the current α
     LinearSolverWorkspace pressureWorkspace_;  // the p_rgh matrix's multigrid, once a step
+    // The structure and Gauss–Seidel order of the U and α predictor matrices, kept.
+    LinearSolverWorkspace velocityWorkspace_, alphaWorkspace_;
     bool nonOrthogonal_ = false;
 
     // Old-time levels.

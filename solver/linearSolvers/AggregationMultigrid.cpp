@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 #include <utility>
 
 #include <omp.h>
+
+#include "solver/linearSolvers/GaussSeidelOrdering.h"
 
 namespace keelson {
 
@@ -140,33 +143,6 @@ CsrMatrix galerkinProduct(const CsrMatrix& A, const LabelList& aggregate, Label 
     return C;
 }
 
-// A greedy colouring of the rows (the smallest colour no earlier neighbour has), as rows
-// grouped by colour: rows of one colour are never coupled, so a Gauss–Seidel sweep may
-// update them all at once, and the result does not depend on the number of threads.
-void colourRows(const CsrMatrix& A, LabelList& colourStart, LabelList& rows)
-{
-    LabelList colour(A.n, -1);
-    std::vector<char> taken;
-    Label nColours = 0;
-    for (Label i = 0; i < A.n; ++i) {
-        taken.assign(static_cast<std::size_t>(nColours) + 1, 0);
-        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
-            const Label c = colour[A.column[k]];
-            if (c >= 0) taken[static_cast<std::size_t>(c)] = 1;
-        }
-        Label c = 0;
-        while (taken[static_cast<std::size_t>(c)]) ++c;
-        colour[i] = c;
-        nColours = std::max(nColours, c + 1);
-    }
-    colourStart.assign(nColours + 1, 0);
-    for (Label i = 0; i < A.n; ++i) ++colourStart[colour[i] + 1];
-    for (Label c = 0; c < nColours; ++c) colourStart[c + 1] += colourStart[c];
-    rows.resize(A.n);
-    LabelList next(colourStart.begin(), colourStart.end() - 1);
-    for (Label i = 0; i < A.n; ++i) rows[next[colour[i]]++] = i;
-}
-
 // One Gauss–Seidel sweep, colour by colour in increasing (forward) or decreasing order.
 void gaussSeidelSweep(const CsrMatrix& A, const LabelList& colourStart, const LabelList& rows,
                       const ScalarList& b, ScalarList& x, bool forward)
@@ -220,7 +196,9 @@ AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSiz
                          levels_[l].members);
     }
     for (Level& level : levels_) {
-        colourRows(*level.A, level.colourStart, level.colourRows);
+        LabelList all(static_cast<std::size_t>(level.A->n));
+        std::iota(all.begin(), all.end(), 0);
+        colourRows(*level.A, all, level.colourStart, level.colourRows);
         level.x.assign(level.A->n, 0.0);
         level.b.assign(level.A->n, 0.0);
         level.r.assign(level.A->n, 0.0);

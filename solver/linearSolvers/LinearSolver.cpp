@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "solver/linearSolvers/AggregationMultigrid.h"
+#include "solver/linearSolvers/GaussSeidelOrdering.h"
 
 namespace keelson {
 
@@ -298,7 +299,8 @@ SolverPerformance biConjugateGradientStabilised(const CsrMatrix& A, ScalarList& 
 }
 
 SolverPerformance symmetricGaussSeidel(const CsrMatrix& A, ScalarList& x, const ScalarList& b,
-                                       const LinearSolverSettings& settings)
+                                       const LinearSolverSettings& settings,
+                                       const GaussSeidelOrdering& ordering)
 {
     SolverPerformance perf;
     perf.solver = "symGaussSeidel";
@@ -308,15 +310,10 @@ SolverPerformance symmetricGaussSeidel(const CsrMatrix& A, ScalarList& x, const 
     const Scalar norm = normFactor(A, x, b, Ax);
     difference(b, Ax, r);
     perf.initialResidual = perf.finalResidual = sumMagnitude(r) / norm;
-    auto sweep = [&](Label i) {
-        Scalar s = b[i];
-        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) s -= A.value[k] * x[A.column[k]];
-        x[i] = s / A.diagonal[i];
-    };
     while (perf.iterations < settings.maxIterations &&
            (perf.iterations < settings.minIterations || !converged(perf, settings))) {
-        for (Label i = 0; i < n; ++i) sweep(i);
-        for (Label i = n - 1; i >= 0; --i) sweep(i);
+        ordering.sweep(A, b, x, true);
+        ordering.sweep(A, b, x, false);
         ++perf.iterations;
         A.multiply(x, Ax);
         difference(b, Ax, r);
@@ -341,6 +338,8 @@ LinearSolverWorkspace& LinearSolverWorkspace::operator=(const LinearSolverWorksp
     multigrid_.reset();
     multigridMatrix_ = nullptr;
     multigridCoefficients_ = CsrMatrix();
+    gaussSeidelOrdering_.reset();
+    orderingRowStart_ = nullptr;
     return *this;
 }
 
@@ -355,6 +354,7 @@ CsrMatrix& LinearSolverWorkspace::matrix(Label nCells, const LabelList& owner,
         owner_ = owner.data();
         neighbour_ = neighbour.data();
         matrix_ = CsrMatrix();
+        gaussSeidelOrdering_.reset();
     }
     addressing_.fill(diag, upper, lower, matrix_);
     return matrix_;
@@ -379,6 +379,16 @@ const AggregationMultigrid& LinearSolverWorkspace::multigrid(const CsrMatrix& A)
     return *multigrid_;
 }
 
+const GaussSeidelOrdering& LinearSolverWorkspace::gaussSeidelOrdering(const CsrMatrix& A)
+{
+    if (!gaussSeidelOrdering_ || orderingRowStart_ != A.rowStart.data() ||
+        !gaussSeidelOrdering_->fits(A)) {
+        gaussSeidelOrdering_ = std::make_unique<GaussSeidelOrdering>(A);
+        orderingRowStart_ = A.rowStart.data();
+    }
+    return *gaussSeidelOrdering_;
+}
+
 SolverPerformance solveLinearSystem(const CsrMatrix& A, ScalarList& x, const ScalarList& b,
                                     const LinearSolverSettings& settings,
                                     LinearSolverWorkspace* workspace)
@@ -387,7 +397,12 @@ SolverPerformance solveLinearSystem(const CsrMatrix& A, ScalarList& x, const Sca
         return preconditionedConjugateGradient(A, x, b, settings, workspace);
     }
     if (settings.method == "PBiCGStab") return biConjugateGradientStabilised(A, x, b, settings);
-    if (settings.method == "symGaussSeidel") return symmetricGaussSeidel(A, x, b, settings);
+    if (settings.method == "symGaussSeidel") {
+        if (workspace) {
+            return symmetricGaussSeidel(A, x, b, settings, workspace->gaussSeidelOrdering(A));
+        }
+        return symmetricGaussSeidel(A, x, b, settings, GaussSeidelOrdering(A));
+    }
     throw std::invalid_argument("unknown linear solver '" + settings.method +
                                 "' (valid: PCG, PBiCGStab, symGaussSeidel)");
 }

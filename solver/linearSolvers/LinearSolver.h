@@ -50,6 +50,7 @@ struct LduAddressing {
 };
 
 class AggregationMultigrid;
+class GaussSeidelOrdering;
 
 // What repeated solves of one equation on one mesh can share: the CSR addressing of the
 // LDU matrix, the CSR matrix itself, and the multigrid preconditioner, which is rebuilt
@@ -74,6 +75,9 @@ public:
     const AggregationMultigrid& multigrid(const CsrMatrix& A);
     // How many hierarchies have been built (a measure of the reuse).
     int multigridBuilds() const { return multigridBuilds_; }
+    // The Gauss–Seidel row order for A's structure (GaussSeidelOrdering.h), kept while
+    // the structure stays the same.
+    const GaussSeidelOrdering& gaussSeidelOrdering(const CsrMatrix& A);
 
 private:
     LduAddressing addressing_;
@@ -84,10 +88,12 @@ private:
     const CsrMatrix* multigridMatrix_ = nullptr;
     CsrMatrix multigridCoefficients_;  // a copy of the matrix the hierarchy was built for
     int multigridBuilds_ = 0;
+    std::unique_ptr<GaussSeidelOrdering> gaussSeidelOrdering_;
+    const Label* orderingRowStart_ = nullptr;
 };
 
 // Solves A x = b from the initial x. A workspace (optional) lends its multigrid hierarchy
-// to PCG with the GAMG preconditioner.
+// to PCG with the GAMG preconditioner and its row order to symGaussSeidel.
 SolverPerformance solveLinearSystem(const CsrMatrix& A, ScalarList& x, const ScalarList& b,
                                     const LinearSolverSettings& settings,
                                     LinearSolverWorkspace* workspace = nullptr);

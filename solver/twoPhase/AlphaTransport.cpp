@@ -62,14 +62,14 @@ void updateBoundary(VolScalarField& alpha, const ScalarList& phi)
 // step) and its face flux, which is the low-order flux of the corrections.
 ScalarList implicitUpwindPredictor(VolScalarField& alpha, const ScalarList& alphaStart,
                                    const ScalarList& phi, Scalar dt, const AlphaSettings& settings,
-                                   const ScalarList* oldVolumes)
+                                   const ScalarList* oldVolumes, LinearSolverWorkspace* workspace)
 {
     const PolyMesh& mesh = alpha.mesh();
     updateBoundary(alpha, phi);
     const ScalarList ones(mesh.nCells(), 1.0);
     FvScalarMatrix eqn = ddtEuler(alpha, alphaStart, ones, ones, dt, oldVolumes);
     eqn += convection(alpha, phi, ConvectionScheme::Upwind);
-    eqn.solve(settings.predictorSolver);
+    eqn.solve(settings.predictorSolver, workspace);
     updateBoundary(alpha, phi);
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
@@ -198,13 +198,13 @@ ScalarList explicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart
 // Returns the accumulated flux of α, consistent with the final α.
 ScalarList semiImplicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart,
                                  const ScalarList& phi, Scalar dt, const AlphaSettings& settings,
-                                 const ScalarList* oldVolumes)
+                                 const ScalarList* oldVolumes, LinearSolverWorkspace* workspace)
 {
     const PolyMesh& mesh = alpha.mesh();
     const Label nFaces = mesh.nFaces();
     const bool parallel = nFaces > kMinParallelLoop;
     ScalarList alphaFlux =
-        implicitUpwindPredictor(alpha, alphaStart, phi, dt, settings, oldVolumes);
+        implicitUpwindPredictor(alpha, alphaStart, phi, dt, settings, oldVolumes, workspace);
     const ScalarList noFlux(nFaces, 0.0);
     for (int corr = 0; corr < settings.nAlphaCorr; ++corr) {
         updateBoundary(alpha, phi);
@@ -228,10 +228,11 @@ ScalarList semiImplicitMulesStep(VolScalarField& alpha, const ScalarList& alphaS
 
 // One MULES step of length dt from alphaStart; returns the flux of α over the step.
 ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const ScalarList& phi,
-                     Scalar dt, const AlphaSettings& settings, const ScalarList* oldVolumes)
+                     Scalar dt, const AlphaSettings& settings, const ScalarList* oldVolumes,
+                     LinearSolverWorkspace* workspace)
 {
     return settings.semiImplicit
-               ? semiImplicitMulesStep(alpha, alphaStart, phi, dt, settings, oldVolumes)
+               ? semiImplicitMulesStep(alpha, alphaStart, phi, dt, settings, oldVolumes, workspace)
                : explicitMulesStep(alpha, alphaStart, phi, dt, settings, oldVolumes);
 }
 
@@ -239,10 +240,10 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
 
 ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const ScalarList& phi,
                         Scalar deltaT, const AlphaSettings& settings,
-                        const ScalarList* oldVolumes)
+                        const ScalarList* oldVolumes, LinearSolverWorkspace* workspace)
 {
     const int nSub = std::max(settings.nAlphaSubCycles, 1);
-    if (nSub == 1) return mulesStep(alpha, alphaOld, phi, deltaT, settings, oldVolumes);
+    if (nSub == 1) return mulesStep(alpha, alphaOld, phi, deltaT, settings, oldVolumes, workspace);
     if (oldVolumes) {
         throw std::invalid_argument(
             "alpha transport: nAlphaSubCycles > 1 is not available on a moving mesh; use 1 "
@@ -252,7 +253,7 @@ ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const
     ScalarList total(alpha.mesh().nFaces(), 0.0);
     ScalarList start = alphaOld;
     for (int s = 0; s < nSub; ++s) {
-        const ScalarList flux = mulesStep(alpha, start, phi, dt, settings, nullptr);
+        const ScalarList flux = mulesStep(alpha, start, phi, dt, settings, nullptr, workspace);
         const auto n = static_cast<Label>(total.size());
 #pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
         for (Label f = 0; f < n; ++f) total[f] += flux[f] / nSub;

@@ -31,10 +31,12 @@ struct AlphaSettings {
 // On a moving mesh φ is the flux relative to the moving faces (φ − φ_mesh) and
 // `oldVolumes` the cell volumes at the start of the step, so that
 // (α V − α⁰ V⁰)/Δt + Σ φ_α = 0; sub-cycling is then refused (the volumes in between are
-// not known).
+// not known). A workspace (optional) keeps the predictor's matrix structure and row
+// order from one step to the next.
 ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const ScalarList& phi,
                         Scalar deltaT, const AlphaSettings& settings,
-                        const ScalarList* oldVolumes = nullptr);
+                        const ScalarList* oldVolumes = nullptr,
+                        LinearSolverWorkspace* workspace = nullptr);
 
 // Interface normal on faces n̂_f·S_f (zero where ∇α vanishes). On boundary faces the normal
 // component of ∇α is the one α's condition gives, so a zeroGradient wall sees no flux of n̂

@@ -3,6 +3,7 @@
 // gradients need) and keeps its iteration count nearly flat as the mesh is refined, where
 // the incomplete-Cholesky one does not.
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -10,6 +11,7 @@
 #include <omp.h>
 
 #include "solver/linearSolvers/AggregationMultigrid.h"
+#include "solver/linearSolvers/GaussSeidelOrdering.h"
 #include "solver/linearSolvers/LinearSolver.h"
 
 namespace keelson {
@@ -74,7 +76,7 @@ SolverPerformance solve(const CsrMatrix& A, const std::string& method,
     s.method = method;
     s.preconditioner = preconditioner;
     s.tolerance = 1e-12;
-    s.maxIterations = 20000;
+    s.maxIterations = 1000;
     x.assign(A.n, 0.0);
     return solveLinearSystem(A, x, b, s);
 }
@@ -179,6 +181,64 @@ TEST(AggregationMultigrid, TheCycleIsTheSameForAnyNumberOfThreads)
     mg.apply(r, two);
     omp_set_num_threads(threads);
     EXPECT_EQ(one, two);
+}
+
+TEST(GaussSeidelOrdering, SweepsEveryRowOnceTheSameForAnyNumberOfThreads)
+{
+    // 10,000 rows take the parallel path; 8 blocks of 12.5 grid lines each.
+    const CsrMatrix A = gridLaplacian(100, 100, 1.5);
+    const GaussSeidelOrdering ordering(A);
+    // The rows next to the 7 cuts between blocks, about 2 x 7 x 100 of them, are the
+    // only ones swept by colour (greedily: the five-point stencil needs two at least).
+    EXPECT_GE(ordering.borderRows(), 1400);
+    EXPECT_LE(ordering.borderRows(), 1500);
+    EXPECT_GE(ordering.colours(), 2);
+    EXPECT_LE(ordering.colours(), 4);
+    // A matrix one thread sweeps keeps the natural order.
+    EXPECT_EQ(GaussSeidelOrdering(gridLaplacian(12, 8)).borderRows(), 0);
+
+    // Every row once: with the couplings removed a sweep gives x = b / a_ii everywhere.
+    CsrMatrix diagonalOnly = A;
+    std::fill(diagonalOnly.value.begin(), diagonalOnly.value.end(), 0.0);
+    const ScalarList b = randomVector(A.n, 11);
+    for (bool forward : {true, false}) {
+        ScalarList x(A.n, 7.0);
+        ordering.sweep(diagonalOnly, b, x, forward);
+        for (Label i = 0; i < A.n; ++i) ASSERT_EQ(x[i], b[i] / A.diagonal[i]) << "row " << i;
+    }
+
+    // The same to the bit on one and on two threads (nothing read is written alongside).
+    auto sweeps = [&](int threads) {
+        const int before = omp_get_max_threads();
+        omp_set_num_threads(threads);
+        ScalarList x = randomVector(A.n, 12);
+        for (int k = 0; k < 3; ++k) {
+            ordering.sweep(A, b, x, true);
+            ordering.sweep(A, b, x, false);
+        }
+        omp_set_num_threads(before);
+        return x;
+    };
+    EXPECT_EQ(sweeps(1), sweeps(2));
+
+    // And it converges like Gauss–Seidel, to the exact solution of a matrix of the kind it
+    // serves (a momentum or α predictor: the time derivative adds to the diagonal).
+    CsrMatrix M = A;
+    for (Scalar& d : M.diagonal) d += 4.0;
+    const ScalarList exact = randomVector(A.n, 13);
+    ScalarList rhs;
+    M.multiply(exact, rhs);
+    ScalarList x(A.n, 0.0);
+    LinearSolverSettings s;
+    s.method = "symGaussSeidel";
+    s.tolerance = 1e-12;
+    s.maxIterations = 1000;
+    LinearSolverWorkspace workspace;
+    const SolverPerformance perf = solveLinearSystem(M, x, rhs, s, &workspace);
+    EXPECT_TRUE(perf.converged) << perf.iterations << " sweeps, residual " << perf.finalResidual;
+    EXPECT_LT(perf.iterations, 100);
+    EXPECT_LT(maxError(x, exact), 1e-10);
+    EXPECT_EQ(&workspace.gaussSeidelOrdering(M), &workspace.gaussSeidelOrdering(M));
 }
 
 TEST(AggregationMultigrid, RefusesANonPositiveDiagonalAndAnUnknownPreconditioner)

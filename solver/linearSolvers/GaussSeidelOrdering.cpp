@@ -1,0 +1,133 @@
+#include "solver/linearSolvers/GaussSeidelOrdering.h"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace keelson {
+
+namespace {
+
+// Matrices smaller than this are swept by one thread: starting threads costs more.
+constexpr Label kParallelRows = 4096;
+
+inline void relaxRow(const CsrMatrix& A, const ScalarList& b, ScalarList& x, Label i)
+{
+    Scalar s = b[i];
+    for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) s -= A.value[k] * x[A.column[k]];
+    x[i] = s / A.diagonal[i];
+}
+
+}  // namespace
+
+void colourRows(const CsrMatrix& A, const LabelList& rows, LabelList& colourStart,
+                LabelList& grouped)
+{
+    LabelList colour(A.n, -1);
+    std::vector<char> taken;
+    Label nColours = 0;
+    for (Label i : rows) {
+        taken.assign(static_cast<std::size_t>(nColours) + 1, 0);
+        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
+            const Label c = colour[A.column[k]];
+            if (c >= 0) taken[static_cast<std::size_t>(c)] = 1;
+        }
+        Label c = 0;
+        while (taken[static_cast<std::size_t>(c)]) ++c;
+        colour[i] = c;
+        nColours = std::max(nColours, c + 1);
+    }
+    colourStart.assign(nColours + 1, 0);
+    for (Label i : rows) ++colourStart[colour[i] + 1];
+    for (Label c = 0; c < nColours; ++c) colourStart[c + 1] += colourStart[c];
+    grouped.resize(rows.size());
+    LabelList next(colourStart.begin(), colourStart.end() - 1);
+    for (Label i : rows) grouped[next[colour[i]]++] = i;
+}
+
+GaussSeidelOrdering::GaussSeidelOrdering(const CsrMatrix& A, Label blocks)
+    : n_(A.n), entries_(static_cast<Label>(A.column.size()))
+{
+    if (blocks < 1) {
+        throw std::invalid_argument("GaussSeidelOrdering: " + std::to_string(blocks) +
+                                    " blocks (at least 1)");
+    }
+    // A matrix swept by one thread keeps the natural order (one block, no border rows):
+    // the order Gauss–Seidel converges fastest in on these matrices.
+    if (A.n <= kParallelRows) blocks = 1;
+    blocks = std::max<Label>(1, std::min(blocks, A.n));
+    auto blockOf = [&](Label row) {
+        return static_cast<Label>(static_cast<long long>(row) * blocks / std::max<Label>(A.n, 1));
+    };
+    interiorStart_.assign(blocks + 1, 0);
+    interiorRows_.clear();
+    interiorRows_.reserve(A.n);
+    LabelList border;
+    // Rows ascend, and so do their blocks: the interior rows come out grouped by block.
+    for (Label i = 0; i < A.n; ++i) {
+        const Label own = blockOf(i);
+        bool interior = true;
+        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1] && interior; ++k) {
+            interior = blockOf(A.column[k]) == own;
+        }
+        if (interior) {
+            interiorRows_.push_back(i);
+            ++interiorStart_[own + 1];
+        } else {
+            border.push_back(i);
+        }
+    }
+    for (Label blk = 0; blk < blocks; ++blk) interiorStart_[blk + 1] += interiorStart_[blk];
+    colourRows(A, border, colourStart_, borderRows_);
+}
+
+bool GaussSeidelOrdering::fits(const CsrMatrix& A) const
+{
+    return A.n == n_ && static_cast<Label>(A.column.size()) == entries_;
+}
+
+void GaussSeidelOrdering::sweep(const CsrMatrix& A, const ScalarList& b, ScalarList& x,
+                                bool forward) const
+{
+    if (!fits(A)) {
+        throw std::invalid_argument("GaussSeidelOrdering: made for " + std::to_string(n_) +
+                                    " rows, used on " + std::to_string(A.n));
+    }
+    const bool parallel = A.n > kParallelRows;
+    const auto nBlocks = static_cast<Label>(interiorStart_.size()) - 1;
+    const Label nColours = colours();
+    auto interior = [&] {
+#pragma omp parallel for schedule(static) if (parallel)
+        for (Label blk = 0; blk < nBlocks; ++blk) {
+            if (forward) {
+                for (Label m = interiorStart_[blk]; m < interiorStart_[blk + 1]; ++m) {
+                    relaxRow(A, b, x, interiorRows_[m]);
+                }
+            } else {
+                for (Label m = interiorStart_[blk + 1] - 1; m >= interiorStart_[blk]; --m) {
+                    relaxRow(A, b, x, interiorRows_[m]);
+                }
+            }
+        }
+    };
+    auto borders = [&] {
+        for (Label n = 0; n < nColours; ++n) {
+            const Label c = forward ? n : nColours - 1 - n;
+#pragma omp parallel for schedule(static) if (parallel)
+            for (Label m = colourStart_[c]; m < colourStart_[c + 1]; ++m) {
+                relaxRow(A, b, x, borderRows_[m]);
+            }
+        }
+    };
+    if (forward) {
+        interior();
+        borders();
+    } else {
+        borders();
+        interior();
+    }
+}
+
+}  // namespace keelson

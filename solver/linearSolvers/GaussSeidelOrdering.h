@@ -1,0 +1,52 @@
+#pragma once
+// The order in which a Gauss–Seidel sweep visits the rows of a sparse matrix so that it
+// runs on several threads and gives the same result, to the bit, for any number of them.
+//
+// Why not the natural order: each row uses the rows before it, so the sweep is serial, and
+// it was the largest serial part of a two-phase step (the velocity and the α predictor
+// solves). Why not a colouring of all rows (as the multigrid smoother does): the rows of
+// one colour lie all over the mesh, which costs cache misses on one thread, and a
+// coloured sweep converges more slowly than the natural one.
+//
+// Here the rows are cut into a fixed number of contiguous blocks (the count does not
+// depend on the threads). A block's interior rows, coupled only to rows of the same block,
+// are swept in their natural order, the blocks side by side on the threads; the rows on the
+// borders between blocks are then swept colour by colour (a greedy colouring: rows of one
+// colour are never coupled), each colour on all threads. Nothing a thread writes is read
+// by another thread in the same phase, so the result is fixed by the ordering alone. A
+// backward sweep visits the same phases in the reverse order.
+
+#include "solver/core/Types.h"
+#include "solver/linearSolvers/LinearSolver.h"
+
+namespace keelson {
+
+class GaussSeidelOrdering {
+public:
+    // For the structure of A (its rowStart and column); `blocks` contiguous row blocks,
+    // one (the natural order) for a matrix too small to be swept on several threads.
+    explicit GaussSeidelOrdering(const CsrMatrix& A, Label blocks = 8);
+
+    // x_i ← (b_i − Σ_j a_ij x_j) / a_ii for every row, in the forward or backward order.
+    void sweep(const CsrMatrix& A, const ScalarList& b, ScalarList& x, bool forward) const;
+
+    // Whether this ordering was made for A's structure.
+    bool fits(const CsrMatrix& A) const;
+
+    Label borderRows() const { return static_cast<Label>(borderRows_.size()); }
+    Label colours() const { return static_cast<Label>(colourStart_.size()) - 1; }
+
+private:
+    Label n_ = 0;
+    Label entries_ = 0;
+    LabelList interiorStart_, interiorRows_;  // per block, its interior rows ascending
+    LabelList colourStart_, borderRows_;      // the border rows grouped by colour
+};
+
+// A greedy colouring of `rows` of A (each takes the smallest colour none of its coupled
+// rows among `rows` has): the rows grouped by colour into `grouped`, colour c being
+// grouped[colourStart[c] .. colourStart[c + 1]).
+void colourRows(const CsrMatrix& A, const LabelList& rows, LabelList& colourStart,
+                LabelList& grouped);
+
+}  // namespace keelson
