@@ -10,13 +10,16 @@
 #   KEELSON_BATCH=/path/to/keelson-batch tests/benchmarks/damBreakVsInterFoam.sh [WORKDIR]
 #
 # WORKDIR keeps the cases, logs and results (default: a new temporary folder).
-# BENCH_FACTOR (default 4) and BENCH_END_TIME (default 0.2) change the size and length.
+# BENCH_FACTOR (default 4) and BENCH_END_TIME (default 0.2) change the size and length;
+# BENCH_REPEATS (default 1) runs Keelson on 1 and 2 threads that many times, alternating,
+# and prints the median of the 2-thread speed-ups over the 1-thread run just before each.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/damBreakCommon.sh"
 
 work=${1:-$(mktemp -d "${TMPDIR:-/tmp}/keelson-dambreak-bench.XXXXXX")}
 factor=${BENCH_FACTOR:-4}
 end=${BENCH_END_TIME:-0.2}
+repeats=${BENCH_REPEATS:-1}
 # The tutorial's write interval, written by both codes.
 write=0.05
 batch=$(find_keelson_batch)
@@ -33,16 +36,20 @@ python3 "$DAMBREAK_TOOL" keelson-case "$work/interFoam" "$work/keelson/damBreak.
 LOAD_LOG="$work/load.txt"
 : >"$LOAD_LOG"
 timed interFoam "$work/interFoam" interFoam
-timed keelson1 "$work/keelson" env OMP_NUM_THREADS=1 "$batch" run damBreak.json \
-    --threads 1 --results "$work/keelson/results1"
-timed keelson2 "$work/keelson" env OMP_NUM_THREADS=2 "$batch" run damBreak.json \
-    --threads 2 --results "$work/keelson/results2"
+keelson_runs=()
+for ((k = 1; k <= repeats; k++)); do
+    for threads in 1 2; do
+        name=keelson$threads-$k
+        timed "$name" "$work/keelson" env OMP_NUM_THREADS=$threads "$batch" run damBreak.json \
+            --threads "$threads" --results "$work/keelson/results$threads-$k"
+        keelson_runs+=(--keelson "Keelson,$threads,$work/keelson/results$threads-$k,$work/keelson/time.$name")
+    done
+done
 
 python3 "$DAMBREAK_TOOL" report --case "$work/interFoam" --at "$end" \
     --interfoam-time "$work/interFoam/time.interFoam" \
     --interfoam-log "$work/interFoam/log.interFoam" \
-    --keelson "Keelson,1,$work/keelson/results1,$work/keelson/time.keelson1" \
-    --keelson "Keelson,2,$work/keelson/results2,$work/keelson/time.keelson2"
+    "${keelson_runs[@]}"
 echo
 cat "$LOAD_LOG"
 echo "cases, logs and results: $work"

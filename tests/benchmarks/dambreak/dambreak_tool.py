@@ -13,6 +13,7 @@ import json
 import math
 import os
 import re
+import statistics
 import sys
 
 # The modules beside this file; no __pycache__ written into the source tree.
@@ -204,12 +205,20 @@ def report(args):
         print(line)
     print('x wall, x cpu, x RSS: ratio to interFoam; (c): difference to interFoam in widths '
           'of the cell holding interFoam\'s value, along the line')
-    single = [r for r in runs[1:] if r[1] == 1]
+    # Each run on more threads against the one-thread run just before it: on a shared
+    # machine the speed of the same run drifts by a third within minutes, so only runs
+    # made next to each other are compared, and with repeats their median is the figure.
+    speedups, single = [], None
     for r in runs[1:]:
-        if r[1] > 1 and single:
-            speedup = (r[3] / r[2]['wall']) / (single[0][3] / single[0][2]['wall'])
-            print('%s with %d threads: %.2fx the steps per wall second of %s with 1 thread'
-                  % (r[0], r[1], speedup, single[0][0]))
+        if r[1] == 1:
+            single = r
+        elif single:
+            speedup = (r[3] / r[2]['wall']) / (single[3] / single[2]['wall'])
+            speedups.append(speedup)
+            print('%s with %d threads: %.2fx the steps per wall second of %s with 1 thread '
+                  'run just before' % (r[0], r[1], speedup, single[0]))
+    if len(speedups) > 1:
+        print('median of the %d pairs: %.2fx' % (len(speedups), statistics.median(speedups)))
 
 
 def main():
