@@ -1,5 +1,5 @@
 # Water entry of a sphere (issue 6): the adaptive reference run and the fixed-step runs of
-# the time-step study in resources/cases/waterEntry/; about half an hour on one core, so
+# the time-step study in resources/cases/waterEntry/; about an hour on one core, so
 # label validation (not CI). Figures and the summary land in this folder of the build tree.
 if(TARGET keelson-batch)
   add_test(NAME validation.WaterEntry.sphere

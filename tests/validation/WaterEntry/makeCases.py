@@ -39,8 +39,10 @@ above the waterline so that the cells between the raised sphere and the top keep
 ratio of 0.57 at the start (0.014 with the top at 2.4 m).
 
 The cases:
-  waterEntry.json         adaptive time step (maxCo 0.5), 8 s: the sphere pops up out of
-                          the water at 1.4 s and needs a few heave periods to settle;
+  waterEntry.json         adaptive time step (maxCo 0.5), 12 s: the sphere pops up out of
+                          the water at 1.4 s and needs a few heave periods to settle; the
+                          wake of its plunge keeps it swinging by a few mm for longer
+                          (3 mm at 7-8 s, 0.3 mm from 9 s on in a 12 s run);
   waterEntry-dt<D>.json   fixed time steps D = 1e-2, 5e-3, 1e-3, 5e-4 s, the study's
                           time-step study, with the semi-implicit MULES corrector for
                           interface Courant numbers above 1 (sub-cycling alpha is not
@@ -62,7 +64,7 @@ RADIUS = 0.1                 # R [m]
 SPHERE_DENSITY = 500.0       # [kg/m^3]
 DROP = 1.0                   # lowest point above the still water [m]
 WEDGE_ANGLE = 5.0            # [deg]
-END_TIME = 8.0               # [s]
+END_TIME = 12.0              # [s]
 STUDY_END_TIME = 2.0         # [s], the fixed-step runs
 # Fixed steps of the time-step study [s]: the speed at contact, sqrt(2 g DROP) = 4.43 m/s,
 # over the sphere's first cells (about 4 mm) gives a Courant number of 1.1 per
