@@ -57,7 +57,6 @@ GaussSeidelOrdering::GaussSeidelOrdering(const CsrMatrix& A, Label blocks)
     // A matrix swept by one thread keeps the natural order (one block, no border rows):
     // the order Gauss–Seidel converges fastest in on these matrices.
     if (A.n <= kParallelRows) blocks = 1;
-    blocks = std::max<Label>(1, std::min(blocks, A.n));
     auto blockOf = [&](Label row) {
         return static_cast<Label>(static_cast<long long>(row) * blocks / std::max<Label>(A.n, 1));
     };

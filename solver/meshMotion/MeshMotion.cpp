@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -129,18 +130,23 @@ MeshMotion::MeshMotion(const PolyMesh& referenceMesh, MeshMotionSettings setting
             mesh_, boundary_, cellDiffusivities_, settings_.solverTolerance,
             settings_.maxSolverIterations);
     } else if (settings_.mode == Mode::InnerRegion) {
-        const PatchDistance body(mesh_, boundary_.movingPatches);
         const bool alongAxis = settings_.innerRegionAxis.squaredNorm() > 0;
-        const Vec3 axis = alongAxis ? settings_.innerRegionAxis.normalized() : Vec3::Zero();
-        // The band of heights (along the axis) the body's points span.
+        std::optional<PatchDistance> body;
+        // Along an axis: the band of heights the body's points span.
+        Vec3 axis = Vec3::Zero();
         Scalar bodyLow = std::numeric_limits<Scalar>::max(), bodyHigh = -bodyLow;
-        for (Label p = 0; p < mesh_.nPoints(); ++p) {
-            if (boundary_.role[p] != PointMotionRole::Moving) continue;
-            bodyLow = std::min(bodyLow, axis.dot(referencePoints_[p]));
-            bodyHigh = std::max(bodyHigh, axis.dot(referencePoints_[p]));
+        if (alongAxis) {
+            axis = settings_.innerRegionAxis.normalized();
+            for (Label p = 0; p < mesh_.nPoints(); ++p) {
+                if (boundary_.role[p] != PointMotionRole::Moving) continue;
+                bodyLow = std::min(bodyLow, axis.dot(referencePoints_[p]));
+                bodyHigh = std::max(bodyHigh, axis.dot(referencePoints_[p]));
+            }
+        } else {
+            body.emplace(mesh_, boundary_.movingPatches);
         }
         auto distanceFromBody = [&](const Vec3& x) {
-            if (!alongAxis) return body.distance(x);
+            if (!alongAxis) return body->distance(x);
             const Scalar h = axis.dot(x);
             return std::max({Scalar(0), h - bodyHigh, bodyLow - h});
         };
