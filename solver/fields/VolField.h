@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "solver/fields/BoundaryCondition.h"
+#include "solver/mesh/CellFaceGather.h"
 #include "solver/mesh/PolyMesh.h"
 
 namespace keelson {
@@ -49,7 +50,10 @@ public:
     const T& operator[](Label cell) const { return internal_[cell]; }
 
     // Value on boundary face `face` (a global face index ≥ nInternalFaces).
-    const T& boundaryValue(Label face) const { return boundaryValues_[face - mesh_->nInternalFaces()]; }
+    const T& boundaryValue(Label face) const
+    {
+        return boundaryValues_[face - mesh_->nInternalFaces()];
+    }
     const std::vector<T>& boundaryValues() const { return boundaryValues_; }
 
     void setCondition(Label patch, BoundaryConditionPtr<T> condition)
@@ -57,7 +61,10 @@ public:
         conditions_.at(patch) = std::move(condition);
     }
     BoundaryCondition<T>* condition(Label patch) const { return conditions_.at(patch).get(); }
-    const BoundaryCoefficients<T>& coefficients(Label patch) const { return coefficients_.at(patch); }
+    const BoundaryCoefficients<T>& coefficients(Label patch) const
+    {
+        return coefficients_.at(patch);
+    }
 
     // Updates the conditions' coefficients and the boundary values from the current
     // internal field.
@@ -72,10 +79,14 @@ public:
             }
             auto& coeffs = coefficients_[p];
             conditions_[p]->update(*mesh_, patches[p], internal_, context, coeffs);
-            const Label start = patches[p].start;
-            for (Label i = 0; i < patches[p].size; ++i) {
+            // Over an empty patch (half the faces of a 2D mesh) this loop is long enough
+            // to share out.
+            const Label start = patches[p].start, size = patches[p].size;
+            const Label nInternal = mesh_->nInternalFaces();
+#pragma omp parallel for schedule(static) if (size > kMinParallelLoop)
+            for (Label i = 0; i < size; ++i) {
                 const Label face = start + i;
-                boundaryValues_[face - mesh_->nInternalFaces()] =
+                boundaryValues_[face - nInternal] =
                     multiply(coeffs.internal[i], internal_[owner[face]]) + coeffs.boundary[i];
             }
         }
@@ -90,8 +101,14 @@ public:
         return false;
     }
 
-    static Scalar multiply(Scalar a, Scalar b) { return a * b; }
-    static Vec3 multiply(const Vec3& a, const Vec3& b) { return a.cwiseProduct(b); }
+    static Scalar multiply(Scalar a, Scalar b)
+    {
+        return a * b;
+    }
+    static Vec3 multiply(const Vec3& a, const Vec3& b)
+    {
+        return a.cwiseProduct(b);
+    }
 
 private:
     std::string name_;

@@ -32,11 +32,10 @@ std::vector<T> interpolateCells(const PolyMesh& mesh, const std::vector<T>& cell
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
     const Label nInternal = mesh.nInternalFaces(), nFaces = mesh.nFaces();
-#pragma omp parallel for schedule(static) if (nFaces > kMinParallelLoop)
-    for (Label f = 0; f < nFaces; ++f) {
-        faces[f] = f < nInternal ? T(w[f] * cells[own[f]] + (1.0 - w[f]) * cells[nei[f]])
-                                 : cells[own[f]];
-    }
+    parallelForFaces(nInternal, nFaces, [&](Label f) {
+        faces[f] =
+            f < nInternal ? T(w[f] * cells[own[f]] + (1.0 - w[f]) * cells[nei[f]]) : cells[own[f]];
+    });
     return faces;
 }
 
@@ -138,9 +137,12 @@ namespace {
 Scalar limiter(ConvectionScheme scheme, Scalar r)
 {
     switch (scheme) {
-    case ConvectionScheme::VanLeer: return (r + std::abs(r)) / (1.0 + std::abs(r));
-    case ConvectionScheme::LimitedLinear: return std::max(std::min(2.0 * r, 1.0), 0.0);
-    default: return 1.0;
+        case ConvectionScheme::VanLeer:
+            return (r + std::abs(r)) / (1.0 + std::abs(r));
+        case ConvectionScheme::LimitedLinear:
+            return std::max(std::min(2.0 * r, 1.0), 0.0);
+        default:
+            return 1.0;
     }
 }
 
@@ -153,18 +155,21 @@ Scalar faceValue(ConvectionScheme scheme, Scalar w, Scalar flux, Scalar phiP, Sc
     const Scalar phiD = fromOwner ? phiN : phiP;
     const Vec3& gradC = fromOwner ? gradP : gradN;
     switch (scheme) {
-    case ConvectionScheme::Upwind: return phiC;
-    case ConvectionScheme::Linear: return w * phiP + (1 - w) * phiN;
-    case ConvectionScheme::LinearUpwind: return phiC + gradC.dot(cf - (fromOwner ? cP : cN));
-    case ConvectionScheme::VanLeer:
-    case ConvectionScheme::LimitedLinear: {
-        const Scalar linear = w * phiP + (1 - w) * phiN;
-        const Scalar dPhi = phiD - phiC;
-        const Vec3 d = fromOwner ? Vec3(cN - cP) : Vec3(cP - cN);
-        const Scalar r = std::abs(dPhi) > 1e-300 ? 2.0 * d.dot(gradC) / dPhi - 1.0 : 0.0;
-        const Scalar psi = limiter(scheme, r);
-        return psi * linear + (1 - psi) * phiC;
-    }
+        case ConvectionScheme::Upwind:
+            return phiC;
+        case ConvectionScheme::Linear:
+            return w * phiP + (1 - w) * phiN;
+        case ConvectionScheme::LinearUpwind:
+            return phiC + gradC.dot(cf - (fromOwner ? cP : cN));
+        case ConvectionScheme::VanLeer:
+        case ConvectionScheme::LimitedLinear: {
+            const Scalar linear = w * phiP + (1 - w) * phiN;
+            const Scalar dPhi = phiD - phiC;
+            const Vec3 d = fromOwner ? Vec3(cN - cP) : Vec3(cP - cN);
+            const Scalar r = std::abs(dPhi) > 1e-300 ? 2.0 * d.dot(gradC) / dPhi - 1.0 : 0.0;
+            const Scalar psi = limiter(scheme, r);
+            return psi * linear + (1 - psi) * phiC;
+        }
     }
     return phiC;
 }
@@ -189,9 +194,9 @@ ScalarList convectedFaceValues(const VolScalarField& field, const ScalarList& fl
 #pragma omp parallel for schedule(static) if (nInternal > kMinParallelLoop)
     for (Label f = 0; f < nInternal; ++f) {
         const Label P = own[f], N = nei[f];
-        faces[f] = faceValue(scheme, w[f], flux[f], x[P], x[N],
-                             needsGradient ? gradient[P] : zeroGrad,
-                             needsGradient ? gradient[N] : zeroGrad, C[P], C[N], Cf[f]);
+        faces[f] =
+            faceValue(scheme, w[f], flux[f], x[P], x[N], needsGradient ? gradient[P] : zeroGrad,
+                      needsGradient ? gradient[N] : zeroGrad, C[P], C[N], Cf[f]);
     }
     copyBoundaryValues(field, faces);
     return faces;
@@ -218,8 +223,8 @@ VectorList convectedFaceValues(const VolVectorField& field, const ScalarList& fl
             // (∇U)_ij = ∂U_j/∂x_i: column k is the gradient of component k.
             const Vec3 gP = needsGradient ? Vec3(gradient[P].col(k)) : Vec3::Zero();
             const Vec3 gN = needsGradient ? Vec3(gradient[N].col(k)) : Vec3::Zero();
-            faces[f][k] = faceValue(scheme, w[f], flux[f], x[P][k], x[N][k], gP, gN, C[P], C[N],
-                                    Cf[f]);
+            faces[f][k] =
+                faceValue(scheme, w[f], flux[f], x[P][k], x[N][k], gP, gN, C[P], C[N], Cf[f]);
         }
     }
     copyBoundaryValues(field, faces);

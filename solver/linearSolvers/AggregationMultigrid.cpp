@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 #include <utility>
 
@@ -91,7 +90,10 @@ CsrMatrix galerkinProduct(const CsrMatrix& A, const LabelList& aggregate, Label 
     C.diagonal.assign(nCoarse, 0.0);
     C.rowStart.assign(nCoarse + 1, 0);
     // Each thread builds a contiguous block of rows into its own lists; the blocks are
-    // then joined in order.
+    // then joined in order. The lists live on the thread's stack while they grow and are
+    // handed over at the end: vector headers side by side in one array share a cache line,
+    // and two threads pushing onto them made the product five times slower on two threads
+    // than on one.
     const int maxThreads = omp_get_max_threads();
     std::vector<LabelList> blockColumns(static_cast<std::size_t>(maxThreads));
     std::vector<ScalarList> blockValues(static_cast<std::size_t>(maxThreads));
@@ -101,8 +103,8 @@ CsrMatrix galerkinProduct(const CsrMatrix& A, const LabelList& aggregate, Label 
         const int nThreads = omp_get_num_threads();
         const Label first = static_cast<Label>(std::int64_t(nCoarse) * thread / nThreads);
         const Label last = static_cast<Label>(std::int64_t(nCoarse) * (thread + 1) / nThreads);
-        LabelList& columns = blockColumns[thread];
-        ScalarList& values = blockValues[thread];
+        LabelList columns;
+        ScalarList values;
         columns.reserve(A.column.size() / 2 / nThreads);
         values.reserve(A.column.size() / 2 / nThreads);
         LabelList slot(nCoarse, -1);  // where coarse column J sits in the row being built
@@ -132,6 +134,8 @@ CsrMatrix galerkinProduct(const CsrMatrix& A, const LabelList& aggregate, Label 
             }
             C.rowStart[I + 1] = static_cast<Label>(row.size());
         }
+        blockColumns[thread] = std::move(columns);
+        blockValues[thread] = std::move(values);
     }
     for (Label I = 0; I < nCoarse; ++I) C.rowStart[I + 1] += C.rowStart[I];
     C.column.reserve(C.rowStart[nCoarse]);
@@ -141,25 +145,6 @@ CsrMatrix galerkinProduct(const CsrMatrix& A, const LabelList& aggregate, Label 
         C.value.insert(C.value.end(), blockValues[t].begin(), blockValues[t].end());
     }
     return C;
-}
-
-// One Gauss–Seidel sweep, colour by colour in increasing (forward) or decreasing order.
-void gaussSeidelSweep(const CsrMatrix& A, const LabelList& colourStart, const LabelList& rows,
-                      const ScalarList& b, ScalarList& x, bool forward)
-{
-    const auto nColours = static_cast<Label>(colourStart.size()) - 1;
-    for (Label n = 0; n < nColours; ++n) {
-        const Label c = forward ? n : nColours - 1 - n;
-#pragma omp parallel for schedule(static) if (A.n > kParallelRows)
-        for (Label m = colourStart[c]; m < colourStart[c + 1]; ++m) {
-            const Label i = rows[m];
-            Scalar s = b[i];
-            for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
-                s -= A.value[k] * x[A.column[k]];
-            }
-            x[i] = s / A.diagonal[i];
-        }
-    }
 }
 
 }  // namespace
@@ -196,9 +181,7 @@ AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSiz
                          levels_[l].members);
     }
     for (Level& level : levels_) {
-        LabelList all(static_cast<std::size_t>(level.A->n));
-        std::iota(all.begin(), all.end(), 0);
-        colourRows(*level.A, all, level.colourStart, level.colourRows);
+        level.smoother = std::make_unique<GaussSeidelOrdering>(*level.A);
         level.x.assign(level.A->n, 0.0);
         level.b.assign(level.A->n, 0.0);
         level.r.assign(level.A->n, 0.0);
@@ -208,7 +191,8 @@ AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSiz
     Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(C.n, C.n);
     for (Label i = 0; i < C.n; ++i) {
         dense(i, i) = C.diagonal[i];
-        for (Label k = C.rowStart[i]; k < C.rowStart[i + 1]; ++k) dense(i, C.column[k]) = C.value[k];
+        for (Label k = C.rowStart[i]; k < C.rowStart[i + 1]; ++k)
+            dense(i, C.column[k]) = C.value[k];
     }
     coarsest_.compute(dense);
     if (coarsest_.info() != Eigen::Success) {
@@ -235,7 +219,7 @@ void AggregationMultigrid::cycle(std::size_t l) const
     }
 #pragma omp parallel for schedule(static) if (A.n > kParallelRows)
     for (Label i = 0; i < A.n; ++i) level.x[i] = 0.0;
-    gaussSeidelSweep(A, level.colourStart, level.colourRows, level.b, level.x, true);
+    level.smoother->sweep(A, level.b, level.x, true);
     A.multiply(level.x, level.r);
     const Level& coarse = levels_[l + 1];
     // Restriction: each coarse cell sums the residuals of its members in ascending order.
@@ -254,7 +238,7 @@ void AggregationMultigrid::cycle(std::size_t l) const
     for (Label i = 0; i < A.n; ++i) {
         level.x[i] += kCoarseCorrectionScale * coarse.x[level.aggregate[i]];
     }
-    gaussSeidelSweep(A, level.colourStart, level.colourRows, level.b, level.x, false);
+    level.smoother->sweep(A, level.b, level.x, false);
 }
 
 void AggregationMultigrid::apply(const ScalarList& r, ScalarList& z) const

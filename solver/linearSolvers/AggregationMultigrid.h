@@ -18,9 +18,11 @@
 //
 // apply() is one V-cycle from a zero guess: a forward Gauss–Seidel sweep, the coarse-level
 // correction (over-corrected by a fixed factor, see the .cpp), a backward sweep. The sweeps
-// go colour by colour (a greedy colouring of the rows), so that the rows of one colour are
-// updated in parallel and the result is the same for any number of threads. Forward before and backward after make the cycle a
-// symmetric positive-definite operator, as the conjugate-gradient method needs.
+// visit each level's rows in a GaussSeidelOrdering: natural order within fixed row blocks
+// swept side by side, then the rows on the blocks' borders colour by colour, so that the
+// result is the same for any number of threads (levels small enough for one thread keep
+// the natural order). Forward before and backward after make the cycle a symmetric
+// positive-definite operator, as the conjugate-gradient method needs.
 
 #include <memory>
 #include <vector>
@@ -28,6 +30,7 @@
 #include <Eigen/Dense>
 
 #include "solver/core/Types.h"
+#include "solver/linearSolvers/GaussSeidelOrdering.h"
 #include "solver/linearSolvers/LinearSolver.h"
 
 namespace keelson {
@@ -48,9 +51,9 @@ private:
     struct Level {
         std::unique_ptr<CsrMatrix> owned;  // null on the finest level
         const CsrMatrix* A = nullptr;
-        LabelList aggregate;  // cell -> cell of the next level (empty on the coarsest)
+        LabelList aggregate;             // cell -> cell of the next level (empty on the coarsest)
         LabelList memberStart, members;  // the cells of each next-level cell, ascending
-        LabelList colourStart, colourRows;  // the rows grouped by colour (Gauss–Seidel)
+        std::unique_ptr<GaussSeidelOrdering> smoother;  // the Gauss–Seidel order of A's rows
         mutable ScalarList x, b, r;
     };
     void cycle(std::size_t level) const;

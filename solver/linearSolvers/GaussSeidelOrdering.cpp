@@ -13,11 +13,16 @@ namespace {
 // Matrices smaller than this are swept by one thread: starting threads costs more.
 constexpr Label kParallelRows = 4096;
 
+// In the natural order each row needs the row just before it, so the rows form one chain
+// of dependent operations. The reciprocal of the diagonal does not depend on x and is
+// worked out ahead; dividing s itself would put a division's latency (several times a
+// multiplication's) on the chain of every row.
 inline void relaxRow(const CsrMatrix& A, const ScalarList& b, ScalarList& x, Label i)
 {
+    const Scalar inverseDiagonal = 1.0 / A.diagonal[i];
     Scalar s = b[i];
     for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) s -= A.value[k] * x[A.column[k]];
-    x[i] = s / A.diagonal[i];
+    x[i] = s * inverseDiagonal;
 }
 
 }  // namespace

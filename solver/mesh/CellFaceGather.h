@@ -51,6 +51,24 @@ void parallelFor(Label n, Body&& body)
     for (Label i = 0; i < n; ++i) body(i);
 }
 
+// body(f) for every face, the internal faces and the boundary faces each shared out among
+// the threads, for loops where the two kinds cost differently (an internal face reads two
+// cells, a boundary face one): halving all faces at once gave one thread the internal
+// faces and left the other, with the boundary ones, waiting. Halving the internal faces
+// keeps each thread on the faces of the cells it has in the cell loops (the faces are
+// ordered by owner).
+template <class Body>
+void parallelForFaces(Label nInternal, Label nFaces, Body&& body)
+{
+#pragma omp parallel if (nFaces > kMinParallelLoop)
+    {
+#pragma omp for schedule(static) nowait
+        for (Label f = 0; f < nInternal; ++f) body(f);
+#pragma omp for schedule(static)
+        for (Label f = nInternal; f < nFaces; ++f) body(f);
+    }
+}
+
 // One value per cell from cellValue(c), the cells shared out among the threads.
 template <class T, class CellValue>
 std::vector<T> forEachCell(const PolyMesh& mesh, CellValue&& cellValue)

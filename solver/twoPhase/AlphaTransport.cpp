@@ -76,11 +76,10 @@ ScalarList implicitUpwindPredictor(VolScalarField& alpha, const ScalarList& alph
     const auto& a = alpha.internal();
     ScalarList flux(mesh.nFaces(), 0.0);
     const Label nInternal = mesh.nInternalFaces(), nFaces = mesh.nFaces();
-#pragma omp parallel for schedule(static) if (nFaces > kMinParallelLoop)
-    for (Label f = 0; f < nFaces; ++f) {
+    parallelForFaces(nInternal, nFaces, [&](Label f) {
         flux[f] = f < nInternal ? phi[f] * (phi[f] >= 0 ? a[own[f]] : a[nei[f]])
                                 : phi[f] * alpha.boundaryValue(f);
-    }
+    });
     return flux;
 }
 
@@ -106,16 +105,15 @@ ScalarList highOrderFlux(const VolScalarField& alpha, const ScalarList& phi,
         if (magS[f] > 0) maxPhic = std::max(maxPhic, std::abs(phi[f]) / magS[f]);
     }
     ScalarList high(nFaces, 0.0);
-#pragma omp parallel for schedule(static) if (parallel)
-    for (Label f = 0; f < nFaces; ++f) {
+    parallelForFaces(nInternal, nFaces, [&](Label f) {
         if (f >= nInternal) {
             high[f] = phi[f] * alpha.boundaryValue(f);
-            continue;
+            return;
         }
         const Scalar phic = std::min(settings.cAlpha * std::abs(phi[f]) / magS[f], maxPhic);
         const Scalar phir = phic * nHatFlux[f];
         high[f] = phi[f] * alphaFaces[f] + phir * alphaLinear[f] * (1.0 - alphaLinear[f]);
-    }
+    });
     return high;
 }
 
@@ -173,9 +171,9 @@ ScalarList explicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart
                 antidiffusive[f] = high[f] - lowFlux[f];
             }
         }
-        const ScalarList lambda = mulesLimiter(mesh, alphaStart, lowFlux, antidiffusive, dt,
-                                               MulesBounds{0.0, 1.0}, settings.nLimiterIter,
-                                               oldVolumes);
+        const ScalarList lambda =
+            mulesLimiter(mesh, alphaStart, lowFlux, antidiffusive, dt, MulesBounds{0.0, 1.0},
+                         settings.nLimiterIter, oldVolumes);
 #pragma omp parallel for schedule(static) if (parallel)
         for (Label f = 0; f < nFaces; ++f) {
             alphaFlux[f] = lowFlux[f] + lambda[f] * antidiffusive[f];
@@ -239,8 +237,8 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
 }  // namespace
 
 ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const ScalarList& phi,
-                        Scalar deltaT, const AlphaSettings& settings,
-                        const ScalarList* oldVolumes, LinearSolverWorkspace* workspace)
+                        Scalar deltaT, const AlphaSettings& settings, const ScalarList* oldVolumes,
+                        LinearSolverWorkspace* workspace)
 {
     const int nSub = std::max(settings.nAlphaSubCycles, 1);
     if (nSub == 1) return mulesStep(alpha, alphaOld, phi, deltaT, settings, oldVolumes, workspace);

@@ -87,11 +87,8 @@ TEST(LinearSolver, EveryMethodSolvesTheGridLaplacian)
     const ScalarList exact = randomVector(A.n, 7);
     ScalarList b;
     A.multiply(exact, b);
-    for (const auto& [method, preconditioner] :
-         std::vector<std::pair<std::string, std::string>>{{"PCG", "DIC"},
-                                                          {"PCG", "GAMG"},
-                                                          {"PBiCGStab", "DIC"},
-                                                          {"symGaussSeidel", "DIC"}}) {
+    for (const auto& [method, preconditioner] : std::vector<std::pair<std::string, std::string>>{
+             {"PCG", "DIC"}, {"PCG", "GAMG"}, {"PBiCGStab", "DIC"}, {"symGaussSeidel", "DIC"}}) {
         ScalarList x;
         const SolverPerformance perf = solve(A, method, preconditioner, x, b);
         EXPECT_TRUE(perf.converged) << method << "/" << preconditioner;
@@ -204,7 +201,7 @@ TEST(GaussSeidelOrdering, SweepsEveryRowOnceTheSameForAnyNumberOfThreads)
     for (bool forward : {true, false}) {
         ScalarList x(A.n, 7.0);
         ordering.sweep(diagonalOnly, b, x, forward);
-        for (Label i = 0; i < A.n; ++i) ASSERT_EQ(x[i], b[i] / A.diagonal[i]) << "row " << i;
+        for (Label i = 0; i < A.n; ++i) ASSERT_DOUBLE_EQ(x[i], b[i] / A.diagonal[i]) << "row " << i;
     }
 
     // The same to the bit on one and on two threads (nothing read is written alongside).
