@@ -390,9 +390,9 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
             const Vec3 a = toVec3(l.at("start")), b = toVec3(l.at("end"));
             const int n = std::max(2, l.value("points", 100));
             line.length = (b - a).norm();
-            for (int i = 0; i < n; ++i) {
-                line.cells.push_back(nearestCell(*mesh_, a + (b - a) * (double(i) / (n - 1))));
-            }
+            VectorList points(static_cast<std::size_t>(n));
+            for (int i = 0; i < n; ++i) points[i] = a + (b - a) * (double(i) / (n - 1));
+            line.cells = nearestCells(*mesh_, points);
             lines.push_back(std::move(line));
         }
     };

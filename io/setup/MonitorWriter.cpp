@@ -21,6 +21,15 @@ Label nearestCell(const PolyMesh& mesh, const Vec3& point)
     return best;
 }
 
+LabelList nearestCells(const PolyMesh& mesh, const VectorList& points)
+{
+    LabelList cells(points.size());
+    const auto n = static_cast<long>(points.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) cells[i] = nearestCell(mesh, points[i]);
+    return cells;
+}
+
 namespace {
 
 std::string unitOf(const std::string& field)

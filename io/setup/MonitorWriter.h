@@ -57,5 +57,8 @@ private:
 
 // Index of the cell whose centre is nearest `point`.
 Label nearestCell(const PolyMesh& mesh, const Vec3& point);
+// nearestCell for each of `points`, the points shared out among the threads (a line
+// monitor has a hundred points or more, each a search over every cell).
+LabelList nearestCells(const PolyMesh& mesh, const VectorList& points);
 
 }  // namespace keelson

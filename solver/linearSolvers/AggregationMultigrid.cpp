@@ -149,8 +149,14 @@ CsrMatrix galerkinProduct(const CsrMatrix& A, const LabelList& aggregate, Label 
 
 }  // namespace
 
-AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSize)
+AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSize,
+                                           std::shared_ptr<const GaussSeidelOrdering> fineOrdering)
 {
+    if (fineOrdering && !fineOrdering->fits(A)) {
+        throw std::invalid_argument(
+            "AggregationMultigrid: the finest level's Gauss–Seidel "
+            "ordering was made for another matrix");
+    }
     if (coarsestSize < 1) throw std::invalid_argument("AggregationMultigrid: coarsestSize < 1");
     for (Label i = 0; i < A.n; ++i) {
         if (!(A.diagonal[i] > 0)) {
@@ -180,8 +186,9 @@ AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSiz
         aggregateMembers(levels_[l].aggregate, levels_[l + 1].A->n, levels_[l].memberStart,
                          levels_[l].members);
     }
+    levels_.front().smoother = std::move(fineOrdering);
     for (Level& level : levels_) {
-        level.smoother = std::make_unique<GaussSeidelOrdering>(*level.A);
+        if (!level.smoother) level.smoother = std::make_shared<GaussSeidelOrdering>(*level.A);
         level.x.assign(level.A->n, 0.0);
         level.b.assign(level.A->n, 0.0);
         level.r.assign(level.A->n, 0.0);

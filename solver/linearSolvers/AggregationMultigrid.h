@@ -39,7 +39,12 @@ class AggregationMultigrid {
 public:
     // `A` must outlive this object (the finest level refers to it). Symmetric, with
     // positive diagonal (an M-matrix, as the p_rgh Laplacian is).
-    explicit AggregationMultigrid(const CsrMatrix& A, Label coarsestSize = 200);
+    // `fineOrdering`, when given, is the Gauss–Seidel order of A's rows (made for A's
+    // structure), which a caller solving many systems of one structure can keep: the
+    // finest level's ordering is the costliest part of the setup that depends on the
+    // structure alone.
+    explicit AggregationMultigrid(const CsrMatrix& A, Label coarsestSize = 200,
+                                  std::shared_ptr<const GaussSeidelOrdering> fineOrdering = {});
 
     // z = M^{-1} r by one symmetric V-cycle.
     void apply(const ScalarList& r, ScalarList& z) const;
@@ -53,7 +58,7 @@ private:
         const CsrMatrix* A = nullptr;
         LabelList aggregate;             // cell -> cell of the next level (empty on the coarsest)
         LabelList memberStart, members;  // the cells of each next-level cell, ascending
-        std::unique_ptr<GaussSeidelOrdering> smoother;  // the Gauss–Seidel order of A's rows
+        std::shared_ptr<const GaussSeidelOrdering> smoother;  // the Gauss–Seidel order of A's rows
         mutable ScalarList x, b, r;
     };
     void cycle(std::size_t level) const;

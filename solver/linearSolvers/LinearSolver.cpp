@@ -338,6 +338,7 @@ LinearSolverWorkspace& LinearSolverWorkspace::operator=(const LinearSolverWorksp
     multigrid_.reset();
     multigridMatrix_ = nullptr;
     multigridCoefficients_ = CsrMatrix();
+    multigridOrdering_.reset();
     gaussSeidelOrdering_.reset();
     orderingRowStart_ = nullptr;
     return *this;
@@ -347,8 +348,7 @@ CsrMatrix& LinearSolverWorkspace::matrix(Label nCells, const LabelList& owner,
                                          const LabelList& neighbour, const ScalarList& diag,
                                          const ScalarList& upper, const ScalarList& lower)
 {
-    if (addressing_.nCells != nCells || owner_ != owner.data() ||
-        neighbour_ != neighbour.data() ||
+    if (addressing_.nCells != nCells || owner_ != owner.data() || neighbour_ != neighbour.data() ||
         addressing_.entryFace.size() != 2 * neighbour.size()) {
         addressing_ = LduAddressing(nCells, owner, neighbour);
         owner_ = owner.data();
@@ -367,7 +367,12 @@ const AggregationMultigrid& LinearSolverWorkspace::multigrid(const CsrMatrix& A)
                       built.rowStart == A.rowStart && built.column == A.column &&
                       built.diagonal == A.diagonal && built.value == A.value;
     if (!same) {
-        multigrid_ = std::make_unique<AggregationMultigrid>(A);
+        // The finest level's smoother order depends on A's structure alone, which stays
+        // the same from step to step while the coefficients change.
+        const bool sameStructure = multigrid_ && built.n == A.n && built.rowStart == A.rowStart &&
+                                   built.column == A.column;
+        if (!sameStructure) multigridOrdering_ = std::make_shared<GaussSeidelOrdering>(A);
+        multigrid_ = std::make_unique<AggregationMultigrid>(A, 200, multigridOrdering_);
         multigridMatrix_ = &A;
         multigridCoefficients_.n = A.n;
         multigridCoefficients_.rowStart = A.rowStart;

@@ -87,6 +87,7 @@ private:
     std::unique_ptr<AggregationMultigrid> multigrid_;
     const CsrMatrix* multigridMatrix_ = nullptr;
     CsrMatrix multigridCoefficients_;  // a copy of the matrix the hierarchy was built for
+    std::shared_ptr<const GaussSeidelOrdering> multigridOrdering_;  // its finest level's
     int multigridBuilds_ = 0;
     std::unique_ptr<GaussSeidelOrdering> gaussSeidelOrdering_;
     const Label* orderingRowStart_ = nullptr;

@@ -14,11 +14,16 @@ namespace keelson {
 const char* toString(PatchType type)
 {
     switch (type) {
-    case PatchType::Wall: return "wall";
-    case PatchType::Patch: return "patch";
-    case PatchType::Symmetry: return "symmetry";
-    case PatchType::Empty: return "empty";
-    case PatchType::Wedge: return "wedge";
+        case PatchType::Wall:
+            return "wall";
+        case PatchType::Patch:
+            return "patch";
+        case PatchType::Symmetry:
+            return "symmetry";
+        case PatchType::Empty:
+            return "empty";
+        case PatchType::Wedge:
+            return "wedge";
     }
     return "patch";
 }
@@ -74,8 +79,8 @@ void polygonGeometry(const VectorList& points, const PolyMesh::Face& face, Vec3&
     areaVector = sumArea;
 }
 
-PolyMesh::PolyMesh(VectorList points, std::vector<Face> faces, LabelList owner,
-                   LabelList neighbour, std::vector<Patch> patches)
+PolyMesh::PolyMesh(VectorList points, std::vector<Face> faces, LabelList owner, LabelList neighbour,
+                   std::vector<Patch> patches)
     : points_(std::move(points)),
       faces_(std::move(faces)),
       owner_(std::move(owner)),
@@ -211,10 +216,12 @@ void PolyMesh::computeGeometry()
     for (Label f = 0; f < nF; ++f) addPyramid(owner_[f], f, 1.0);
     for (Label f = 0; f < nInternalFaces(); ++f) addPyramid(neighbour_[f], f, -1.0);
 
+    // Kept: the two-phase step asks for it several times (continuity error, δ_N).
+    totalVolume_ = std::accumulate(cellVolumes_.begin(), cellVolumes_.end(), 0.0);
     cellCentres_.resize(nCells_);
     for (Label c = 0; c < nCells_; ++c) {
-        cellCentres_[c] = std::abs(cellVolumes_[c]) > 0 ? Vec3(weightedCentre[c] / cellVolumes_[c])
-                                                       : estimate[c];
+        cellCentres_[c] =
+            std::abs(cellVolumes_[c]) > 0 ? Vec3(weightedCentre[c] / cellVolumes_[c]) : estimate[c];
     }
 
     weights_.assign(nF, 1.0);
@@ -311,8 +318,8 @@ namespace {
 
 // (1/3)∫ x·n dA over the bilinear patch from edge (p0, p1) at the old time to (q0, q1)
 // at the new time, with n = (p1 − p0) × (motion): outward from the volume a face swept
-// along its area vector when the edge runs the face's way round. The integrand has degree 2 in each parameter, so 2×2 Gauss points
-// integrate it exactly.
+// along its area vector when the edge runs the face's way round. The integrand has degree 2 in each
+// parameter, so 2×2 Gauss points integrate it exactly.
 Scalar bilinearPatchFlux(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1)
 {
     static const Scalar g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
@@ -382,11 +389,6 @@ ScalarList PolyMesh::movePoints(const VectorList& newPoints)
     points_ = newPoints;
     computeGeometry();
     return swept;
-}
-
-Scalar PolyMesh::totalVolume() const
-{
-    return std::accumulate(cellVolumes_.begin(), cellVolumes_.end(), 0.0);
 }
 
 }  // namespace keelson

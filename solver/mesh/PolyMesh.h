@@ -102,8 +102,8 @@ public:
     // that satisfy space conservation are formed (flux = swept volume / Δt).
     ScalarList movePoints(const VectorList& newPoints);
 
-    // Total volume of the mesh.
-    Scalar totalVolume() const;
+    // Total volume of the mesh [m³].
+    Scalar totalVolume() const { return totalVolume_; }
 
 private:
     void checkTopology() const;
@@ -123,6 +123,7 @@ private:
     ScalarList magFaceAreas_;
     VectorList cellCentres_;
     ScalarList cellVolumes_;
+    Scalar totalVolume_ = 0;
     ScalarList weights_;
     ScalarList deltaCoeffs_;
     VectorList correctionVectors_;

@@ -25,16 +25,17 @@ ScalarList interfaceNormalFlux(const VolScalarField& alpha)
     const auto& deltaCoeffs = mesh.deltaCoeffs();
     for (const Patch& patch : mesh.patches()) {
         const bool empty = patch.type == PatchType::Empty;
-        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
+        parallelFor(patch.size, [&](Label i) {
+            const Label f = patch.start + i;
             if (empty) {
                 gradAlphaFaces[f] = Vec3::Zero();
-                continue;
+                return;
             }
             const Vec3 n = mesh.faceAreas()[f] / mesh.faceAreaMagnitudes()[f];
             const Scalar snGrad =
                 deltaCoeffs[f] * (alpha.boundaryValue(f) - alpha[mesh.owner()[f]]);
             gradAlphaFaces[f] += n * (snGrad - n.dot(gradAlphaFaces[f]));
-        }
+        });
     }
     // δ_N keeps n̂ finite where α is uniform; scaled with the mean cell size as is usual.
     const Scalar meanVolume = mesh.totalVolume() / mesh.nCells();

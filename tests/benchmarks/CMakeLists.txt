@@ -1,6 +1,11 @@
 # Comparisons with the peer, OpenFOAM v1912 (DESIGN.md, "Peers on this machine"). The
 # benchmark damBreakVsInterFoam.sh is run by hand (README.md here); the agreement check is
 # a validation test: not in CI, skipped (77) where OpenFOAM is not installed.
+# The machine's memory bandwidth on one and on two threads (README.md here): the ceiling on
+# the two-thread speed-up of loops limited by memory traffic. Run by hand.
+add_executable(keelson-memory-scaling memory/MemoryScaling.cpp)
+target_link_libraries(keelson-memory-scaling PRIVATE OpenMP::OpenMP_CXX)
+
 if(NOT TARGET keelson-batch)
   return()
 endif()

@@ -61,6 +61,21 @@ make_foam_case() {
     say "OpenFOAM case $dir: $(grep -m1 -o 'nCells: [0-9]*' "$dir/log.blockMesh" || true)"
 }
 
+# decompose_foam_case DIR RANKS: splits the case into RANKS pieces along x (method
+# simple) for a parallel run, writing system/decomposeParDict.
+decompose_foam_case() {
+    local dir=$1 ranks=$2
+    cat >"$dir/system/decomposeParDict" <<EOF
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains $ranks;
+method simple;
+coeffs { n ($ranks 1 1); }
+EOF
+    rm -rf "$dir"/processor*
+    (cd "$dir" && decomposePar >log.decomposePar 2>&1) ||
+        die "decomposePar failed: $dir/log.decomposePar"
+}
+
 # timed NAME DIR COMMAND...: runs COMMAND in DIR under /usr/bin/time -v; its output goes to
 # DIR/log.NAME, the time report to DIR/time.NAME. The machine load before and after goes
 # to stderr and, when LOAD_LOG names a file, into it.

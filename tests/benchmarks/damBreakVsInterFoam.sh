@@ -13,6 +13,9 @@
 # BENCH_FACTOR (default 4) and BENCH_END_TIME (default 0.2) change the size and length;
 # BENCH_REPEATS (default 1) runs Keelson on 1 and 2 threads that many times, alternating,
 # and prints the median of the 2-thread speed-ups over the 1-thread run just before each.
+# BENCH_PEER_RANKS=2 also runs interFoam on two MPI ranks (decomposePar, simple 2 x 1)
+# right after its serial run and prints its own speed-up: how much two cores of this
+# machine give the peer on the same case.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/damBreakCommon.sh"
 
@@ -20,9 +23,12 @@ work=${1:-$(mktemp -d "${TMPDIR:-/tmp}/keelson-dambreak-bench.XXXXXX")}
 factor=${BENCH_FACTOR:-4}
 end=${BENCH_END_TIME:-0.2}
 repeats=${BENCH_REPEATS:-1}
+peer_ranks=${BENCH_PEER_RANKS:-1}
 # The tutorial's write interval, written by both codes.
 write=0.05
 batch=$(find_keelson_batch)
+[[ "$peer_ranks" == 1 || "$peer_ranks" == 2 ]] ||
+    die "BENCH_PEER_RANKS must be 1 or 2, not $peer_ranks"
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
 
@@ -36,6 +42,11 @@ python3 "$DAMBREAK_TOOL" keelson-case "$work/interFoam" "$work/keelson/damBreak.
 LOAD_LOG="$work/load.txt"
 : >"$LOAD_LOG"
 timed interFoam "$work/interFoam" interFoam
+if [[ "$peer_ranks" == 2 ]]; then
+    decompose_foam_case "$work/interFoam" 2
+    timed interFoam-2ranks "$work/interFoam" \
+        mpirun --allow-run-as-root -np 2 interFoam -parallel
+fi
 keelson_runs=()
 for ((k = 1; k <= repeats; k++)); do
     for threads in 1 2; do
@@ -50,6 +61,10 @@ python3 "$DAMBREAK_TOOL" report --case "$work/interFoam" --at "$end" \
     --interfoam-time "$work/interFoam/time.interFoam" \
     --interfoam-log "$work/interFoam/log.interFoam" \
     "${keelson_runs[@]}"
+if [[ "$peer_ranks" == 2 ]]; then
+    python3 "$DAMBREAK_TOOL" peer-scaling --serial "$work/interFoam/time.interFoam" \
+        --parallel "$work/interFoam/time.interFoam-2ranks"
+fi
 echo
 cat "$LOAD_LOG"
 echo "cases, logs and results: $work"

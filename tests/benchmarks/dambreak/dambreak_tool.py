@@ -221,6 +221,17 @@ def report(args):
         print('median of the %d pairs: %.2fx' % (len(speedups), statistics.median(speedups)))
 
 
+def peer_scaling(args):
+    serial = read_gnu_time(args.serial)
+    parallel = read_gnu_time(args.parallel)
+    for label, t in (('serial', serial), ('2 ranks', parallel)):
+        if t['exit'] != 0:
+            sys.exit('interFoam (%s) exited with status %d' % (label, t['exit']))
+    print('interFoam on 2 MPI ranks: wall %.1f s against %.1f s serial, %.2fx its own '
+          'serial speed (same case and steps)'
+          % (parallel['wall'], serial['wall'], serial['wall'] / parallel['wall']))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -248,6 +259,10 @@ def main():
     p.add_argument('--keelson', action='append', default=[],
                    help='label,threads,results folder,/usr/bin/time -v output')
     p.set_defaults(run=report)
+    p = sub.add_parser('peer-scaling')
+    p.add_argument('--serial', required=True, help='/usr/bin/time -v output, serial run')
+    p.add_argument('--parallel', required=True, help='/usr/bin/time -v output, 2 ranks')
+    p.set_defaults(run=peer_scaling)
     args = parser.parse_args()
     args.run(args)
 

@@ -1,0 +1,80 @@
+// How much faster two threads stream memory than one on this machine: the ceiling on the
+// two-thread speed-up of loops that are limited by memory traffic, as most finite-volume
+// loops are (a face or cell loop does a few flops per value it loads).
+//
+// For working sets from 0.3 MB (one cell field of the 36,288-cell dam break) to 384 MB,
+// it times the triad a[i] = b[i] + s c[i] (three arrays, two read, one written) with one
+// and with two threads, alternating the two and keeping the best of several rounds of
+// each (the machine is shared: its speed drifts within minutes), and prints the time of
+// one triad and the bandwidth on each and their ratio. First it times an empty parallel
+// region on two threads: the fixed cost of starting and joining the threads, which every
+// parallel loop pays once and which decides how long a loop must be to gain from them.
+//
+//   keelson-memory-scaling [rounds]      (default 7)
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace {
+
+// Seconds per triad over the arrays on `threads` threads, averaged over `repeats` triads.
+double triadSeconds(std::vector<double>& a, const std::vector<double>& b,
+                    const std::vector<double>& c, int threads, int repeats)
+{
+    const long n = static_cast<long>(a.size());
+    const double start = omp_get_wtime();
+    for (int r = 0; r < repeats; ++r) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+        for (long i = 0; i < n; ++i) a[i] = b[i] + 1.5 * c[i];
+    }
+    return (omp_get_wtime() - start) / repeats;
+}
+
+// Seconds to start and join an empty parallel region on `threads` threads.
+double emptyRegionSeconds(int threads, int repeats)
+{
+    int sink = 0;
+    const double start = omp_get_wtime();
+    for (int r = 0; r < repeats; ++r) {
+#pragma omp parallel num_threads(threads) reduction(+ : sink)
+        sink += 1;
+    }
+    const double seconds = (omp_get_wtime() - start) / repeats;
+    return sink > 0 ? seconds : 0.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    const int rounds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 7;
+    std::printf(
+        "triad a = b + s c, three arrays of doubles; best of %d rounds, 1 and 2 "
+        "threads alternating\n",
+        rounds);
+    double region = 1e300;
+    for (int r = 0; r < rounds; ++r) region = std::min(region, emptyRegionSeconds(2, 20000));
+    std::printf("an empty parallel region on 2 threads: %.2f us\n", region * 1e6);
+    std::printf("%14s %10s %22s %22s %8s\n", "working set", "values", "1 thread", "2 threads",
+                "ratio");
+    for (const long n : {12096L, 48384L, 145152L, 580608L, 2322432L, 16000000L}) {
+        std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+        // About 0.4 GB of traffic a timing, at least one triad.
+        const int repeats = static_cast<int>(std::max(1L, 400000000L / (24 * n)));
+        double best[2] = {1e300, 1e300};
+        for (int r = 0; r < rounds; ++r) {
+            for (int t = 0; t < 2; ++t) {
+                best[t] = std::min(best[t], triadSeconds(a, b, c, t + 1, repeats));
+            }
+        }
+        const double bytes = 24.0 * n;
+        std::printf("%11.2f MB %10ld %9.1f us %7.1f GB/s %9.1f us %7.1f GB/s %7.2fx\n", bytes / 1e6,
+                    n, best[0] * 1e6, bytes / best[0] / 1e9, best[1] * 1e6, bytes / best[1] / 1e9,
+                    best[0] / best[1]);
+    }
+    return 0;
+}
