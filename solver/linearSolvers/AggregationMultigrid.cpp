@@ -62,6 +62,11 @@ Label pairwiseAggregation(const CsrMatrix& A, LabelList& aggregate)
 // Levels smaller than this are swept by one thread: below it, starting threads costs
 // more than the sweep.
 constexpr Label kParallelRows = 4096;
+// The same for the cycle's loops of one operation a row (zeroing, restriction,
+// prolongation): starting and joining two threads costs about 3 us on this kind of
+// machine (keelson-memory-scaling), as much as such a loop over 10,000 rows, which with
+// 4096 took longer on two threads than on one.
+constexpr Label kParallelVectorRows = 32768;
 
 // The fine cells of each aggregate in ascending order (a counting sort): aggregate I holds
 // members[start[I]] ... members[start[I + 1] - 1].
@@ -224,14 +229,14 @@ void AggregationMultigrid::cycle(std::size_t l) const
                              : Eigen::VectorXd(coarsest_.solve(b));
         return;
     }
-#pragma omp parallel for schedule(static) if (A.n > kParallelRows)
+#pragma omp parallel for schedule(static) if (A.n > kParallelVectorRows)
     for (Label i = 0; i < A.n; ++i) level.x[i] = 0.0;
     level.smoother->sweep(A, level.b, level.x, true);
     A.multiply(level.x, level.r);
     const Level& coarse = levels_[l + 1];
     // Restriction: each coarse cell sums the residuals of its members in ascending order.
     const Label nCoarse = coarse.A->n;
-#pragma omp parallel for schedule(static) if (A.n > kParallelRows)
+#pragma omp parallel for schedule(static) if (A.n > kParallelVectorRows)
     for (Label I = 0; I < nCoarse; ++I) {
         Scalar sum = 0.0;
         for (Label m = level.memberStart[I]; m < level.memberStart[I + 1]; ++m) {
@@ -241,7 +246,7 @@ void AggregationMultigrid::cycle(std::size_t l) const
         coarse.b[I] = sum;
     }
     cycle(l + 1);
-#pragma omp parallel for schedule(static) if (A.n > kParallelRows)
+#pragma omp parallel for schedule(static) if (A.n > kParallelVectorRows)
     for (Label i = 0; i < A.n; ++i) {
         level.x[i] += kCoarseCorrectionScale * coarse.x[level.aggregate[i]];
     }

@@ -102,35 +102,41 @@ void GaussSeidelOrdering::sweep(const CsrMatrix& A, const ScalarList& b, ScalarL
     const bool parallel = A.n > kParallelRows;
     const auto nBlocks = static_cast<Label>(interiorStart_.size()) - 1;
     const Label nColours = colours();
-    auto interior = [&] {
-#pragma omp parallel for schedule(static) if (parallel)
-        for (Label blk = 0; blk < nBlocks; ++blk) {
-            if (forward) {
-                for (Label m = interiorStart_[blk]; m < interiorStart_[blk + 1]; ++m) {
-                    relaxRow(A, b, x, interiorRows_[m]);
-                }
-            } else {
-                for (Label m = interiorStart_[blk + 1] - 1; m >= interiorStart_[blk]; --m) {
-                    relaxRow(A, b, x, interiorRows_[m]);
+    // One parallel region for the whole sweep, its phases parted by barriers: the border
+    // colours hold a few hundred rows each, too few to pay for starting the threads anew
+    // (each phase in its own region took longer on two threads than on one).
+#pragma omp parallel if (parallel)
+    {
+        auto interior = [&] {
+#pragma omp for schedule(static)
+            for (Label blk = 0; blk < nBlocks; ++blk) {
+                if (forward) {
+                    for (Label m = interiorStart_[blk]; m < interiorStart_[blk + 1]; ++m) {
+                        relaxRow(A, b, x, interiorRows_[m]);
+                    }
+                } else {
+                    for (Label m = interiorStart_[blk + 1] - 1; m >= interiorStart_[blk]; --m) {
+                        relaxRow(A, b, x, interiorRows_[m]);
+                    }
                 }
             }
-        }
-    };
-    auto borders = [&] {
-        for (Label n = 0; n < nColours; ++n) {
-            const Label c = forward ? n : nColours - 1 - n;
-#pragma omp parallel for schedule(static) if (parallel)
-            for (Label m = colourStart_[c]; m < colourStart_[c + 1]; ++m) {
-                relaxRow(A, b, x, borderRows_[m]);
+        };
+        auto borders = [&] {
+            for (Label n = 0; n < nColours; ++n) {
+                const Label c = forward ? n : nColours - 1 - n;
+#pragma omp for schedule(static)
+                for (Label m = colourStart_[c]; m < colourStart_[c + 1]; ++m) {
+                    relaxRow(A, b, x, borderRows_[m]);
+                }
             }
+        };
+        if (forward) {
+            interior();
+            borders();
+        } else {
+            borders();
+            interior();
         }
-    };
-    if (forward) {
-        interior();
-        borders();
-    } else {
-        borders();
-        interior();
     }
 }
 
