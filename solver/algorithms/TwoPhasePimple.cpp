@@ -327,7 +327,7 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
                                                  deltaT, deltaTOld_, V0, V00)
                                    : ddtEuler(U_, UOld_, rho_, rhoOld_, deltaT, V0);
     if (backwardMeshFluxCorrection_.empty() || !backward) {
-        UEqn += convection(U_, rhoPhi_, settings_.momentumScheme, settings_.gradientScheme);
+        addConvection(UEqn, rhoPhi_, settings_.momentumScheme, settings_.gradientScheme);
     } else {
         const ScalarList rhoFaces = interpolateCells(mesh_, rho_);
         const Label nInternal = mesh_.nInternalFaces();
@@ -336,7 +336,7 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
             const Scalar rhoFace = f < nInternal ? rhoFaces[f] : rhoBoundary_[f - nInternal];
             rhoPhiRelative[f] = rhoPhi_[f] - rhoFace * backwardMeshFluxCorrection_[f];
         });
-        UEqn += convection(U_, rhoPhiRelative, settings_.momentumScheme, settings_.gradientScheme);
+        addConvection(UEqn, rhoPhiRelative, settings_.momentumScheme, settings_.gradientScheme);
     }
 
     // Viscous stress: −∇·(μ∇U) implicit, −∇·(μ dev2(∇Uᵀ)) explicit.
@@ -345,7 +345,7 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
     const Label nInternal = mesh_.nInternalFaces();
     parallelFor(mesh_.nFaces() - nInternal,
                 [&](Label b) { muFaces[nInternal + b] = muBoundary[b]; });
-    UEqn += negativeLaplacian(U_, muFaces, settings_.laplacianCorrected && nonOrthogonal_);
+    addNegativeLaplacian(UEqn, muFaces, settings_.laplacianCorrected && nonOrthogonal_);
     const std::vector<Tensor3> gradU = gradient(U_, settings_.gradientScheme);
     std::vector<Tensor3> gradUFaces = interpolateCells(mesh_, gradU);
     // On a wedge side the gradient is the owner's rotated onto the side, R ∇U Rᵀ, as U is

@@ -53,8 +53,17 @@ template <class T>
 FvMatrix<T> convection(VolField<T>& field, const ScalarList& flux, ConvectionScheme scheme,
                        GradientScheme gradientScheme)
 {
-    const PolyMesh& mesh = field.mesh();
     FvMatrix<T> m(field);
+    addConvection(m, flux, scheme, gradientScheme);
+    return m;
+}
+
+template <class T>
+void addConvection(FvMatrix<T>& m, const ScalarList& flux, ConvectionScheme scheme,
+                   GradientScheme gradientScheme)
+{
+    VolField<T>& field = m.field();
+    const PolyMesh& mesh = field.mesh();
     m.setAsymmetric();
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
@@ -96,9 +105,10 @@ FvMatrix<T> convection(VolField<T>& field, const ScalarList& flux, ConvectionSch
                                      : gradient(field, gradientScheme);
             high = convectedFaceValues(field, flux, scheme, g);
         } else {
-            const std::vector<Tensor3> g = scheme == ConvectionScheme::Linear
-                                               ? std::vector<Tensor3>(mesh.nCells(), Tensor3::Zero())
-                                               : gradient(field, gradientScheme);
+            const std::vector<Tensor3> g =
+                scheme == ConvectionScheme::Linear
+                    ? std::vector<Tensor3>(mesh.nCells(), Tensor3::Zero())
+                    : gradient(field, gradientScheme);
             high = convectedFaceValues(field, flux, scheme, g);
         }
         const auto& x = field.internal();
@@ -118,7 +128,6 @@ FvMatrix<T> convection(VolField<T>& field, const ScalarList& flux, ConvectionSch
             m.source()[c] = s;
         });
     }
-    return m;
 }
 
 namespace {
@@ -138,6 +147,13 @@ FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
     return negativeLaplacian(field, gammaFace, schemeOf(nonOrthogonalCorrection));
 }
 
+template <class T>
+void addNegativeLaplacian(FvMatrix<T>& eqn, const ScalarList& gammaFace,
+                          bool nonOrthogonalCorrection)
+{
+    addNegativeLaplacian(eqn, gammaFace, schemeOf(nonOrthogonalCorrection));
+}
+
 ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
                          bool nonOrthogonalCorrection)
 {
@@ -148,8 +164,17 @@ template <class T>
 FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
                               LaplacianCorrectionScheme correctionScheme)
 {
-    const PolyMesh& mesh = field.mesh();
     FvMatrix<T> m(field);
+    addNegativeLaplacian(m, gammaFace, correctionScheme);
+    return m;
+}
+
+template <class T>
+void addNegativeLaplacian(FvMatrix<T>& m, const ScalarList& gammaFace,
+                          LaplacianCorrectionScheme correctionScheme)
+{
+    VolField<T>& field = m.field();
+    const PolyMesh& mesh = field.mesh();
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
     const auto& magS = mesh.faceAreaMagnitudes();
@@ -190,7 +215,6 @@ FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
         }
         for (Label f = nInternal; f < mesh.nFaces(); ++f) m.source()[own[f]] += correction[f];
     }
-    return m;
 }
 
 ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
@@ -228,12 +252,18 @@ template FvMatrix<Scalar> ddtBackward(VolField<Scalar>&, const ScalarList&, cons
                                       const ScalarList&, const ScalarList&, const ScalarList&,
                                       Scalar, Scalar, const ScalarList*, const ScalarList*);
 template FvMatrix<Vec3> ddtBackward(VolField<Vec3>&, const VectorList&, const VectorList&,
-                                    const ScalarList&, const ScalarList&, const ScalarList&,
-                                    Scalar, Scalar, const ScalarList*, const ScalarList*);
+                                    const ScalarList&, const ScalarList&, const ScalarList&, Scalar,
+                                    Scalar, const ScalarList*, const ScalarList*);
 template FvMatrix<Scalar> convection(VolField<Scalar>&, const ScalarList&, ConvectionScheme,
                                      GradientScheme);
 template FvMatrix<Vec3> convection(VolField<Vec3>&, const ScalarList&, ConvectionScheme,
                                    GradientScheme);
+template void addConvection(FvMatrix<Scalar>&, const ScalarList&, ConvectionScheme, GradientScheme);
+template void addConvection(FvMatrix<Vec3>&, const ScalarList&, ConvectionScheme, GradientScheme);
+template void addNegativeLaplacian(FvMatrix<Scalar>&, const ScalarList&, LaplacianCorrectionScheme);
+template void addNegativeLaplacian(FvMatrix<Vec3>&, const ScalarList&, LaplacianCorrectionScheme);
+template void addNegativeLaplacian(FvMatrix<Scalar>&, const ScalarList&, bool);
+template void addNegativeLaplacian(FvMatrix<Vec3>&, const ScalarList&, bool);
 template FvMatrix<Scalar> negativeLaplacian(VolField<Scalar>&, const ScalarList&, bool);
 template FvMatrix<Vec3> negativeLaplacian(VolField<Vec3>&, const ScalarList&, bool);
 template FvMatrix<Scalar> negativeLaplacian(VolField<Scalar>&, const ScalarList&,

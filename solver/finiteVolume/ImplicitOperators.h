@@ -39,6 +39,13 @@ template <class T>
 FvMatrix<T> convection(VolField<T>& field, const ScalarList& flux, ConvectionScheme scheme,
                        GradientScheme gradientScheme = GradientScheme::GaussLinear);
 
+// The convection terms added into an equation of the same field `eqn` already holds (its
+// time derivative, say), without a matrix of their own: a vector matrix on a 2D mesh is
+// 5 MB to zero and then to add.
+template <class T>
+void addConvection(FvMatrix<T>& eqn, const ScalarList& flux, ConvectionScheme scheme,
+                   GradientScheme gradientScheme = GradientScheme::GaussLinear);
+
 // −∇·(Γ ∇φ) with Γ given on faces. The orthogonal (two-point) part is implicit; the
 // non-orthogonal and skewness parts are explicit (laplacianCorrectionFlux,
 // LaplacianCorrection.h). `nonOrthogonalCorrection` true is the SkewCorrected scheme,
@@ -49,6 +56,13 @@ FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
 template <class T>
 FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
                               bool nonOrthogonalCorrection);
+// The Laplacian terms added into an equation of the same field (as addConvection).
+template <class T>
+void addNegativeLaplacian(FvMatrix<T>& eqn, const ScalarList& gammaFace,
+                          LaplacianCorrectionScheme correction);
+template <class T>
+void addNegativeLaplacian(FvMatrix<T>& eqn, const ScalarList& gammaFace,
+                          bool nonOrthogonalCorrection);
 
 // Face flux of Γ∇φ·S for the current field (the flux of the Laplacian that
 // negativeLaplacian discretises, with the same correction), e.g. the pressure flux after

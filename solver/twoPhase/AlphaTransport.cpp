@@ -69,7 +69,7 @@ ScalarList implicitUpwindPredictor(VolScalarField& alpha, const ScalarList& alph
     updateBoundary(alpha, phi);
     const ScalarList ones(mesh.nCells(), 1.0);
     FvScalarMatrix eqn = ddtEuler(alpha, alphaStart, ones, ones, dt, oldVolumes);
-    eqn += convection(alpha, phi, ConvectionScheme::Upwind);
+    addConvection(eqn, phi, ConvectionScheme::Upwind);
     eqn.solve(settings.predictorSolver, workspace);
     updateBoundary(alpha, phi);
     const auto& own = mesh.owner();
