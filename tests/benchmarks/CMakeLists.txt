@@ -6,6 +6,15 @@
 add_executable(keelson-memory-scaling memory/MemoryScaling.cpp)
 target_link_libraries(keelson-memory-scaling PRIVATE OpenMP::OpenMP_CXX)
 
+# Times of every OpenMP parallel region of a run, preloaded (regions/RegionTimes.c,
+# README.md here). Linux with glibc and libgomp only.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  add_library(keelson-region-times SHARED regions/RegionTimes.c)
+  target_link_libraries(keelson-region-times PRIVATE ${CMAKE_DL_LIBS})
+  target_link_options(keelson-region-times PRIVATE
+    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/regions/exports.map)
+endif()
+
 if(NOT TARGET keelson-batch)
   return()
 endif()
