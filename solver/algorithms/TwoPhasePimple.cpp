@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "solver/finiteVolume/ImplicitOperators.h"
 #include "solver/mesh/CellFaceGather.h"
@@ -541,12 +542,19 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
     if (!(deltaT > 0)) throw std::invalid_argument("time step must be positive");
     StepDiagnostics diagnostics;
     // Shift time levels.
-    rhoOldOld_ = stepsTaken_ > 0 ? rhoOld_ : rho_;
-    UOldOld_ = stepsTaken_ > 0 ? UOld_ : U_.internal();
-    alphaOld_ = alpha_.internal();
-    rhoOld_ = rho_;
-    UOld_ = U_.internal();
-    phiOld_ = phi_;
+    // The old level becomes the old-old one by a swap; the copies are shared out among
+    // the threads (one thread copying 4 MB a step was a visible serial part).
+    if (stepsTaken_ > 0) {
+        std::swap(rhoOldOld_, rhoOld_);
+        std::swap(UOldOld_, UOld_);
+    } else {
+        assignInParallel(rhoOldOld_, rho_);
+        assignInParallel(UOldOld_, U_.internal());
+    }
+    assignInParallel(alphaOld_, alpha_.internal());
+    assignInParallel(rhoOld_, rho_);
+    assignInParallel(UOld_, U_.internal());
+    assignInParallel(phiOld_, phi_);
 
     const int nOuter = std::max(settings_.nOuterCorrectors, 1);
     for (int outer = 0; outer < nOuter; ++outer) {

@@ -51,6 +51,15 @@ void parallelFor(Label n, Body&& body)
     for (Label i = 0; i < n; ++i) body(i);
 }
 
+// to = from, the values copied by all threads (each thread the part of the list it works
+// on in the loops, so the copy finds its data in that thread's cache).
+template <class T>
+void assignInParallel(std::vector<T>& to, const std::vector<T>& from)
+{
+    to.resize(from.size());
+    parallelFor(static_cast<Label>(from.size()), [&](Label i) { to[i] = from[i]; });
+}
+
 // body(f) for every face, the internal faces and the boundary faces each shared out among
 // the threads, for loops where the two kinds cost differently (an internal face reads two
 // cells, a boundary face one): halving all faces at once gave one thread the internal
