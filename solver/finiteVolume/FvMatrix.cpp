@@ -52,7 +52,7 @@ FvMatrix<T>::FvMatrix(VolField<T>& field)
       boundaryCoeffs_(field.mesh().nFaces() - field.mesh().nInternalFaces(), zeroValue<T>())
 {
     // Zeroed by one thread: zeroing the 5 MB of a vector matrix on two threads took longer
-    // than on one (168 us against 278 us a matrix, dam break, 36,288 cells).
+    // than on one (278 us against 168 us a matrix, dam break, 36,288 cells).
 }
 
 template <class T>
