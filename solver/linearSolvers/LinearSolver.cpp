@@ -338,8 +338,7 @@ LinearSolverWorkspace& LinearSolverWorkspace::operator=(const LinearSolverWorksp
     multigrid_.reset();
     multigridMatrix_ = nullptr;
     multigridCoefficients_ = CsrMatrix();
-    multigridOrdering_.reset();
-    gaussSeidelOrdering_.reset();
+    ordering_.reset();
     orderingRowStart_ = nullptr;
     return *this;
 }
@@ -354,7 +353,7 @@ CsrMatrix& LinearSolverWorkspace::matrix(Label nCells, const LabelList& owner,
         owner_ = owner.data();
         neighbour_ = neighbour.data();
         matrix_ = CsrMatrix();
-        gaussSeidelOrdering_.reset();
+        ordering_.reset();
     }
     addressing_.fill(diag, upper, lower, matrix_);
     return matrix_;
@@ -367,12 +366,7 @@ const AggregationMultigrid& LinearSolverWorkspace::multigrid(const CsrMatrix& A)
                       built.rowStart == A.rowStart && built.column == A.column &&
                       built.diagonal == A.diagonal && built.value == A.value;
     if (!same) {
-        // The finest level's smoother order depends on A's structure alone, which stays
-        // the same from step to step while the coefficients change.
-        const bool sameStructure = multigrid_ && built.n == A.n && built.rowStart == A.rowStart &&
-                                   built.column == A.column;
-        if (!sameStructure) multigridOrdering_ = std::make_shared<GaussSeidelOrdering>(A);
-        multigrid_ = std::make_unique<AggregationMultigrid>(A, 200, multigridOrdering_);
+        multigrid_ = std::make_unique<AggregationMultigrid>(A, 200, sharedOrdering(A));
         multigridMatrix_ = &A;
         multigridCoefficients_.n = A.n;
         multigridCoefficients_.rowStart = A.rowStart;
@@ -384,14 +378,19 @@ const AggregationMultigrid& LinearSolverWorkspace::multigrid(const CsrMatrix& A)
     return *multigrid_;
 }
 
-const GaussSeidelOrdering& LinearSolverWorkspace::gaussSeidelOrdering(const CsrMatrix& A)
+std::shared_ptr<const GaussSeidelOrdering> LinearSolverWorkspace::sharedOrdering(
+    const CsrMatrix& A)
 {
-    if (!gaussSeidelOrdering_ || orderingRowStart_ != A.rowStart.data() ||
-        !gaussSeidelOrdering_->fits(A)) {
-        gaussSeidelOrdering_ = std::make_unique<GaussSeidelOrdering>(A);
+    if (!ordering_ || orderingRowStart_ != A.rowStart.data() || !ordering_->fits(A)) {
+        ordering_ = std::make_shared<GaussSeidelOrdering>(A);
         orderingRowStart_ = A.rowStart.data();
     }
-    return *gaussSeidelOrdering_;
+    return ordering_;
+}
+
+const GaussSeidelOrdering& LinearSolverWorkspace::gaussSeidelOrdering(const CsrMatrix& A)
+{
+    return *sharedOrdering(A);
 }
 
 SolverPerformance solveLinearSystem(const CsrMatrix& A, ScalarList& x, const ScalarList& b,

@@ -87,9 +87,14 @@ private:
     std::unique_ptr<AggregationMultigrid> multigrid_;
     const CsrMatrix* multigridMatrix_ = nullptr;
     CsrMatrix multigridCoefficients_;  // a copy of the matrix the hierarchy was built for
-    std::shared_ptr<const GaussSeidelOrdering> multigridOrdering_;  // its finest level's
     int multigridBuilds_ = 0;
-    std::unique_ptr<GaussSeidelOrdering> gaussSeidelOrdering_;
+    // The Gauss–Seidel order of A's rows, for symGaussSeidel and for the multigrid's finest
+    // level alike: it depends on A's structure alone, which stays while the coefficients
+    // change from step to step. Kept for A's row-start storage (the matrix() of this
+    // workspace, whose structure changes only when matrix() rebuilds the addressing, which
+    // drops it).
+    std::shared_ptr<const GaussSeidelOrdering> sharedOrdering(const CsrMatrix& A);
+    std::shared_ptr<const GaussSeidelOrdering> ordering_;
     const Label* orderingRowStart_ = nullptr;
 };
 
