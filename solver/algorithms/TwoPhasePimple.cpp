@@ -401,9 +401,8 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     const Vec3& dirs = mesh_.solutionDirections();
 
     const Label nCells = mesh_.nCells(), nFaces = mesh_.nFaces();
-    const ScalarList A = UEqn.A();
-    ScalarList rAU(A.size());
-    parallelFor(nCells, [&](Label c) { rAU[c] = 1.0 / A[c]; });
+    ScalarList rAU = UEqn.A();
+    parallelFor(nCells, [&](Label c) { rAU[c] = 1.0 / rAU[c]; });
     const ScalarList rAUf = interpolateCells(mesh_, rAU);
 
     // HbyA takes the boundary velocity where U is prescribed and the cell value elsewhere.
@@ -485,20 +484,24 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     ScalarList pressureFlux;
     for (int nonOrth = 0; nonOrth <= nNonOrth; ++nonOrth) {
         FvScalarMatrix pEqn = negativeLaplacian(pRgh_, rAUf, false);
+        const ScalarList divPhiHbyA = surfaceSum(mesh_, phiHbyA);
         // Non-orthogonal part of the Laplacian, explicit from the current p_rgh; the same
         // face values go into the corrected flux so that it matches the matrix exactly.
-        ScalarList correctionFlux(nFaces, 0.0);
+        // Left empty on orthogonal meshes, where it would be zero.
+        ScalarList correctionFlux;
         if (correctNonOrth) {
+            correctionFlux.assign(nFaces, 0.0);
             const VectorList gradP = interpolateCells(mesh_, gradient(pRgh_));
             const auto& k = mesh_.nonOrthCorrectionVectors();
             parallelFor(nInternal, [&](Label f) {
                 correctionFlux[f] = rAUf[f] * magS[f] * k[f].dot(gradP[f]);
             });
+            const ScalarList divCorrection = surfaceSum(mesh_, correctionFlux);
+            parallelFor(nCells,
+                        [&](Label c) { pEqn.source()[c] += divCorrection[c] - divPhiHbyA[c]; });
+        } else {
+            parallelFor(nCells, [&](Label c) { pEqn.source()[c] -= divPhiHbyA[c]; });
         }
-        const ScalarList divPhiHbyA = surfaceSum(mesh_, phiHbyA);
-        const ScalarList divCorrection = surfaceSum(mesh_, correctionFlux);
-        parallelFor(nCells,
-                    [&](Label c) { pEqn.source()[c] += divCorrection[c] - divPhiHbyA[c]; });
         if (needsReference) {
             pEqn.setReference(settings_.pressureReferenceCell, settings_.pressureReferenceValue);
         }
@@ -509,7 +512,9 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
         updatePressureBoundary();
         if (nonOrth == nNonOrth) {
             pressureFlux = laplacianFlux(pRgh_, rAUf, false);
-            parallelFor(nInternal, [&](Label f) { pressureFlux[f] += correctionFlux[f]; });
+            if (correctNonOrth) {
+                parallelFor(nInternal, [&](Label f) { pressureFlux[f] += correctionFlux[f]; });
+            }
         }
     }
 

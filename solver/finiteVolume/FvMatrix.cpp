@@ -169,7 +169,11 @@ SolverPerformance FvMatrix<T>::solve(const LinearSolverSettings& settings,
     auto& x = field_->internal();
     const CellFaceAddressing& cellFaces = m.cellFaceAddressing();
     const Label nCells = m.nCells();
-    ScalarList b(nCells), xk(nCells);
+    // Kept in the workspace and written in full for each component before they are read.
+    ScalarList& b = w.vectors().rightHandSide;
+    ScalarList& xk = w.vectors().component;
+    b.resize(nCells);
+    xk.resize(nCells);
     for (int k = 0; k < nComponents<T>(); ++k) {
         // Skip the component normal to a 2D mesh's empty plane.
         if constexpr (nComponents<T>() == 3) {

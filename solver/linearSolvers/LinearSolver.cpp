@@ -15,6 +15,56 @@ namespace {
 // Vectors shorter than this are processed by one thread (waking the team costs more).
 constexpr Label kMinParallelRows = 4096;
 
+// Whether a and b have the same rows, columns and coefficients, compared by all threads:
+// the multigrid checks every solve that its matrix is unchanged (a few MB).
+bool sameMatrix(const CsrMatrix& a, const CsrMatrix& b)
+{
+    const auto nRows = static_cast<Label>(a.diagonal.size());
+    const auto nEntries = static_cast<Label>(a.value.size());
+    bool same = a.n == b.n && b.diagonal.size() == a.diagonal.size() &&
+                a.rowStart.size() == a.diagonal.size() + 1 &&
+                b.rowStart.size() == a.rowStart.size() && a.column.size() == a.value.size() &&
+                b.column.size() == a.column.size() && b.value.size() == a.value.size() &&
+                a.rowStart[0] == b.rowStart[0];
+    if (!same) return false;
+#pragma omp parallel reduction(&& : same) if (nEntries > kMinParallelRows)
+    {
+#pragma omp for schedule(static) nowait
+        for (Label i = 0; i < nRows; ++i) {
+            same = same && a.diagonal[i] == b.diagonal[i] && a.rowStart[i + 1] == b.rowStart[i + 1];
+        }
+#pragma omp for schedule(static) nowait
+        for (Label k = 0; k < nEntries; ++k) {
+            same = same && a.column[k] == b.column[k] && a.value[k] == b.value[k];
+        }
+    }
+    return same;
+}
+
+// to = the rows, columns and coefficients of from, copied by all threads.
+void copyMatrixCoefficients(const CsrMatrix& from, CsrMatrix& to)
+{
+    to.n = from.n;
+    to.rowStart.resize(from.rowStart.size());
+    to.diagonal.resize(from.diagonal.size());
+    to.column.resize(from.column.size());
+    to.value.resize(from.value.size());
+    const auto nRows = static_cast<Label>(from.diagonal.size());
+    const auto nEntries = static_cast<Label>(from.value.size());
+#pragma omp parallel if (nEntries > kMinParallelRows)
+    {
+#pragma omp for schedule(static) nowait
+        for (Label i = 0; i < nRows; ++i) to.diagonal[i] = from.diagonal[i];
+#pragma omp for schedule(static) nowait
+        for (Label i = 0; i <= nRows; ++i) to.rowStart[i] = from.rowStart[i];
+#pragma omp for schedule(static) nowait
+        for (Label k = 0; k < nEntries; ++k) {
+            to.column[k] = from.column[k];
+            to.value[k] = from.value[k];
+        }
+    }
+}
+
 }  // namespace
 
 void CsrMatrix::multiply(const ScalarList& x, ScalarList& y) const
@@ -112,16 +162,25 @@ Scalar normFactor(const CsrMatrix& A, const ScalarList& x, const ScalarList& b,
                   const ScalarList& Ax)
 {
     const Label n = A.n;
-    Scalar mean = 0;
-#pragma omp parallel for reduction(+ : mean) schedule(static) if (n > kMinParallelRows)
-    for (Label i = 0; i < n; ++i) mean += x[i];
-    mean = n > 0 ? mean / n : 0;
-    ScalarList rowSum(n);
-    ScalarList meanVec(n, mean);
-    A.multiply(meanVec, rowSum);
-    Scalar s = 0;
-#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kMinParallelRows)
-    for (Label i = 0; i < n; ++i) s += std::abs(Ax[i] - rowSum[i]) + std::abs(b[i] - rowSum[i]);
+    Scalar sumX = 0, s = 0;
+    // One parallel region for both loops: the reduction is complete on every thread at the
+    // implicit barrier that ends the first.
+#pragma omp parallel if (n > kMinParallelRows)
+    {
+#pragma omp for reduction(+ : sumX) schedule(static)
+        for (Label i = 0; i < n; ++i) sumX += x[i];
+        const Scalar mean = n > 0 ? sumX / n : 0;
+        // Row i of A times the uniform field of the mean, summed as CsrMatrix::multiply
+        // sums it (the same value to the bit) but without storing the product.
+#pragma omp for reduction(+ : s) schedule(static)
+        for (Label i = 0; i < n; ++i) {
+            Scalar rowSum = A.diagonal[i] * mean;
+            for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
+                rowSum += A.value[k] * mean;
+            }
+            s += std::abs(Ax[i] - rowSum) + std::abs(b[i] - rowSum);
+        }
+    }
     return s + 1e-20;
 }
 
@@ -188,7 +247,17 @@ SolverPerformance preconditionedConjugateGradient(const CsrMatrix& A, ScalarList
     SolverPerformance perf;
     perf.solver = "PCG";
     const Label n = A.n;
-    ScalarList r(n), z(n), p(n), q(n);
+    LinearSolverWorkspace::Vectors own;
+    LinearSolverWorkspace::Vectors& kept = workspace ? workspace->vectors() : own;
+    // Each is written in full before it is read.
+    ScalarList& r = kept.residual;
+    ScalarList& z = kept.preconditioned;
+    ScalarList& p = kept.direction;
+    ScalarList& q = kept.product;
+    r.resize(n);
+    z.resize(n);
+    p.resize(n);
+    q.resize(n);
     A.multiply(x, q);
     const Scalar norm = normFactor(A, x, b, q);
     difference(b, q, r);
@@ -300,12 +369,17 @@ SolverPerformance biConjugateGradientStabilised(const CsrMatrix& A, ScalarList& 
 
 SolverPerformance symmetricGaussSeidel(const CsrMatrix& A, ScalarList& x, const ScalarList& b,
                                        const LinearSolverSettings& settings,
-                                       const GaussSeidelOrdering& ordering)
+                                       const GaussSeidelOrdering& ordering,
+                                       LinearSolverWorkspace::Vectors& kept)
 {
     SolverPerformance perf;
     perf.solver = "symGaussSeidel";
     const Label n = A.n;
-    ScalarList Ax(n), r(n);
+    // Both are written in full before they are read.
+    ScalarList& Ax = kept.product;
+    ScalarList& r = kept.residual;
+    Ax.resize(n);
+    r.resize(n);
     A.multiply(x, Ax);
     const Scalar norm = normFactor(A, x, b, Ax);
     difference(b, Ax, r);
@@ -340,6 +414,7 @@ LinearSolverWorkspace& LinearSolverWorkspace::operator=(const LinearSolverWorksp
     multigridCoefficients_ = CsrMatrix();
     ordering_.reset();
     orderingRowStart_ = nullptr;
+    vectors_ = Vectors();
     return *this;
 }
 
@@ -361,18 +436,10 @@ CsrMatrix& LinearSolverWorkspace::matrix(Label nCells, const LabelList& owner,
 
 const AggregationMultigrid& LinearSolverWorkspace::multigrid(const CsrMatrix& A)
 {
-    const CsrMatrix& built = multigridCoefficients_;
-    const bool same = multigrid_ && multigridMatrix_ == &A && built.n == A.n &&
-                      built.rowStart == A.rowStart && built.column == A.column &&
-                      built.diagonal == A.diagonal && built.value == A.value;
-    if (!same) {
+    if (!multigrid_ || multigridMatrix_ != &A || !sameMatrix(multigridCoefficients_, A)) {
         multigrid_ = std::make_unique<AggregationMultigrid>(A, 200, sharedOrdering(A));
         multigridMatrix_ = &A;
-        multigridCoefficients_.n = A.n;
-        multigridCoefficients_.rowStart = A.rowStart;
-        multigridCoefficients_.column = A.column;
-        multigridCoefficients_.diagonal = A.diagonal;
-        multigridCoefficients_.value = A.value;
+        copyMatrixCoefficients(A, multigridCoefficients_);
         ++multigridBuilds_;
     }
     return *multigrid_;
@@ -403,9 +470,11 @@ SolverPerformance solveLinearSystem(const CsrMatrix& A, ScalarList& x, const Sca
     if (settings.method == "PBiCGStab") return biConjugateGradientStabilised(A, x, b, settings);
     if (settings.method == "symGaussSeidel") {
         if (workspace) {
-            return symmetricGaussSeidel(A, x, b, settings, workspace->gaussSeidelOrdering(A));
+            return symmetricGaussSeidel(A, x, b, settings, workspace->gaussSeidelOrdering(A),
+                                        workspace->vectors());
         }
-        return symmetricGaussSeidel(A, x, b, settings, GaussSeidelOrdering(A));
+        LinearSolverWorkspace::Vectors own;
+        return symmetricGaussSeidel(A, x, b, settings, GaussSeidelOrdering(A), own);
     }
     throw std::invalid_argument("unknown linear solver '" + settings.method +
                                 "' (valid: PCG, PBiCGStab, symGaussSeidel)");

@@ -79,6 +79,14 @@ public:
     // the structure stays the same.
     const GaussSeidelOrdering& gaussSeidelOrdering(const CsrMatrix& A);
 
+    // Work vectors kept from solve to solve: a new list is zeroed by one thread, and a
+    // pressure solve on the 36,288-cell dam break would zero six of them.
+    struct Vectors {
+        ScalarList residual, preconditioned, direction, product;  // of the iterations
+        ScalarList rightHandSide, component;  // one component of b and x (FvMatrix::solve)
+    };
+    Vectors& vectors() { return vectors_; }
+
 private:
     LduAddressing addressing_;
     const Label* owner_ = nullptr;
@@ -96,6 +104,7 @@ private:
     std::shared_ptr<const GaussSeidelOrdering> sharedOrdering(const CsrMatrix& A);
     std::shared_ptr<const GaussSeidelOrdering> ordering_;
     const Label* orderingRowStart_ = nullptr;
+    Vectors vectors_;
 };
 
 // Solves A x = b from the initial x. A workspace (optional) lends its multigrid hierarchy

@@ -47,7 +47,7 @@ ScalarList mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const Sc
     const bool parallel = nC > kMinParallelLoop;
 
     // The low-order solution, each cell gathering its faces' fluxes in face order.
-    ScalarList psiLow(nC), psiMax(nC), psiMin(nC);
+    ScalarList psiLow(nC);
     ScalarList qPlus(nC), qMinus(nC), sumIn(nC), sumOut(nC);
 #pragma omp parallel if (parallel)
     {
@@ -76,10 +76,10 @@ ScalarList mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const Sc
                     if (f < nInternal) neighbourValues(nei[f]);
                 },
                 [&](Label f) { neighbourValues(own[f]); });
-            psiMax[c] = std::min(mx, bounds.max);
-            psiMin[c] = std::max(mn, bounds.min);
-            qPlus[c] = std::max(psiMax[c] - psiLow[c], 0.0) * V[c] / deltaT;
-            qMinus[c] = std::max(psiLow[c] - psiMin[c], 0.0) * V[c] / deltaT;
+            const Scalar psiMax = std::min(mx, bounds.max);
+            const Scalar psiMin = std::max(mn, bounds.min);
+            qPlus[c] = std::max(psiMax - psiLow[c], 0.0) * V[c] / deltaT;
+            qMinus[c] = std::max(psiLow[c] - psiMin, 0.0) * V[c] / deltaT;
             inAndOut(cellFaces, c, antidiffusiveFlux, nullptr, sumIn[c], sumOut[c]);
         }
     }
