@@ -380,11 +380,11 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
     const DampingCoefficients damping = dampingCoefficients(mesh_, dampingZones_);
     if (!damping.empty()) {
         VectorList dampingSource(mesh_.nCells());
-        for (Label c = 0; c < mesh_.nCells(); ++c) {
+        parallelFor(mesh_.nCells(), [&](Label c) {
             const Scalar rhoV = rho_[c] * mesh_.cellVolumes()[c];
             UEqn.diag()[c] += rhoV * damping.implicitRate[c];
             dampingSource[c] = (rhoV * damping.explicitVelocityRate[c]).cwiseProduct(dirs);
-        }
+        });
         UEqn.addSource(dampingSource);
     }
     return UEqn;
@@ -403,7 +403,8 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     const Label nCells = mesh_.nCells(), nFaces = mesh_.nFaces();
     ScalarList rAU = UEqn.A();
     parallelFor(nCells, [&](Label c) { rAU[c] = 1.0 / rAU[c]; });
-    const ScalarList rAUf = interpolateCells(mesh_, rAU);
+    ScalarList& rAUf = pressureLists_.rAUf;
+    interpolateCells(mesh_, rAU, rAUf);
 
     // HbyA takes the boundary velocity where U is prescribed and the cell value elsewhere.
     const VectorList H = UEqn.H();
@@ -433,7 +434,8 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
             }
         });
     }
-    ScalarList phiHbyA = faceFlux(mesh_, HbyAFaces);
+    ScalarList& phiHbyA = pressureLists_.phiHbyA;
+    faceFlux(mesh_, HbyAFaces, phiHbyA);
 
     // Temporal coupling of face flux and cell velocity (a Rhie–Chow term in time):
     // ρ_f A_f⁻¹ c_ddt (φ⁰ − U⁰_f·S)/Δt on internal faces.
@@ -441,7 +443,8 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
         const VectorList UOldFaces = interpolateCells(mesh_, UOld_);
         ScalarList rhoRAU(nCells);
         parallelFor(nCells, [&](Label c) { rhoRAU[c] = rho_[c] * rAU[c]; });
-        const ScalarList rhoRAUf = interpolateCells(mesh_, rhoRAU);
+        ScalarList& rhoRAUf = pressureLists_.rhoRAUf;
+        interpolateCells(mesh_, rhoRAU, rhoRAUf);
         parallelFor(nInternal, [&](Label f) {
             const Scalar phiCorr = phiOld_[f] - UOldFaces[f].dot(S[f]);
             const Scalar coupling =
@@ -483,8 +486,14 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     const bool correctNonOrth = settings_.laplacianCorrected && nonOrthogonal_;
     ScalarList pressureFlux;
     for (int nonOrth = 0; nonOrth <= nNonOrth; ++nonOrth) {
-        FvScalarMatrix pEqn = negativeLaplacian(pRgh_, rAUf, false);
-        const ScalarList divPhiHbyA = surfaceSum(mesh_, phiHbyA);
+        if (!pressureEquation_ || &pressureEquation_->field() != &pRgh_) {
+            pressureEquation_ = std::make_unique<FvScalarMatrix>(pRgh_);
+        }
+        FvScalarMatrix& pEqn = *pressureEquation_;
+        pEqn.reset();
+        addNegativeLaplacian(pEqn, rAUf, false);
+        ScalarList& divPhiHbyA = pressureLists_.divPhiHbyA;
+        surfaceSum(mesh_, phiHbyA, divPhiHbyA);
         // Non-orthogonal part of the Laplacian, explicit from the current p_rgh; the same
         // face values go into the corrected flux so that it matches the matrix exactly.
         // Left empty on orthogonal meshes, where it would be zero.
@@ -534,7 +543,8 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     updateVelocityBoundary();
 
     // Continuity error of the corrected flux.
-    const ScalarList div = surfaceSum(mesh_, phi_);
+    ScalarList& div = pressureLists_.divPhi;
+    surfaceSum(mesh_, phi_, div);
     Scalar sumError = 0;
 #pragma omp parallel for schedule(static) reduction(+ : sumError) if (nCells > kMinParallelLoop)
     for (Label c = 0; c < nCells; ++c) sumError += std::abs(div[c]);

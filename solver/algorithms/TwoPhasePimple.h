@@ -162,6 +162,15 @@ private:
     LinearSolverWorkspace pressureWorkspace_;  // the p_rgh matrix's multigrid, once a step
     // The structure and Gauss–Seidel order of the U and α predictor matrices, kept.
     LinearSolverWorkspace velocityWorkspace_, alphaWorkspace_;
+    // Lists of the pressure correction kept from step to step, filled by all threads
+    // (FaceInterpolation.h says why they are not made anew).
+    struct PressureLists {
+        ScalarList rAUf, rhoRAUf, phiHbyA, divPhiHbyA, divPhi;
+    };
+    PressureLists pressureLists_;
+    // The p_rgh equation of each corrector, reset and assembled in the same storage (made
+    // anew when it is not pRgh_'s, as after a move).
+    std::unique_ptr<FvScalarMatrix> pressureEquation_;
     bool nonOrthogonal_ = false;
 
     // Old-time levels.

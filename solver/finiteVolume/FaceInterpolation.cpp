@@ -27,7 +27,15 @@ void copyBoundaryValues(const VolField<T>& field, std::vector<T>& faces)
 template <class T>
 std::vector<T> interpolateCells(const PolyMesh& mesh, const std::vector<T>& cells)
 {
-    std::vector<T> faces(mesh.nFaces());
+    std::vector<T> faces;
+    interpolateCells(mesh, cells, faces);
+    return faces;
+}
+
+template <class T>
+void interpolateCells(const PolyMesh& mesh, const std::vector<T>& cells, std::vector<T>& faces)
+{
+    faces.resize(mesh.nFaces());
     const auto& w = mesh.weights();
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
@@ -36,7 +44,6 @@ std::vector<T> interpolateCells(const PolyMesh& mesh, const std::vector<T>& cell
         faces[f] =
             f < nInternal ? T(w[f] * cells[own[f]] + (1.0 - w[f]) * cells[nei[f]]) : cells[own[f]];
     });
-    return faces;
 }
 
 template <class T>
@@ -53,15 +60,23 @@ template std::vector<Vec3> interpolateLinear(const VolField<Vec3>&);
 template std::vector<Scalar> interpolateCells(const PolyMesh&, const std::vector<Scalar>&);
 template std::vector<Vec3> interpolateCells(const PolyMesh&, const std::vector<Vec3>&);
 template std::vector<Tensor3> interpolateCells(const PolyMesh&, const std::vector<Tensor3>&);
+template void interpolateCells(const PolyMesh&, const std::vector<Scalar>&, std::vector<Scalar>&);
+template void interpolateCells(const PolyMesh&, const std::vector<Vec3>&, std::vector<Vec3>&);
 
 ScalarList faceFlux(const PolyMesh& mesh, const VectorList& faceValues)
 {
-    ScalarList flux(mesh.nFaces());
+    ScalarList flux;
+    faceFlux(mesh, faceValues, flux);
+    return flux;
+}
+
+void faceFlux(const PolyMesh& mesh, const VectorList& faceValues, ScalarList& flux)
+{
+    flux.resize(mesh.nFaces());
     const auto& S = mesh.faceAreas();
     const Label nFaces = mesh.nFaces();
 #pragma omp parallel for schedule(static) if (nFaces > kMinParallelLoop)
     for (Label f = 0; f < nFaces; ++f) flux[f] = faceValues[f].dot(S[f]);
-    return flux;
 }
 
 ScalarList faceFlux(const VolVectorField& U)
@@ -81,9 +96,17 @@ std::vector<char> emptyFaceMask(const PolyMesh& mesh)
 
 ScalarList surfaceSum(const PolyMesh& mesh, const ScalarList& faceValues)
 {
+    ScalarList sums;
+    surfaceSum(mesh, faceValues, sums);
+    return sums;
+}
+
+void surfaceSum(const PolyMesh& mesh, const ScalarList& faceValues, ScalarList& sums)
+{
     const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
-    return forEachCell<Scalar>(mesh, [&](Label c) {
-        return gatherSigned(cellFaces, c, 0.0, [&](Label f) { return faceValues[f]; });
+    sums.resize(mesh.nCells());
+    parallelFor(mesh.nCells(), [&](Label c) {
+        sums[c] = gatherSigned(cellFaces, c, 0.0, [&](Label f) { return faceValues[f]; });
     });
 }
 

@@ -56,6 +56,34 @@ FvMatrix<T>::FvMatrix(VolField<T>& field)
 }
 
 template <class T>
+void FvMatrix<T>::reset()
+{
+    const auto nCells = static_cast<Label>(diag_.size());
+    const auto nInternal = static_cast<Label>(upper_.size());
+    const auto nBoundary = static_cast<Label>(internalCoeffs_.size());
+    const T zero = zeroValue<T>();
+#pragma omp parallel if (nInternal > kMinParallelLoop)
+    {
+#pragma omp for schedule(static) nowait
+        for (Label i = 0; i < nCells; ++i) {
+            diag_[i] = 0.0;
+            source_[i] = zero;
+        }
+#pragma omp for schedule(static) nowait
+        for (Label f = 0; f < nInternal; ++f) {
+            upper_[f] = 0.0;
+            lower_[f] = 0.0;
+        }
+#pragma omp for schedule(static) nowait
+        for (Label b = 0; b < nBoundary; ++b) {
+            internalCoeffs_[b] = zero;
+            boundaryCoeffs_[b] = zero;
+        }
+    }
+    symmetric_ = true;
+}
+
+template <class T>
 FvMatrix<T>& FvMatrix<T>::operator+=(const FvMatrix& other)
 {
     if (other.field_ != field_) throw std::logic_error("adding matrices of different fields");

@@ -20,6 +20,10 @@ class FvMatrix {
 public:
     explicit FvMatrix(VolField<T>& field);
 
+    // Zeroes every coefficient and the source, on all threads, as a matrix made anew for
+    // the same field would be: an equation assembled every step can keep its matrix.
+    void reset();
+
     VolField<T>& field() const { return *field_; }
     const PolyMesh& mesh() const { return field_->mesh(); }
 

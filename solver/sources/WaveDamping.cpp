@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "solver/mesh/CellFaceGather.h"
 #include "solver/mesh/PolyMesh.h"
 
 namespace keelson {
@@ -48,13 +49,13 @@ DampingCoefficients dampingCoefficients(const PolyMesh& mesh,
     if (zones.empty()) return k;
     k.implicitRate.assign(mesh.nCells(), 0.0);
     k.explicitVelocityRate.assign(mesh.nCells(), Vec3::Zero());
-    for (Label c = 0; c < mesh.nCells(); ++c) {
+    parallelFor(mesh.nCells(), [&](Label c) {
         for (const DampingZone& zone : zones) {
             const Scalar lambda = dampingRate(zone, mesh.cellCentres()[c]);
             k.implicitRate[c] += lambda;
             k.explicitVelocityRate[c] += lambda * zone.referenceVelocity;
         }
-    }
+    });
     return k;
 }
 
