@@ -354,10 +354,11 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
     // +μ u_θ/r² and −μ (∂u_r/∂r)/r, which with large steps drive swirl and radial modes.
     for (const Patch& patch : mesh_.patches()) {
         if (patch.type != PatchType::Wedge) continue;
-        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
+        parallelFor(patch.size, [&](Label i) {
+            const Label f = patch.start + i;
             const Tensor3 R = wedgeSideRotation(mesh_.faceAreas()[f] / mesh_.faceAreaMagnitudes()[f]);
             gradUFaces[f] = R * gradUFaces[f] * R.transpose();
-        }
+        });
     }
     const auto& S = mesh_.faceAreas();
     VectorList faceStress(mesh_.nFaces());

@@ -84,10 +84,10 @@ void WedgeCondition<Scalar>::update(const PolyMesh&, const Patch& patch, const S
                                     const BoundaryContext&, BoundaryCoefficients<Scalar>& coeffs)
 {
     resize(patch, coeffs);
-    for (Label i = 0; i < patch.size; ++i) {
+    parallelFor(patch.size, [&](Label i) {
         coeffs.internal[i] = 1.0;
         coeffs.boundary[i] = 0.0;
-    }
+    });
 }
 
 template <>
@@ -97,14 +97,14 @@ void WedgeCondition<Vec3>::update(const PolyMesh& mesh, const Patch& patch,
 {
     // U_b = R U_P: the diagonal of R is implicit, the rest explicit (as for slip).
     resize(patch, coeffs);
-    for (Label i = 0; i < patch.size; ++i) {
+    parallelFor(patch.size, [&](Label i) {
         const Label face = patch.start + i;
         const Tensor3 R = wedgeSideRotation(mesh.faceAreas()[face] / mesh.faceAreaMagnitudes()[face]);
         const Vec3& uP = internal[mesh.owner()[face]];
         const Vec3 a = R.diagonal();
         coeffs.internal[i] = a;
         coeffs.boundary[i] = R * uP - a.cwiseProduct(uP);
-    }
+    });
 }
 
 template class FixedValueCondition<Scalar>;

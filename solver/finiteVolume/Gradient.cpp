@@ -39,13 +39,13 @@ template <class T, class G>
 std::vector<G> leastSquaresGradient(const VolField<T>& field)
 {
     const PolyMesh& mesh = field.mesh();
-    const Label nC = mesh.nCells();
-    std::vector<Tensor3> M(nC, Tensor3::Zero());
-    std::vector<Eigen::Matrix<Scalar, 3, std::is_same_v<T, Scalar> ? 1 : 3>> rhs(nC);
-    for (auto& r : rhs) r.setZero();
+    using Rhs = Eigen::Matrix<Scalar, 3, std::is_same_v<T, Scalar> ? 1 : 3>;
     const auto& C = mesh.cellCentres();
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
+    const Label nInternal = mesh.nInternalFaces();
+    const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
+    const Vec3 emptyDirections = Vec3::Ones() - mesh.solutionDirections();
     auto asRow = [](const T& v) {
         if constexpr (std::is_same_v<T, Scalar>) {
             return Eigen::Matrix<Scalar, 1, 1>(v);
@@ -53,40 +53,38 @@ std::vector<G> leastSquaresGradient(const VolField<T>& field)
             return Eigen::Matrix<Scalar, 1, 3>(v.transpose());
         }
     };
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
-        const Label P = own[f], N = nei[f];
-        const Vec3 d = C[N] - C[P];
-        const Scalar w = 1.0 / d.squaredNorm();
-        const Tensor3 dd = w * d * d.transpose();
-        M[P] += dd;
-        M[N] += dd;
-        const auto diff = asRow(field[N] - field[P]);
-        rhs[P] += w * d * diff;
-        rhs[N] += w * d * diff;
-    }
-    for (const Patch& p : mesh.patches()) {
-        if (p.type == PatchType::Empty) continue;
-        for (Label f = p.start; f < p.start + p.size; ++f) {
+    // Each cell gathers its faces in ascending order (internal faces, then the boundary
+    // faces patch by patch, empty patches left out), the order of a serial face loop.
+    return forEachCell<G>(mesh, [&](Label c) {
+        Tensor3 M = Tensor3::Zero();
+        Rhs rhs = Rhs::Zero();
+        const auto addFace = [&](Label f) {
             const Label P = own[f];
-            const Vec3 d = mesh.faceCentres()[f] - C[P];
-            const Scalar w = 1.0 / d.squaredNorm();
-            M[P] += w * d * d.transpose();
-            rhs[P] += w * d * asRow(field.boundaryValue(f) - field[P]);
-        }
-    }
-    const Vec3 emptyDirections = Vec3::Ones() - mesh.solutionDirections();
-    std::vector<G> g(nC);
-    for (Label c = 0; c < nC; ++c) {
-        Tensor3 m = M[c];
-        for (int k = 0; k < 3; ++k) m(k, k) += emptyDirections[k];
-        const auto solved = m.inverse() * rhs[c];
+            if (f < nInternal) {
+                // d and φ_N − φ_P change sign together, so both cells add the same terms.
+                const Label N = nei[f];
+                const Vec3 d = C[N] - C[P];
+                const Scalar w = 1.0 / d.squaredNorm();
+                const Tensor3 dd = w * d * d.transpose();
+                M += dd;
+                const auto diff = asRow(field[N] - field[P]);
+                rhs += w * d * diff;
+            } else {
+                const Vec3 d = mesh.faceCentres()[f] - C[P];
+                const Scalar w = 1.0 / d.squaredNorm();
+                M += w * d * d.transpose();
+                rhs += w * d * asRow(field.boundaryValue(f) - field[P]);
+            }
+        };
+        forEachCellFace(cellFaces, c, addFace, addFace);
+        for (int k = 0; k < 3; ++k) M(k, k) += emptyDirections[k];
+        const auto solved = M.inverse() * rhs;
         if constexpr (std::is_same_v<T, Scalar>) {
-            g[c] = Vec3(solved).cwiseProduct(mesh.solutionDirections());
+            return G(Vec3(solved).cwiseProduct(mesh.solutionDirections()));
         } else {
-            g[c] = mesh.solutionDirections().asDiagonal() * solved;
+            return G(mesh.solutionDirections().asDiagonal() * solved);
         }
-    }
-    return g;
+    });
 }
 
 }  // namespace

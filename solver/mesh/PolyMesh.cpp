@@ -9,6 +9,8 @@
 // cross() is declared by Eigen/Core but defined in Eigen/Geometry.
 #include <Eigen/Geometry>
 
+#include "solver/mesh/CellFaceGather.h"
+
 namespace keelson {
 
 const char* toString(PatchType type)
@@ -58,20 +60,21 @@ void polygonGeometry(const VectorList& points, const PolyMesh::Face& face, Vec3&
     Vec3 sumWeightedCentre = Vec3::Zero();
     Scalar sumWeight = 0;
     // First pass gives the face normal; second weights the triangle centroids by their
-    // area projected on it, so a warped face gets a centre on its mean plane.
-    std::vector<Vec3> triangleAreas(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    // area projected on it, so a warped face gets a centre on its mean plane. Each pass
+    // works out the triangles' areas itself: keeping them in a list cost an allocation per
+    // face, which was slower than the few products again.
+    const auto triangleArea = [&](std::size_t i) {
         const Vec3& a = points[face[i]];
         const Vec3& b = points[face[(i + 1) % n]];
-        triangleAreas[i] = 0.5 * (b - a).cross(estimate - a);
-        sumArea += triangleAreas[i];
-    }
+        return Vec3(0.5 * (b - a).cross(estimate - a));
+    };
+    for (std::size_t i = 0; i < n; ++i) sumArea += triangleArea(i);
     const Scalar magSum = sumArea.norm();
     const Vec3 normal = magSum > 0 ? Vec3(sumArea / magSum) : Vec3::Zero();
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3& a = points[face[i]];
         const Vec3& b = points[face[(i + 1) % n]];
-        const Scalar w = magSum > 0 ? triangleAreas[i].dot(normal) : 1.0;
+        const Scalar w = magSum > 0 ? triangleArea(i).dot(normal) : 1.0;
         sumWeightedCentre += w * (a + b + estimate) / 3.0;
         sumWeight += w;
     }
@@ -165,32 +168,29 @@ void PolyMesh::checkTopology() const
 
 void PolyMesh::computeGeometry()
 {
+    // Every loop runs on all threads (the geometry is recomputed each step on moving
+    // meshes). Each cell sums over its faces in the order of cellFaces(): the faces it
+    // owns, then those it neighbours, each ascending, as a serial scatter over the faces
+    // would, so the values are the same for any number of threads.
     const Label nF = nFaces();
-    faceCentres_.assign(nF, Vec3::Zero());
-    faceAreas_.assign(nF, Vec3::Zero());
-    magFaceAreas_.assign(nF, 0.0);
-    for (Label f = 0; f < nF; ++f) {
+    faceCentres_.resize(nF);
+    faceAreas_.resize(nF);
+    magFaceAreas_.resize(nF);
+    parallelFor(nF, [&](Label f) {
         polygonGeometry(points_, faces_[f], faceCentres_[f], faceAreas_[f]);
         magFaceAreas_[f] = faceAreas_[f].norm();
-    }
+    });
+    const std::vector<LabelList>& facesOfCell = cellFaces();
 
     // Cell centre estimate: mean of face centres; then pyramid decomposition about it.
-    VectorList estimate(nCells_, Vec3::Zero());
-    std::vector<int> nCellFaces(nCells_, 0);
-    for (Label f = 0; f < nF; ++f) {
-        estimate[owner_[f]] += faceCentres_[f];
-        ++nCellFaces[owner_[f]];
-    }
-    for (Label f = 0; f < nInternalFaces(); ++f) {
-        estimate[neighbour_[f]] += faceCentres_[f];
-        ++nCellFaces[neighbour_[f]];
-    }
-    for (Label c = 0; c < nCells_; ++c) {
-        if (nCellFaces[c] > 0) estimate[c] /= nCellFaces[c];
-    }
+    VectorList estimate(nCells_);
+    parallelFor(nCells_, [&](Label c) {
+        Vec3 sum = Vec3::Zero();
+        for (Label f : facesOfCell[c]) sum += faceCentres_[f];
+        const auto n = static_cast<int>(facesOfCell[c].size());
+        estimate[c] = n > 0 ? Vec3(sum / n) : sum;
+    });
 
-    cellVolumes_.assign(nCells_, 0.0);
-    VectorList weightedCentre(nCells_, Vec3::Zero());
     // The pyramid volume is summed over the same triangles that movePoints() sweeps, so
     // that swept volumes match volume changes exactly on warped faces too.
     auto pyramidVolume = [&](Label f, const Vec3& apex) {
@@ -208,26 +208,28 @@ void PolyMesh::computeGeometry()
         }
         return v / 3.0;
     };
-    auto addPyramid = [&](Label cell, Label f, Scalar sign) {
-        const Scalar v = sign * pyramidVolume(f, estimate[cell]);
-        cellVolumes_[cell] += v;
-        weightedCentre[cell] += v * (0.75 * faceCentres_[f] + 0.25 * estimate[cell]);
-    };
-    for (Label f = 0; f < nF; ++f) addPyramid(owner_[f], f, 1.0);
-    for (Label f = 0; f < nInternalFaces(); ++f) addPyramid(neighbour_[f], f, -1.0);
+    cellVolumes_.resize(nCells_);
+    cellCentres_.resize(nCells_);
+    parallelFor(nCells_, [&](Label c) {
+        Scalar volume = 0;
+        Vec3 weightedCentre = Vec3::Zero();
+        for (Label f : facesOfCell[c]) {
+            const Scalar sign = owner_[f] == c ? 1.0 : -1.0;
+            const Scalar v = sign * pyramidVolume(f, estimate[c]);
+            volume += v;
+            weightedCentre += v * (0.75 * faceCentres_[f] + 0.25 * estimate[c]);
+        }
+        cellVolumes_[c] = volume;
+        cellCentres_[c] = std::abs(volume) > 0 ? Vec3(weightedCentre / volume) : estimate[c];
+    });
 
     // Kept: the two-phase step asks for it several times (continuity error, δ_N).
     totalVolume_ = std::accumulate(cellVolumes_.begin(), cellVolumes_.end(), 0.0);
-    cellCentres_.resize(nCells_);
-    for (Label c = 0; c < nCells_; ++c) {
-        cellCentres_[c] =
-            std::abs(cellVolumes_[c]) > 0 ? Vec3(weightedCentre[c] / cellVolumes_[c]) : estimate[c];
-    }
 
-    weights_.assign(nF, 1.0);
-    deltaCoeffs_.assign(nF, 0.0);
-    correctionVectors_.assign(nF, Vec3::Zero());
-    for (Label f = 0; f < nF; ++f) {
+    weights_.resize(nF);
+    deltaCoeffs_.resize(nF);
+    correctionVectors_.resize(nF);
+    parallelFor(nF, [&](Label f) {
         const Scalar magS = magFaceAreas_[f];
         const Vec3 n = magS > 0 ? Vec3(faceAreas_[f] / magS) : Vec3::Zero();
         const Vec3& cP = cellCentres_[owner_[f]];
@@ -239,6 +241,7 @@ void PolyMesh::computeGeometry()
             weights_[f] = (dP + dN) != 0 ? dN / (dP + dN) : 0.5;
             d = cN - cP;
         } else {
+            weights_[f] = 1.0;
             d = faceCentres_[f] - cP;
         }
         // Over-relaxed decomposition: S = |S| (d / (d·n)) + |S| k. The floor on d·n
@@ -246,7 +249,7 @@ void PolyMesh::computeGeometry()
         const Scalar dn = std::max(n.dot(d), 0.05 * d.norm());
         deltaCoeffs_[f] = dn > 0 ? 1.0 / dn : 0.0;
         correctionVectors_[f] = n - d * deltaCoeffs_[f];
-    }
+    });
 }
 
 void PolyMesh::computeSolutionDirections()
@@ -354,7 +357,7 @@ ScalarList PolyMesh::movePoints(const VectorList& newPoints)
     // triangulated exactly as the cell volumes are, so that the swept volumes of a
     // cell's faces add up to its change of volume (space conservation to round-off).
     ScalarList swept(faces_.size(), 0.0);
-    for (std::size_t f = 0; f < faces_.size(); ++f) {
+    parallelFor(nFaces(), [&](Label f) {
         const Face& face = faces_[f];
         const std::size_t n = face.size();
         Vec3 oldCentre = Vec3::Zero();
@@ -385,7 +388,7 @@ ScalarList PolyMesh::movePoints(const VectorList& newPoints)
             }
         }
         swept[f] = v;
-    }
+    });
     points_ = newPoints;
     computeGeometry();
     return swept;

@@ -6,10 +6,41 @@
 #include <numbers>
 #include <sstream>
 #include <utility>
+#include <vector>
+
+#include <omp.h>
+
+#include "solver/mesh/CellFaceGather.h"
 
 namespace keelson {
 
 namespace {
+
+// The index i in [0, n) with the smallest key(i) below `bound`, the first of equal ones
+// (what a serial scan with < finds), and its key; (bound, -1) when there is none. The
+// threads scan ascending ranges and are combined in that order, so the answer does not
+// depend on their number.
+template <class Key>
+std::pair<Scalar, Label> firstMinimum(Label n, Scalar bound, Key&& key)
+{
+    std::vector<std::pair<Scalar, Label>> best(static_cast<std::size_t>(omp_get_max_threads()),
+                                               {bound, -1});
+#pragma omp parallel if (n > kMinParallelLoop)
+    {
+        std::pair<Scalar, Label> mine{bound, -1};
+#pragma omp for schedule(static)
+        for (Label i = 0; i < n; ++i) {
+            const Scalar k = key(i);
+            if (k < mine.first) mine = {k, i};
+        }
+        best[static_cast<std::size_t>(omp_get_thread_num())] = mine;
+    }
+    std::pair<Scalar, Label> result{bound, -1};
+    for (const auto& candidate : best) {
+        if (candidate.first < result.first) result = candidate;
+    }
+    return result;
+}
 
 std::string formatLocation(const Vec3& x)
 {
@@ -53,82 +84,75 @@ MeshMotionQuality assessMotionQuality(const PolyMesh& mesh, const VectorList& po
     const auto& neighbour = mesh.neighbour();
 
     VectorList faceCentres(nFaces), faceAreas(nFaces), facePointAverages(nFaces);
-    for (Label f = 0; f < nFaces; ++f) {
+    parallelFor(nFaces, [&](Label f) {
         polygonGeometry(points, faces[f], faceCentres[f], faceAreas[f]);
         Vec3 average = Vec3::Zero();
         for (Label p : faces[f]) average += points[p];
         facePointAverages[f] = average / static_cast<Scalar>(faces[f].size());
-    }
-    VectorList cellCentres(nCells, Vec3::Zero());
-    std::vector<int> nCellFaces(nCells, 0);
-    for (Label f = 0; f < nFaces; ++f) {
-        cellCentres[owner[f]] += faceCentres[f];
-        ++nCellFaces[owner[f]];
-        if (f < mesh.nInternalFaces()) {
-            cellCentres[neighbour[f]] += faceCentres[f];
-            ++nCellFaces[neighbour[f]];
-        }
-    }
-    for (Label c = 0; c < nCells; ++c) cellCentres[c] /= nCellFaces[c];
+    });
+    // Each cell gathers over its faces in the order of cellFaces() (those it owns, then
+    // those it neighbours), on all threads, with the same result for any number of them.
+    const std::vector<LabelList>& facesOfCell = mesh.cellFaces();
+    VectorList cellCentres(nCells);
+    parallelFor(nCells, [&](Label c) {
+        Vec3 sum = Vec3::Zero();
+        for (Label f : facesOfCell[c]) sum += faceCentres[f];
+        cellCentres[c] = sum / static_cast<Scalar>(facesOfCell[c].size());
+    });
 
     // Tetrahedra: 6 V = (a - apex) . ((b - apex) x (m - apex)) for each face triangle (a, b, m),
     // positive when the triangle's area vector points away from the apex.
-    ScalarList volumes(nCells, 0.0);
-    ScalarList minTet(nCells, std::numeric_limits<Scalar>::max());
-    auto addTet = [&](Label cell, const Vec3& a, const Vec3& b, const Vec3& m, Scalar sign) {
-        const Vec3& apex = cellCentres[cell];
-        const Scalar v = sign * (a - apex).dot((b - apex).cross(m - apex)) / 6.0;
-        volumes[cell] += v;
-        minTet[cell] = std::min(minTet[cell], v);
-    };
-    for (Label f = 0; f < nFaces; ++f) {
-        const PolyMesh::Face& face = faces[f];
-        const std::size_t n = face.size();
-        const bool internal = f < mesh.nInternalFaces();
-        auto addTriangle = [&](const Vec3& a, const Vec3& b, const Vec3& m) {
-            addTet(owner[f], a, b, m, 1.0);
-            if (internal) addTet(neighbour[f], a, b, m, -1.0);
-        };
-        if (n == 3) {
-            addTriangle(points[face[0]], points[face[1]], points[face[2]]);
-            continue;
+    ScalarList volumes(nCells), minTet(nCells);
+    parallelFor(nCells, [&](Label c) {
+        const Vec3& apex = cellCentres[c];
+        Scalar volume = 0;
+        Scalar smallest = std::numeric_limits<Scalar>::max();
+        for (Label f : facesOfCell[c]) {
+            const Scalar sign = owner[f] == c ? 1.0 : -1.0;
+            const auto addTet = [&](const Vec3& a, const Vec3& b, const Vec3& m) {
+                const Scalar v = sign * (a - apex).dot((b - apex).cross(m - apex)) / 6.0;
+                volume += v;
+                smallest = std::min(smallest, v);
+            };
+            const PolyMesh::Face& face = faces[f];
+            const std::size_t n = face.size();
+            if (n == 3) {
+                addTet(points[face[0]], points[face[1]], points[face[2]]);
+                continue;
+            }
+            for (std::size_t i = 0; i < n; ++i) {
+                addTet(points[face[i]], points[face[(i + 1) % n]], facePointAverages[f]);
+            }
         }
-        for (std::size_t i = 0; i < n; ++i) {
-            addTriangle(points[face[i]], points[face[(i + 1) % n]], facePointAverages[f]);
-        }
-    }
+        volumes[c] = volume;
+        minTet[c] = smallest;
+    });
 
     MeshMotionQuality quality;
-    quality.minVolumeRatio = std::numeric_limits<Scalar>::max();
-    quality.minTetVolumeFraction = std::numeric_limits<Scalar>::max();
-    for (Label c = 0; c < nCells; ++c) {
-        const Scalar ratio = volumes[c] / referenceVolumes[c];
-        if (ratio < quality.minVolumeRatio) {
-            quality.minVolumeRatio = ratio;
-            quality.minVolumeRatioCell = c;
-            quality.minVolumeRatioLocation = referenceCentres[c];
-        }
-        const Scalar tetFraction = minTet[c] / referenceVolumes[c];
-        if (tetFraction < quality.minTetVolumeFraction) {
-            quality.minTetVolumeFraction = tetFraction;
-            quality.minTetVolumeCell = c;
-            quality.minTetVolumeLocation = referenceCentres[c];
-        }
-    }
-    Scalar maxCosineDeficit = -1;  // 1 - cos(angle); the largest is the worst face
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
-        const Vec3 d = cellCentres[neighbour[f]] - cellCentres[owner[f]];
-        const Scalar denominator = d.norm() * faceAreas[f].norm();
-        if (!(denominator > 0)) continue;
-        const Scalar deficit = 1 - d.dot(faceAreas[f]) / denominator;
-        if (deficit > maxCosineDeficit) {
-            maxCosineDeficit = deficit;
-            quality.maxNonOrthogonalityFace = f;
-        }
-    }
-    if (quality.maxNonOrthogonalityFace >= 0) {
+    const Scalar none = std::numeric_limits<Scalar>::max();
+    const auto [minRatio, minRatioCell] =
+        firstMinimum(nCells, none, [&](Label c) { return volumes[c] / referenceVolumes[c]; });
+    quality.minVolumeRatio = minRatio;
+    quality.minVolumeRatioCell = minRatioCell;
+    if (minRatioCell >= 0) quality.minVolumeRatioLocation = referenceCentres[minRatioCell];
+    const auto [minFraction, minFractionCell] =
+        firstMinimum(nCells, none, [&](Label c) { return minTet[c] / referenceVolumes[c]; });
+    quality.minTetVolumeFraction = minFraction;
+    quality.minTetVolumeCell = minFractionCell;
+    if (minFractionCell >= 0) quality.minTetVolumeLocation = referenceCentres[minFractionCell];
+    // The largest 1 - cos(angle) is the worst face: the smallest of its negative, below 1
+    // (faces with a zero-length d or area are left out).
+    const auto [negativeDeficit, worstFace] =
+        firstMinimum(mesh.nInternalFaces(), 1.0, [&](Label f) {
+            const Vec3 d = cellCentres[neighbour[f]] - cellCentres[owner[f]];
+            const Scalar denominator = d.norm() * faceAreas[f].norm();
+            if (!(denominator > 0)) return 1.0;
+            return -(1 - d.dot(faceAreas[f]) / denominator);
+        });
+    quality.maxNonOrthogonalityFace = worstFace;
+    if (worstFace >= 0) {
         quality.maxNonOrthogonality =
-            std::acos(std::clamp(1 - maxCosineDeficit, -1.0, 1.0)) * 180 / std::numbers::pi;
+            std::acos(std::clamp(1 + negativeDeficit, -1.0, 1.0)) * 180 / std::numbers::pi;
     }
     return quality;
 }
