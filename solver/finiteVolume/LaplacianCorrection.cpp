@@ -5,6 +5,7 @@
 
 #include "solver/finiteVolume/Gradient.h"
 #include "solver/finiteVolume/PointInterpolation.h"
+#include "solver/mesh/CellFaceGather.h"
 
 namespace keelson {
 
@@ -64,15 +65,15 @@ VectorList skewnessVectors(const PolyMesh& mesh)
 {
     VectorList s(mesh.nFaces(), Vec3::Zero());
     const auto& C = mesh.cellCentres();
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
+    parallelFor(mesh.nInternalFaces(), [&](Label f) {
         const Vec3& cP = C[mesh.owner()[f]];
         const Vec3 d = C[mesh.neighbour()[f]] - cP;
         const Vec3& S = mesh.faceAreas()[f];
         const Scalar dS = d.dot(S);
-        if (!(std::abs(dS) > 0)) continue;
+        if (!(std::abs(dS) > 0)) return;
         const Vec3 intersection = cP + d * (S.dot(mesh.faceCentres()[f] - cP) / dS);
         s[f] = mesh.faceCentres()[f] - intersection;
-    }
+    });
     return s;
 }
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "solver/mesh/CellFaceGather.h"
 #include "solver/meshMotion/PatchDistance.h"
 #include "solver/meshMotion/PointDisplacementLaplacian.h"
 
@@ -191,20 +192,21 @@ VectorList MeshMotion::displacementsFor(const BodyPose& pose, MeshMotionResult& 
     VectorList d(nPoints, Vec3::Zero());
     switch (settings_.mode) {
         case Mode::SolidBody:
-            for (std::size_t p = 0; p < nPoints; ++p) d[p] = pose.displacement(referencePoints_[p]);
+            parallelFor(static_cast<Label>(nPoints),
+                        [&](Label p) { d[p] = pose.displacement(referencePoints_[p]); });
             break;
         case Mode::InnerRegion: {
             const BodyPoseBlend blend(pose);
-            for (std::size_t p = 0; p < nPoints; ++p) {
-                const auto point = static_cast<Label>(p);
-                if (boundary_.role[p] == PointMotionRole::Fixed || rigidFractions_[p] == 0)
-                    continue;
+            parallelFor(static_cast<Label>(nPoints), [&](Label p) {
+                if (boundary_.role[p] == PointMotionRole::Fixed || rigidFractions_[p] == 0) {
+                    return;
+                }
                 d[p] = blend.displacement(referencePoints_[p], rigidFractions_[p]);
                 // Slip points stay in their planes, whatever the rigid motion does.
                 if (boundary_.role[p] == PointMotionRole::Slip) {
-                    d[p] = boundary_.projectOntoSlipPlanes(point, d[p]);
+                    d[p] = boundary_.projectOntoSlipPlanes(p, d[p]);
                 }
-            }
+            });
             break;
         }
         case Mode::Laplacian: {
@@ -225,13 +227,12 @@ MeshMotionResult MeshMotion::pointsFor(const BodyPose& pose) const
     MeshMotionResult result;
     VectorList d = displacementsFor(pose, result);
     // Round-off of an in-plane rotation must not change the thickness of a 2D mesh.
-    if (emptyAxis_ >= 0) {
-        for (Vec3& displacement : d) displacement[emptyAxis_] = 0;
-    }
+    const auto nPoints = static_cast<Label>(referencePoints_.size());
     result.points.resize(referencePoints_.size());
-    for (std::size_t p = 0; p < referencePoints_.size(); ++p) {
+    parallelFor(nPoints, [&](Label p) {
+        if (emptyAxis_ >= 0) d[p][emptyAxis_] = 0;
         result.points[p] = referencePoints_[p] + d[p];
-    }
+    });
     result.quality =
         assessMotionQuality(mesh_, result.points, referenceVolumes_, referenceCentres_);
     requireAcceptableQuality(result.quality, settings_.minVolumeRatio, describePose(pose));
