@@ -6,6 +6,14 @@
 add_executable(keelson-memory-scaling memory/MemoryScaling.cpp)
 target_link_libraries(keelson-memory-scaling PRIVATE OpenMP::OpenMP_CXX)
 
+# How fast each CPU computes, alone and with the others busy (README.md here): a static
+# partition waits for the slowest. Linux only (thread affinity). Run by hand.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  find_package(Threads REQUIRED)
+  add_executable(keelson-cpu-speeds cpu/CpuSpeeds.cpp)
+  target_link_libraries(keelson-cpu-speeds PRIVATE Threads::Threads)
+endif()
+
 # Times of every OpenMP parallel region of a run, preloaded (regions/RegionTimes.c,
 # README.md here). Linux with glibc and libgomp only.
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_C_COMPILER_ID STREQUAL "GNU")

@@ -16,6 +16,10 @@
 # BENCH_PEER_RANKS=2 also runs interFoam on two MPI ranks (decomposePar, simple 2 x 1)
 # right after its serial run and prints its own speed-up: how much two cores of this
 # machine give the peer on the same case.
+# Before each pair of Keelson runs, keelson-cpu-speeds (BENCH_CPU_SPEEDS, default: the one
+# in the build that keelson-batch comes from, if built) times each CPU alone and prints how
+# much slower the slowest is: on a virtual machine one CPU is at times much slower than
+# the other, and a run on two threads then waits for it.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/damBreakCommon.sh"
 
@@ -47,8 +51,12 @@ if [[ "$peer_ranks" == 2 ]]; then
     timed interFoam-2ranks "$work/interFoam" \
         mpirun --allow-run-as-root -np 2 interFoam -parallel
 fi
+cpu_speeds=${BENCH_CPU_SPEEDS:-$(dirname "$batch")/../tests/benchmarks/keelson-cpu-speeds}
 keelson_runs=()
 for ((k = 1; k <= repeats; k++)); do
+    if [[ -x "$cpu_speeds" ]]; then
+        echo "before pair $k: $("$cpu_speeds" 3 | tail -n 1)" >>"$LOAD_LOG"
+    fi
     for threads in 1 2; do
         name=keelson$threads-$k
         timed "$name" "$work/keelson" env OMP_NUM_THREADS=$threads "$batch" run damBreak.json \
