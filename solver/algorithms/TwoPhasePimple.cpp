@@ -442,7 +442,8 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     // ρ_f A_f⁻¹ c_ddt (φ⁰ − U⁰_f·S)/Δt on internal faces.
     {
         const VectorList UOldFaces = interpolateCells(mesh_, UOld_);
-        ScalarList rhoRAU(nCells);
+        ScalarList& rhoRAU = pressureLists_.rhoRAU;
+        rhoRAU.resize(nCells);
         parallelFor(nCells, [&](Label c) { rhoRAU[c] = rho_[c] * rAU[c]; });
         ScalarList& rhoRAUf = pressureLists_.rhoRAUf;
         interpolateCells(mesh_, rhoRAU, rhoRAUf);
@@ -457,10 +458,12 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     // Buoyancy and surface tension enter as the face flux φ_g.
     const ScalarList& stf = surfaceTensionFlux_;
     const ScalarList snGradRho = densityGradientNormal();
-    ScalarList phig(nFaces, 0.0);
+    ScalarList& phig = pressureLists_.phig;
+    phig.resize(nFaces);
     parallelFor(nFaces, [&](Label f) {
         if (emptyFace[f]) {
             phiHbyA[f] = 0;
+            phig[f] = 0;
             return;
         }
         phig[f] = (stf[f] - ghf_[f] * snGradRho[f]) * rAUf[f] * magS[f];
@@ -485,7 +488,7 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     const bool needsReference = !pRgh_.hasFixedValue();
     const int nNonOrth = std::max(settings_.nNonOrthogonalCorrectors, 0);
     const bool correctNonOrth = settings_.laplacianCorrected && nonOrthogonal_;
-    ScalarList pressureFlux;
+    ScalarList& pressureFlux = pressureLists_.pressureFlux;
     for (int nonOrth = 0; nonOrth <= nNonOrth; ++nonOrth) {
         if (!pressureEquation_ || &pressureEquation_->field() != &pRgh_) {
             pressureEquation_ = std::make_unique<FvScalarMatrix>(pRgh_);
@@ -521,17 +524,19 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
         diagnostics.solves.push_back(perf);
         updatePressureBoundary();
         if (nonOrth == nNonOrth) {
-            pressureFlux = laplacianFlux(pRgh_, rAUf, false);
+            laplacianFlux(pRgh_, rAUf, false, pressureFlux);
             if (correctNonOrth) {
                 parallelFor(nInternal, [&](Label f) { pressureFlux[f] += correctionFlux[f]; });
             }
         }
     }
 
-    ScalarList velocityFlux(nFaces, 0.0);
+    ScalarList& velocityFlux = pressureLists_.velocityFlux;
+    velocityFlux.resize(nFaces);
     parallelFor(nFaces, [&](Label f) {
         if (emptyFace[f]) {
             phi_[f] = 0;
+            velocityFlux[f] = 0;
             return;
         }
         phi_[f] = phiHbyA[f] - pressureFlux[f];

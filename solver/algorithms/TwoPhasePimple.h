@@ -165,7 +165,8 @@ private:
     // Lists of the pressure correction kept from step to step, filled by all threads
     // (FaceInterpolation.h says why they are not made anew).
     struct PressureLists {
-        ScalarList rAUf, rhoRAUf, phiHbyA, divPhiHbyA, divPhi;
+        ScalarList rAUf, rhoRAU, rhoRAUf, phiHbyA, phig, divPhiHbyA, pressureFlux, velocityFlux,
+            divPhi;
     };
     PressureLists pressureLists_;
     // The p_rgh equation of each corrector, reset and assembled in the same storage (made

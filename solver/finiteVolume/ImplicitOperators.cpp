@@ -160,6 +160,12 @@ ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFac
     return laplacianFlux(field, gammaFace, schemeOf(nonOrthogonalCorrection));
 }
 
+void laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
+                   bool nonOrthogonalCorrection, ScalarList& flux)
+{
+    laplacianFlux(field, gammaFace, schemeOf(nonOrthogonalCorrection), flux);
+}
+
 template <class T>
 FvMatrix<T> negativeLaplacian(VolField<T>& field, const ScalarList& gammaFace,
                               LaplacianCorrectionScheme correctionScheme)
@@ -220,8 +226,16 @@ void addNegativeLaplacian(FvMatrix<T>& m, const ScalarList& gammaFace,
 ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
                          LaplacianCorrectionScheme correctionScheme)
 {
+    ScalarList flux;
+    laplacianFlux(field, gammaFace, correctionScheme, flux);
+    return flux;
+}
+
+void laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
+                   LaplacianCorrectionScheme correctionScheme, ScalarList& flux)
+{
     const PolyMesh& mesh = field.mesh();
-    ScalarList flux(mesh.nFaces(), 0.0);
+    flux.resize(mesh.nFaces());
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
     const auto& magS = mesh.faceAreaMagnitudes();
@@ -231,17 +245,17 @@ ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFac
         flux[f] = gammaFace[f] * magS[f] * delta[f] * (x[nei[f]] - x[own[f]]);
     });
     for (const Patch& p : mesh.patches()) {
-        if (p.type == PatchType::Empty) continue;
         parallelFor(p.size, [&](Label i) {
             const Label f = p.start + i;
-            flux[f] = gammaFace[f] * magS[f] * delta[f] * (field.boundaryValue(f) - x[own[f]]);
+            flux[f] = p.type == PatchType::Empty
+                          ? 0.0
+                          : gammaFace[f] * magS[f] * delta[f] * (field.boundaryValue(f) - x[own[f]]);
         });
     }
     if (correctionScheme != LaplacianCorrectionScheme::Uncorrected) {
         const ScalarList correction = laplacianCorrectionFlux(field, gammaFace, correctionScheme);
         parallelFor(mesh.nFaces(), [&](Label f) { flux[f] += correction[f]; });
     }
-    return flux;
 }
 
 template FvMatrix<Scalar> ddtEuler(VolField<Scalar>&, const ScalarList&, const ScalarList&,

@@ -71,5 +71,10 @@ ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFac
                          LaplacianCorrectionScheme correction);
 ScalarList laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
                          bool nonOrthogonalCorrection);
+// The same into a list the caller keeps (FaceInterpolation.h says why); not gammaFace.
+void laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
+                   LaplacianCorrectionScheme correction, ScalarList& flux);
+void laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
+                   bool nonOrthogonalCorrection, ScalarList& flux);
 
 }  // namespace keelson
