@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "solver/fields/BoundaryCondition.h"
-#include "solver/mesh/CellFaceGather.h"
+#include "solver/core/ParallelLoops.h"
 #include "solver/mesh/PolyMesh.h"
 
 namespace keelson {
@@ -81,14 +81,13 @@ public:
             conditions_[p]->update(*mesh_, patches[p], internal_, context, coeffs);
             // Over an empty patch (half the faces of a 2D mesh) this loop is long enough
             // to share out.
-            const Label start = patches[p].start, size = patches[p].size;
+            const Label start = patches[p].start;
             const Label nInternal = mesh_->nInternalFaces();
-#pragma omp parallel for schedule(static) if (size > kMinParallelLoop)
-            for (Label i = 0; i < size; ++i) {
+            parallelFor(patches[p].size, [&](Label i) {
                 const Label face = start + i;
                 boundaryValues_[face - nInternal] =
                     multiply(coeffs.internal[i], internal_[owner[face]]) + coeffs.boundary[i];
-            }
+            });
         }
     }
 

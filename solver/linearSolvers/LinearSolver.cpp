@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "solver/core/ParallelLoops.h"
 #include "solver/linearSolvers/AggregationMultigrid.h"
 #include "solver/linearSolvers/GaussSeidelOrdering.h"
 
@@ -12,57 +13,24 @@ namespace keelson {
 
 namespace {
 
-// Vectors shorter than this are processed by one thread (waking the team costs more).
-constexpr Label kMinParallelRows = 4096;
-
-// Whether a and b have the same rows, columns and coefficients, compared by all threads:
-// the multigrid checks every solve that its matrix is unchanged (a few MB).
+// Whether a and b have the same rows, columns and coefficients, compared by all threads
+// (the multigrid checks it every solve). The coefficients first: they are what differs
+// when the matrix has changed.
 bool sameMatrix(const CsrMatrix& a, const CsrMatrix& b)
 {
-    const auto nRows = static_cast<Label>(a.diagonal.size());
-    const auto nEntries = static_cast<Label>(a.value.size());
-    bool same = a.n == b.n && b.diagonal.size() == a.diagonal.size() &&
-                a.rowStart.size() == a.diagonal.size() + 1 &&
-                b.rowStart.size() == a.rowStart.size() && a.column.size() == a.value.size() &&
-                b.column.size() == a.column.size() && b.value.size() == a.value.size() &&
-                a.rowStart[0] == b.rowStart[0];
-    if (!same) return false;
-#pragma omp parallel reduction(&& : same) if (nEntries > kMinParallelRows)
-    {
-#pragma omp for schedule(static) nowait
-        for (Label i = 0; i < nRows; ++i) {
-            same = same && a.diagonal[i] == b.diagonal[i] && a.rowStart[i + 1] == b.rowStart[i + 1];
-        }
-#pragma omp for schedule(static) nowait
-        for (Label k = 0; k < nEntries; ++k) {
-            same = same && a.column[k] == b.column[k] && a.value[k] == b.value[k];
-        }
-    }
-    return same;
+    return a.n == b.n && equalInParallel(a.value, b.value) &&
+           equalInParallel(a.diagonal, b.diagonal) && equalInParallel(a.column, b.column) &&
+           equalInParallel(a.rowStart, b.rowStart);
 }
 
 // to = the rows, columns and coefficients of from, copied by all threads.
 void copyMatrixCoefficients(const CsrMatrix& from, CsrMatrix& to)
 {
     to.n = from.n;
-    to.rowStart.resize(from.rowStart.size());
-    to.diagonal.resize(from.diagonal.size());
-    to.column.resize(from.column.size());
-    to.value.resize(from.value.size());
-    const auto nRows = static_cast<Label>(from.diagonal.size());
-    const auto nEntries = static_cast<Label>(from.value.size());
-#pragma omp parallel if (nEntries > kMinParallelRows)
-    {
-#pragma omp for schedule(static) nowait
-        for (Label i = 0; i < nRows; ++i) to.diagonal[i] = from.diagonal[i];
-#pragma omp for schedule(static) nowait
-        for (Label i = 0; i <= nRows; ++i) to.rowStart[i] = from.rowStart[i];
-#pragma omp for schedule(static) nowait
-        for (Label k = 0; k < nEntries; ++k) {
-            to.column[k] = from.column[k];
-            to.value[k] = from.value[k];
-        }
-    }
+    assignInParallel(to.rowStart, from.rowStart);
+    assignInParallel(to.column, from.column);
+    assignInParallel(to.value, from.value);
+    assignInParallel(to.diagonal, from.diagonal);
 }
 
 }  // namespace
@@ -70,7 +38,7 @@ void copyMatrixCoefficients(const CsrMatrix& from, CsrMatrix& to)
 void CsrMatrix::multiply(const ScalarList& x, ScalarList& y) const
 {
     y.resize(n);
-#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
     for (Label i = 0; i < n; ++i) {
         Scalar sum = diagonal[i] * x[i];
         for (Label k = rowStart[i]; k < rowStart[i + 1]; ++k) sum += value[k] * x[column[k]];
@@ -130,7 +98,7 @@ void LduAddressing::fill(const ScalarList& diag, const ScalarList& upper, const 
     matrix.diagonal = diag;
     matrix.value.resize(column.size());
     const auto nEntries = static_cast<Label>(column.size());
-#pragma omp parallel for schedule(static) if (nEntries > kMinParallelRows)
+#pragma omp parallel for schedule(static) if (nEntries > kMinParallelLoop)
     for (Label k = 0; k < nEntries; ++k) {
         matrix.value[k] = entryIsUpper[k] ? upper[entryFace[k]] : lower[entryFace[k]];
     }
@@ -142,7 +110,7 @@ Scalar sumMagnitude(const ScalarList& v)
 {
     Scalar s = 0;
     const auto n = static_cast<Label>(v.size());
-#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kMinParallelRows)
+#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kMinParallelLoop)
     for (Label i = 0; i < n; ++i) s += std::abs(v[i]);
     return s;
 }
@@ -152,7 +120,7 @@ void difference(const ScalarList& b, const ScalarList& q, ScalarList& r)
 {
     const auto n = static_cast<Label>(b.size());
     r.resize(b.size());
-#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
     for (Label i = 0; i < n; ++i) r[i] = b[i] - q[i];
 }
 
@@ -165,7 +133,7 @@ Scalar normFactor(const CsrMatrix& A, const ScalarList& x, const ScalarList& b,
     Scalar sumX = 0, s = 0;
     // One parallel region for both loops: the reduction is complete on every thread at the
     // implicit barrier that ends the first.
-#pragma omp parallel if (n > kMinParallelRows)
+#pragma omp parallel if (n > kMinParallelLoop)
     {
 #pragma omp for reduction(+ : sumX) schedule(static)
         for (Label i = 0; i < n; ++i) sumX += x[i];
@@ -228,7 +196,7 @@ Scalar dot(const ScalarList& a, const ScalarList& b)
 {
     Scalar s = 0;
     const auto n = static_cast<Label>(a.size());
-#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kMinParallelRows)
+#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kMinParallelLoop)
     for (Label i = 0; i < n; ++i) s += a[i] * b[i];
     return s;
 }
@@ -289,7 +257,7 @@ SolverPerformance preconditionedConjugateGradient(const CsrMatrix& A, ScalarList
             p = z;
         } else {
             const Scalar beta = rz / rzOld;
-#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
             for (Label i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
         }
         rzOld = rz;
@@ -297,7 +265,7 @@ SolverPerformance preconditionedConjugateGradient(const CsrMatrix& A, ScalarList
         const Scalar pq = dot(p, q);
         if (pq == 0) break;
         const Scalar alpha = rz / pq;
-#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
         for (Label i = 0; i < n; ++i) {
             x[i] += alpha * p[i];
             r[i] -= alpha * q[i];
@@ -334,19 +302,19 @@ SolverPerformance biConjugateGradientStabilised(const CsrMatrix& A, ScalarList& 
         if (rhoNew == 0) break;
         const Scalar beta = (rhoNew / rho) * (alpha / omega);
         rho = rhoNew;
-#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
         for (Label i = 0; i < n; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
         applyIncompletePreconditioner(A, rD, p, y);
         A.multiply(y, v);
         const Scalar r0v = dot(r0, v);
         if (r0v == 0) break;
         alpha = rho / r0v;
-#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
         for (Label i = 0; i < n; ++i) s[i] = r[i] - alpha * v[i];
         ++perf.iterations;
         perf.finalResidual = sumMagnitude(s) / norm;
         if (perf.iterations >= settings.minIterations && converged(perf, settings)) {
-#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
             for (Label i = 0; i < n; ++i) x[i] += alpha * y[i];
             break;
         }
@@ -354,7 +322,7 @@ SolverPerformance biConjugateGradientStabilised(const CsrMatrix& A, ScalarList& 
         A.multiply(zs, t);
         const Scalar tt = dot(t, t);
         omega = tt > 0 ? dot(t, s) / tt : 0;
-#pragma omp parallel for schedule(static) if (n > kMinParallelRows)
+#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
         for (Label i = 0; i < n; ++i) {
             x[i] += alpha * y[i] + omega * zs[i];
             r[i] = s[i] - omega * t[i];

@@ -9,13 +9,10 @@
 // threads. Faces of empty patches are not visited (they take no part in the
 // discretisation).
 
+#include "solver/core/ParallelLoops.h"
 #include "solver/mesh/PolyMesh.h"
 
 namespace keelson {
-
-// Loops shorter than this run on one thread: below it, waking the team costs more than
-// the loop (a few microseconds against ~1 ns a cell).
-constexpr Label kMinParallelLoop = 4096;
 
 // Calls onOwner(f) for every face f cell c owns and onNeighbour(f) for every internal face
 // it neighbours, in ascending face order.
@@ -41,23 +38,6 @@ inline T gatherSigned(const CellFaceAddressing& cellFaces, Label c, T sum, Term&
     forEachCellFace(
         cellFaces, c, [&](Label f) { sum += term(f); }, [&](Label f) { sum -= term(f); });
     return sum;
-}
-
-// body(i) for i = 0 ... n − 1, shared out among the threads (body must not throw).
-template <class Body>
-void parallelFor(Label n, Body&& body)
-{
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-    for (Label i = 0; i < n; ++i) body(i);
-}
-
-// to = from, the values copied by all threads (each thread the part of the list it works
-// on in the loops, so the copy finds its data in that thread's cache).
-template <class T>
-void assignInParallel(std::vector<T>& to, const std::vector<T>& from)
-{
-    to.resize(from.size());
-    parallelFor(static_cast<Label>(from.size()), [&](Label i) { to[i] = from[i]; });
 }
 
 // body(f) for every face, the internal faces and the boundary faces each shared out among
