@@ -13,6 +13,7 @@
 #include "io/case/CaseFile.h"
 #include "io/results/ResultsLayout.h"
 #include "io/setup/CaseRun.h"
+#include "solver/core/ThreadBalance.h"
 
 namespace keelson::batch {
 
@@ -215,6 +216,16 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
     std::ostringstream done;
     done << (completed ? "finished" : "stopped") << ": " << run->simulation().stepCount()
          << " steps in " << wall << " s wall time";
+    // How the loops ended up shared among the threads (solver/core/ThreadBalance.h): far
+    // from equal parts, one CPU ran slower than the others.
+    const ThreadBalance& balance = ThreadBalance::ofThisThread();
+    if (balance.threads() > 1) {
+        done << " on " << balance.threads() << " threads (parts of each loop";
+        for (int t = 0; t < balance.threads(); ++t) {
+            done << (t == 0 ? " " : " / ") << std::lround(100 * balance.share(t)) << " %";
+        }
+        done << ")";
+    }
     logLine(done.str());
     std::printf("results:  %s\n", fs::absolute(run->resultsDirectory()).string().c_str());
     std::printf("fields:   %s\n", fs::absolute(run->fieldsCollection()).string().c_str());

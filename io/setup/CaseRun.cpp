@@ -227,7 +227,7 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
     };
     name_ = doc.value("name", caseFile.stem().string());
 
-    // Threads: deterministic for a given count (DESIGN.md).
+    // Threads: the results are the same for any count (solver/core/ParallelLoops.h).
     const int threads = options_.threads > 0 ? options_.threads
                                              : doc.value("/solver/threads"_json_pointer, 0);
     omp_set_num_threads(threads > 0 ? threads : omp_get_num_procs());

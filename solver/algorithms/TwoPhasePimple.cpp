@@ -236,12 +236,8 @@ void TwoPhasePimple::updatePressureBoundary()
 
 Scalar TwoPhasePimple::waterVolume() const
 {
-    Scalar v = 0;
-    const Label nCells = mesh_.nCells();
     const auto& V = mesh_.cellVolumes();
-#pragma omp parallel for schedule(static) reduction(+ : v) if (nCells > kMinParallelLoop)
-    for (Label c = 0; c < nCells; ++c) v += alpha_[c] * V[c];
-    return v;
+    return parallelSum(mesh_.nCells(), [&](Label c) { return alpha_[c] * V[c]; });
 }
 
 Scalar TwoPhasePimple::courantNumber(Scalar deltaT, bool interfaceOnly) const
@@ -551,9 +547,7 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     // Continuity error of the corrected flux.
     ScalarList& div = pressureLists_.divPhi;
     surfaceSum(mesh_, phi_, div);
-    Scalar sumError = 0;
-#pragma omp parallel for schedule(static) reduction(+ : sumError) if (nCells > kMinParallelLoop)
-    for (Label c = 0; c < nCells; ++c) sumError += std::abs(div[c]);
+    const Scalar sumError = parallelSum(nCells, [&](Label c) { return std::abs(div[c]); });
     diagnostics.continuityError = deltaT * sumError / mesh_.totalVolume();
     (void)own;
 }

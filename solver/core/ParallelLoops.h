@@ -1,10 +1,18 @@
 #pragma once
 // Loops shared out among the threads, for lists of any kind (cells, faces, matrix rows).
-// Each thread takes one contiguous part (static schedule), the same part in every loop
-// over a list of that length, so that it finds its data in its own cache.
+// Each thread takes one contiguous part, the same part in every loop over a list of that
+// length, so that it finds its data in its own cache; the parts follow the threads'
+// measured speeds (ThreadBalance.h). Sums are formed over fixed blocks of the list and the
+// blocks added in order, so they are the same to the bit for any number of threads and
+// wherever the parts lie.
 
+#include <omp.h>
+
+#include <algorithm>
+#include <utility>
 #include <vector>
 
+#include "solver/core/ThreadBalance.h"
 #include "solver/core/Types.h"
 
 namespace keelson {
@@ -13,12 +21,127 @@ namespace keelson {
 // the loop (a few microseconds against ~1 ns a cell).
 constexpr Label kMinParallelLoop = 4096;
 
+// Items summed in order into one partial sum by parallelSum (the partial sums are then
+// added in order): fixed, so that the sum does not depend on the threads.
+constexpr Label kSumBlock = 2048;
+
+// Inside a parallel region: this thread's part [first, last) of n units, timed into the
+// balance that the region's starter prepared. A unit stands for `itemsPerUnit` items (the
+// rows of a block, the values of a sum's block), so that the threads' speeds are counted
+// in one measure over all loops.
+template <class Body>
+void shareOfRegion(ThreadBalance& balance, Label n, Body&& body, Label itemsPerUnit = 1)
+{
+    const int t = omp_get_thread_num();
+    const auto [first, last] = balance.range(n, t, omp_get_num_threads());
+    const double start = omp_get_wtime();
+    body(first, last);
+    balance.record(t, (last - first) * itemsPerUnit, omp_get_wtime() - start);
+}
+
+// Whether a loop of n items is shared out: long enough, and not already inside a region
+// (a nested region would run on one thread anyway).
+inline bool shareOut(Label n)
+{
+    return n > kMinParallelLoop && omp_get_max_threads() > 1 && !omp_in_parallel();
+}
+
+// region(balance) run by every thread of a team, the balance prepared before and updated
+// after; region calls shareOfRegion (with barriers between dependent phases).
+template <class Region>
+void parallelRegion(Region&& region)
+{
+    ThreadBalance& balance = ThreadBalance::ofThisThread();
+    balance.prepare(omp_get_max_threads());
+#pragma omp parallel num_threads(balance.threads())
+    region(balance);
+    balance.update();
+}
+
+// body(first, last) over parts of 0 ... n − 1, one part a thread (one call with the whole
+// range when the loop is not shared out).
+template <class Body>
+void parallelRanges(Label n, Body&& body)
+{
+    if (!shareOut(n)) {
+        body(Label(0), n);
+        return;
+    }
+    parallelRegion([&](ThreadBalance& balance) { shareOfRegion(balance, n, body); });
+}
+
+// Several loops in one region: region(part) calls part(m, body) for each, body(first, last)
+// then running over this thread's part of 0 ... m − 1; with WaitBetween every thread waits
+// for the others after each loop. Shared out when n is long enough; otherwise region runs
+// once, each loop over its whole range.
+template <bool WaitBetween, class Region>
+void loopsInOneRegion(Label n, Region&& region)
+{
+    if (!shareOut(n)) {
+        region([](Label m, auto&& body) { body(Label(0), m); });
+        return;
+    }
+    parallelRegion([&](ThreadBalance& balance) {
+        region([&](Label m, auto&& body) {
+            shareOfRegion(balance, m, body);
+            if constexpr (WaitBetween) {
+#pragma omp barrier
+            }
+        });
+    });
+}
+
+// Loops that do not depend on each other, with no waiting between them.
+template <class Region>
+void parallelParts(Label n, Region&& region)
+{
+    loopsInOneRegion<false>(n, region);
+}
+
+// Loops that depend on each other: each starts when all threads have done the one before.
+template <class Region>
+void parallelPhases(Label n, Region&& region)
+{
+    loopsInOneRegion<true>(n, region);
+}
+
 // body(i) for i = 0 ... n − 1, shared out among the threads (body must not throw).
 template <class Body>
 void parallelFor(Label n, Body&& body)
 {
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-    for (Label i = 0; i < n; ++i) body(i);
+    parallelRanges(n, [&](Label first, Label last) {
+        for (Label i = first; i < last; ++i) body(i);
+    });
+}
+
+// Σ term(i) for i = 0 ... n − 1: each block of kSumBlock items summed in order, then the
+// blocks in order.
+template <class Term>
+Scalar parallelSum(Label n, Term&& term)
+{
+    const Label nBlocks = (n + kSumBlock - 1) / kSumBlock;
+    auto blockSum = [&](Label block) {
+        const Label last = std::min<Label>(n, (block + 1) * kSumBlock);
+        Scalar s = 0;
+        for (Label i = block * kSumBlock; i < last; ++i) s += term(i);
+        return s;
+    };
+    Scalar sum = 0;
+    if (!shareOut(n)) {
+        for (Label block = 0; block < nBlocks; ++block) sum += blockSum(block);
+        return sum;
+    }
+    std::vector<Scalar> partial(static_cast<std::size_t>(nBlocks));
+    parallelRegion([&](ThreadBalance& balance) {
+        shareOfRegion(
+            balance, nBlocks,
+            [&](Label first, Label last) {
+                for (Label block = first; block < last; ++block) partial[block] = blockSum(block);
+            },
+            kSumBlock);
+    });
+    for (Scalar s : partial) sum += s;
+    return sum;
 }
 
 // to = from, the values copied by all threads.
@@ -35,10 +158,20 @@ bool equalInParallel(const std::vector<T>& a, const std::vector<T>& b)
 {
     if (a.size() != b.size()) return false;
     const auto n = static_cast<Label>(a.size());
-    bool equal = true;
-#pragma omp parallel for schedule(static) reduction(&& : equal) if (n > kMinParallelLoop)
-    for (Label i = 0; i < n; ++i) equal = equal && a[i] == b[i];
-    return equal;
+    // One flag a thread, each on its own cache line.
+    struct alignas(64) Flag {
+        bool equal = true;
+    };
+    std::vector<Flag> flags(static_cast<std::size_t>(omp_get_max_threads()) + 1);
+    parallelRanges(n, [&](Label first, Label last) {
+        bool equal = true;
+        for (Label i = first; i < last && equal; ++i) equal = a[i] == b[i];
+        flags[static_cast<std::size_t>(omp_get_thread_num())].equal = equal;
+    });
+    for (const Flag& f : flags) {
+        if (!f.equal) return false;
+    }
+    return true;
 }
 
 }  // namespace keelson

@@ -18,8 +18,7 @@ void copyBoundaryValues(const VolField<T>& field, std::vector<T>& faces)
     const auto& boundary = field.boundaryValues();
     const Label nInternal = field.mesh().nInternalFaces();
     const auto nBoundary = static_cast<Label>(boundary.size());
-#pragma omp parallel for schedule(static) if (nBoundary > kMinParallelLoop)
-    for (Label b = 0; b < nBoundary; ++b) faces[nInternal + b] = boundary[b];
+    parallelFor(nBoundary, [&](Label b) { faces[nInternal + b] = boundary[b]; });
 }
 
 }  // namespace
@@ -75,8 +74,7 @@ void faceFlux(const PolyMesh& mesh, const VectorList& faceValues, ScalarList& fl
     flux.resize(mesh.nFaces());
     const auto& S = mesh.faceAreas();
     const Label nFaces = mesh.nFaces();
-#pragma omp parallel for schedule(static) if (nFaces > kMinParallelLoop)
-    for (Label f = 0; f < nFaces; ++f) flux[f] = faceValues[f].dot(S[f]);
+    parallelFor(nFaces, [&](Label f) { flux[f] = faceValues[f].dot(S[f]); });
 }
 
 ScalarList faceFlux(const VolVectorField& U)
@@ -214,13 +212,12 @@ ScalarList convectedFaceValues(const VolScalarField& field, const ScalarList& fl
     const bool needsGradient =
         scheme != ConvectionScheme::Upwind && scheme != ConvectionScheme::Linear;
     const Label nInternal = mesh.nInternalFaces();
-#pragma omp parallel for schedule(static) if (nInternal > kMinParallelLoop)
-    for (Label f = 0; f < nInternal; ++f) {
+    parallelFor(nInternal, [&](Label f) {
         const Label P = own[f], N = nei[f];
         faces[f] =
             faceValue(scheme, w[f], flux[f], x[P], x[N], needsGradient ? gradient[P] : zeroGrad,
                       needsGradient ? gradient[N] : zeroGrad, C[P], C[N], Cf[f]);
-    }
+    });
     copyBoundaryValues(field, faces);
     return faces;
 }
@@ -239,8 +236,7 @@ VectorList convectedFaceValues(const VolVectorField& field, const ScalarList& fl
     const bool needsGradient =
         scheme != ConvectionScheme::Upwind && scheme != ConvectionScheme::Linear;
     const Label nInternal = mesh.nInternalFaces();
-#pragma omp parallel for schedule(static) if (nInternal > kMinParallelLoop)
-    for (Label f = 0; f < nInternal; ++f) {
+    parallelFor(nInternal, [&](Label f) {
         const Label P = own[f], N = nei[f];
         for (int k = 0; k < 3; ++k) {
             // (∇U)_ij = ∂U_j/∂x_i: column k is the gradient of component k.
@@ -249,7 +245,7 @@ VectorList convectedFaceValues(const VolVectorField& field, const ScalarList& fl
             faces[f][k] =
                 faceValue(scheme, w[f], flux[f], x[P][k], x[N][k], gP, gN, C[P], C[N], Cf[f]);
         }
-    }
+    });
     copyBoundaryValues(field, faces);
     return faces;
 }

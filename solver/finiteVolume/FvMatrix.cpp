@@ -62,24 +62,27 @@ void FvMatrix<T>::reset()
     const auto nInternal = static_cast<Label>(upper_.size());
     const auto nBoundary = static_cast<Label>(internalCoeffs_.size());
     const T zero = zeroValue<T>();
-#pragma omp parallel if (nInternal > kMinParallelLoop)
-    {
-#pragma omp for schedule(static) nowait
-        for (Label i = 0; i < nCells; ++i) {
-            diag_[i] = 0.0;
-            source_[i] = zero;
-        }
-#pragma omp for schedule(static) nowait
-        for (Label f = 0; f < nInternal; ++f) {
-            upper_[f] = 0.0;
-            lower_[f] = 0.0;
-        }
-#pragma omp for schedule(static) nowait
-        for (Label b = 0; b < nBoundary; ++b) {
-            internalCoeffs_[b] = zero;
-            boundaryCoeffs_[b] = zero;
-        }
-    }
+    const auto lists = [&](auto&& part) {
+        part(nCells, [&](Label first, Label last) {
+            for (Label i = first; i < last; ++i) {
+                diag_[i] = 0.0;
+                source_[i] = zero;
+            }
+        });
+        part(nInternal, [&](Label first, Label last) {
+            for (Label f = first; f < last; ++f) {
+                upper_[f] = 0.0;
+                lower_[f] = 0.0;
+            }
+        });
+        part(nBoundary, [&](Label first, Label last) {
+            for (Label b = first; b < last; ++b) {
+                internalCoeffs_[b] = zero;
+                boundaryCoeffs_[b] = zero;
+            }
+        });
+    };
+    parallelParts(nInternal, lists);
     symmetric_ = true;
 }
 
@@ -90,24 +93,27 @@ FvMatrix<T>& FvMatrix<T>::operator+=(const FvMatrix& other)
     const auto nCells = static_cast<Label>(diag_.size());
     const auto nInternal = static_cast<Label>(upper_.size());
     const auto nBoundary = static_cast<Label>(internalCoeffs_.size());
-#pragma omp parallel if (nInternal > kMinParallelLoop)
-    {
-#pragma omp for schedule(static) nowait
-        for (Label i = 0; i < nCells; ++i) {
-            diag_[i] += other.diag_[i];
-            source_[i] += other.source_[i];
-        }
-#pragma omp for schedule(static) nowait
-        for (Label f = 0; f < nInternal; ++f) {
-            upper_[f] += other.upper_[f];
-            lower_[f] += other.lower_[f];
-        }
-#pragma omp for schedule(static) nowait
-        for (Label b = 0; b < nBoundary; ++b) {
-            internalCoeffs_[b] += other.internalCoeffs_[b];
-            boundaryCoeffs_[b] += other.boundaryCoeffs_[b];
-        }
-    }
+    const auto lists = [&](auto&& part) {
+        part(nCells, [&](Label first, Label last) {
+            for (Label i = first; i < last; ++i) {
+                diag_[i] += other.diag_[i];
+                source_[i] += other.source_[i];
+            }
+        });
+        part(nInternal, [&](Label first, Label last) {
+            for (Label f = first; f < last; ++f) {
+                upper_[f] += other.upper_[f];
+                lower_[f] += other.lower_[f];
+            }
+        });
+        part(nBoundary, [&](Label first, Label last) {
+            for (Label b = first; b < last; ++b) {
+                internalCoeffs_[b] += other.internalCoeffs_[b];
+                boundaryCoeffs_[b] += other.boundaryCoeffs_[b];
+            }
+        });
+    };
+    parallelParts(nInternal, lists);
     symmetric_ = symmetric_ && other.symmetric_;
     return *this;
 }
@@ -116,8 +122,7 @@ template <class T>
 void FvMatrix<T>::addSource(const std::vector<T>& integratedSource)
 {
     const auto n = static_cast<Label>(source_.size());
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-    for (Label i = 0; i < n; ++i) source_[i] += integratedSource[i];
+    parallelFor(n, [&](Label i) { source_[i] += integratedSource[i]; });
 }
 
 // Boundary coefficients sit on boundary faces: each cell gathers those of its own faces
@@ -208,8 +213,7 @@ SolverPerformance FvMatrix<T>::solve(const LinearSolverSettings& settings,
             if (m.solutionDirections()[k] == 0) continue;
         }
         // The boundary coefficients of each cell's own faces, in face order.
-#pragma omp parallel for schedule(static) if (nCells > kMinParallelLoop)
-        for (Label c = 0; c < nCells; ++c) {
+        parallelFor(nCells, [&](Label c) {
             Scalar d = diag_[c];
             Scalar bc = component(source_[c], k);
             for (Label e = cellFaces.start[c]; e < cellFaces.start[c + 1]; ++e) {
@@ -221,10 +225,9 @@ SolverPerformance FvMatrix<T>::solve(const LinearSolverSettings& settings,
             csr.diagonal[c] = d;
             b[c] = bc;
             xk[c] = component(x[c], k);
-        }
+        });
         SolverPerformance perf = solveLinearSystem(csr, xk, b, s, &w);
-#pragma omp parallel for schedule(static) if (nCells > kMinParallelLoop)
-        for (Label c = 0; c < nCells; ++c) setComponent(x[c], k, xk[c]);
+        parallelFor(nCells, [&](Label c) { setComponent(x[c], k, xk[c]); });
         if (perf.initialResidual >= worst.initialResidual) {
             worst.initialResidual = perf.initialResidual;
         }

@@ -7,6 +7,7 @@
 
 #include <omp.h>
 
+#include "solver/core/ParallelLoops.h"
 #include "solver/linearSolvers/GaussSeidelOrdering.h"
 
 namespace keelson {
@@ -62,11 +63,6 @@ Label pairwiseAggregation(const CsrMatrix& A, LabelList& aggregate)
 // Levels smaller than this are swept by one thread: below it, starting threads costs
 // more than the sweep.
 constexpr Label kParallelRows = 4096;
-// The same for the cycle's loops of one operation a row (zeroing, restriction,
-// prolongation): starting and joining two threads costs about 3 us on this kind of
-// machine (keelson-memory-scaling), as much as such a loop over 10,000 rows, which with
-// 4096 took longer on two threads than on one.
-constexpr Label kParallelVectorRows = 32768;
 
 // The fine cells of each aggregate in ascending order (a counting sort): aggregate I holds
 // members[start[I]] ... members[start[I + 1] - 1].
@@ -192,11 +188,15 @@ AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSiz
                          levels_[l].members);
     }
     levels_.front().smoother = std::move(fineOrdering);
-    for (Level& level : levels_) {
+    for (std::size_t l = 0; l < levels_.size(); ++l) {
+        Level& level = levels_[l];
         if (!level.smoother) level.smoother = std::make_shared<GaussSeidelOrdering>(*level.A);
-        level.x.assign(level.A->n, 0.0);
-        level.b.assign(level.A->n, 0.0);
         level.r.assign(level.A->n, 0.0);
+        // The finest level's right-hand side and solution are apply()'s arguments.
+        if (l > 0) {
+            level.x.assign(level.A->n, 0.0);
+            level.b.assign(level.A->n, 0.0);
+        }
     }
     // The coarsest level exactly, as a dense matrix.
     const CsrMatrix& C = *levels_.back().A;
@@ -218,51 +218,41 @@ Label AggregationMultigrid::cellsOnLevel(int level) const
     return levels_.at(static_cast<std::size_t>(level)).A->n;
 }
 
-void AggregationMultigrid::cycle(std::size_t l) const
+void AggregationMultigrid::cycle(std::size_t l, const ScalarList& b, ScalarList& x) const
 {
     const Level& level = levels_[l];
     const CsrMatrix& A = *level.A;
     if (l + 1 == levels_.size()) {
-        const Eigen::Map<const Eigen::VectorXd> b(level.b.data(), A.n);
-        Eigen::Map<Eigen::VectorXd> x(level.x.data(), A.n);
-        x = useSemidefinite_ ? Eigen::VectorXd(coarsestSemidefinite_.solve(b))
-                             : Eigen::VectorXd(coarsest_.solve(b));
+        const Eigen::Map<const Eigen::VectorXd> rhs(b.data(), A.n);
+        Eigen::Map<Eigen::VectorXd> solution(x.data(), A.n);
+        solution = useSemidefinite_ ? Eigen::VectorXd(coarsestSemidefinite_.solve(rhs))
+                                    : Eigen::VectorXd(coarsest_.solve(rhs));
         return;
     }
-#pragma omp parallel for schedule(static) if (A.n > kParallelVectorRows)
-    for (Label i = 0; i < A.n; ++i) level.x[i] = 0.0;
-    level.smoother->sweep(A, level.b, level.x, true);
-    A.multiply(level.x, level.r);
+    parallelFor(A.n, [&](Label i) { x[i] = 0.0; });
+    level.smoother->sweep(A, b, x, true);
+    A.multiply(x, level.r);
     const Level& coarse = levels_[l + 1];
     // Restriction: each coarse cell sums the residuals of its members in ascending order.
-    const Label nCoarse = coarse.A->n;
-#pragma omp parallel for schedule(static) if (A.n > kParallelVectorRows)
-    for (Label I = 0; I < nCoarse; ++I) {
+    parallelFor(coarse.A->n, [&](Label I) {
         Scalar sum = 0.0;
         for (Label m = level.memberStart[I]; m < level.memberStart[I + 1]; ++m) {
             const Label i = level.members[m];
-            sum += level.b[i] - level.r[i];
+            sum += b[i] - level.r[i];
         }
         coarse.b[I] = sum;
-    }
-    cycle(l + 1);
-#pragma omp parallel for schedule(static) if (A.n > kParallelVectorRows)
-    for (Label i = 0; i < A.n; ++i) {
-        level.x[i] += kCoarseCorrectionScale * coarse.x[level.aggregate[i]];
-    }
-    level.smoother->sweep(A, level.b, level.x, false);
+    });
+    cycle(l + 1, coarse.b, coarse.x);
+    parallelFor(A.n,
+                [&](Label i) { x[i] += kCoarseCorrectionScale * coarse.x[level.aggregate[i]]; });
+    level.smoother->sweep(A, b, x, false);
 }
 
 void AggregationMultigrid::apply(const ScalarList& r, ScalarList& z) const
 {
-    const Level& finest = levels_.front();
-    const Label n = finest.A->n;
-    z.resize(finest.x.size());
-#pragma omp parallel for schedule(static) if (n > kParallelRows)
-    for (Label i = 0; i < n; ++i) finest.b[i] = r[i];
-    cycle(0);
-#pragma omp parallel for schedule(static) if (n > kParallelRows)
-    for (Label i = 0; i < n; ++i) z[i] = finest.x[i];
+    // The finest level works on r and z themselves (no copies in and out).
+    z.resize(static_cast<std::size_t>(levels_.front().A->n));
+    cycle(0, r, z);
 }
 
 }  // namespace keelson

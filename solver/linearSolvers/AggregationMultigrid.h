@@ -59,9 +59,10 @@ private:
         LabelList aggregate;             // cell -> cell of the next level (empty on the coarsest)
         LabelList memberStart, members;  // the cells of each next-level cell, ascending
         std::shared_ptr<const GaussSeidelOrdering> smoother;  // the Gauss–Seidel order of A's rows
-        mutable ScalarList x, b, r;
+        mutable ScalarList x, b, r;  // x and b empty on the finest level (apply's r and z)
     };
-    void cycle(std::size_t level) const;
+    // One V-cycle on `level` from a zero guess: x ≈ A⁻¹ b.
+    void cycle(std::size_t level, const ScalarList& b, ScalarList& x) const;
 
     std::vector<Level> levels_;
     Eigen::LLT<Eigen::MatrixXd> coarsest_;

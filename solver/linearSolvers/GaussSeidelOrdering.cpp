@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "solver/core/ParallelLoops.h"
+
 namespace keelson {
 
 namespace {
@@ -99,45 +101,59 @@ void GaussSeidelOrdering::sweep(const CsrMatrix& A, const ScalarList& b, ScalarL
         throw std::invalid_argument("GaussSeidelOrdering: made for " + std::to_string(n_) +
                                     " rows, used on " + std::to_string(A.n));
     }
-    const bool parallel = A.n > kParallelRows;
     const auto nBlocks = static_cast<Label>(interiorStart_.size()) - 1;
     const Label nColours = colours();
+    auto interiorBlocks = [&](Label first, Label last) {
+        for (Label blk = first; blk < last; ++blk) {
+            if (forward) {
+                for (Label m = interiorStart_[blk]; m < interiorStart_[blk + 1]; ++m) {
+                    relaxRow(A, b, x, interiorRows_[m]);
+                }
+            } else {
+                for (Label m = interiorStart_[blk + 1] - 1; m >= interiorStart_[blk]; --m) {
+                    relaxRow(A, b, x, interiorRows_[m]);
+                }
+            }
+        }
+    };
+    auto borderColour = [&](Label c, Label first, Label last) {
+        for (Label m = colourStart_[c] + first; m < colourStart_[c] + last; ++m) {
+            relaxRow(A, b, x, borderRows_[m]);
+        }
+    };
+    if (A.n <= kParallelRows || !shareOut(A.n)) {
+        if (forward) interiorBlocks(0, nBlocks);
+        for (Label n = 0; n < nColours; ++n) {
+            const Label c = forward ? n : nColours - 1 - n;
+            borderColour(c, 0, colourStart_[c + 1] - colourStart_[c]);
+        }
+        if (!forward) interiorBlocks(0, nBlocks);
+        return;
+    }
     // One parallel region for the whole sweep, its phases parted by barriers: the border
     // colours hold a few hundred rows each, too few to pay for starting the threads anew
     // (each phase in its own region took longer on two threads than on one).
-#pragma omp parallel if (parallel)
-    {
-        auto interior = [&] {
-#pragma omp for schedule(static)
-            for (Label blk = 0; blk < nBlocks; ++blk) {
-                if (forward) {
-                    for (Label m = interiorStart_[blk]; m < interiorStart_[blk + 1]; ++m) {
-                        relaxRow(A, b, x, interiorRows_[m]);
-                    }
-                } else {
-                    for (Label m = interiorStart_[blk + 1] - 1; m >= interiorStart_[blk]; --m) {
-                        relaxRow(A, b, x, interiorRows_[m]);
-                    }
-                }
-            }
-        };
+    const Label rowsPerBlock =
+        std::max<Label>(1, static_cast<Label>(interiorRows_.size()) / nBlocks);
+    parallelRegion([&](ThreadBalance& balance) {
+        auto interior = [&] { shareOfRegion(balance, nBlocks, interiorBlocks, rowsPerBlock); };
         auto borders = [&] {
             for (Label n = 0; n < nColours; ++n) {
                 const Label c = forward ? n : nColours - 1 - n;
-#pragma omp for schedule(static)
-                for (Label m = colourStart_[c]; m < colourStart_[c + 1]; ++m) {
-                    relaxRow(A, b, x, borderRows_[m]);
-                }
+                shareOfRegion(balance, colourStart_[c + 1] - colourStart_[c],
+                              [&](Label first, Label last) { borderColour(c, first, last); });
+#pragma omp barrier
             }
         };
         if (forward) {
             interior();
+#pragma omp barrier
             borders();
         } else {
             borders();
             interior();
         }
-    }
+    });
 }
 
 }  // namespace keelson

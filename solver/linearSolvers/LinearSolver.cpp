@@ -38,12 +38,11 @@ void copyMatrixCoefficients(const CsrMatrix& from, CsrMatrix& to)
 void CsrMatrix::multiply(const ScalarList& x, ScalarList& y) const
 {
     y.resize(n);
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, [&](Label i) {
         Scalar sum = diagonal[i] * x[i];
         for (Label k = rowStart[i]; k < rowStart[i + 1]; ++k) sum += value[k] * x[column[k]];
         y[i] = sum;
-    }
+    });
 }
 
 LduAddressing::LduAddressing(Label cells, const LabelList& owner, const LabelList& neighbour)
@@ -98,21 +97,16 @@ void LduAddressing::fill(const ScalarList& diag, const ScalarList& upper, const 
     matrix.diagonal = diag;
     matrix.value.resize(column.size());
     const auto nEntries = static_cast<Label>(column.size());
-#pragma omp parallel for schedule(static) if (nEntries > kMinParallelLoop)
-    for (Label k = 0; k < nEntries; ++k) {
+    parallelFor(nEntries, [&](Label k) {
         matrix.value[k] = entryIsUpper[k] ? upper[entryFace[k]] : lower[entryFace[k]];
-    }
+    });
 }
 
 namespace {
 
 Scalar sumMagnitude(const ScalarList& v)
 {
-    Scalar s = 0;
-    const auto n = static_cast<Label>(v.size());
-#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kMinParallelLoop)
-    for (Label i = 0; i < n; ++i) s += std::abs(v[i]);
-    return s;
+    return parallelSum(static_cast<Label>(v.size()), [&](Label i) { return std::abs(v[i]); });
 }
 
 // r = b − q, element by element.
@@ -120,8 +114,7 @@ void difference(const ScalarList& b, const ScalarList& q, ScalarList& r)
 {
     const auto n = static_cast<Label>(b.size());
     r.resize(b.size());
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-    for (Label i = 0; i < n; ++i) r[i] = b[i] - q[i];
+    parallelFor(n, [&](Label i) { r[i] = b[i] - q[i]; });
 }
 
 // OpenFOAM-style normalisation factor, so residuals are independent of the scale of the
@@ -130,25 +123,15 @@ Scalar normFactor(const CsrMatrix& A, const ScalarList& x, const ScalarList& b,
                   const ScalarList& Ax)
 {
     const Label n = A.n;
-    Scalar sumX = 0, s = 0;
-    // One parallel region for both loops: the reduction is complete on every thread at the
-    // implicit barrier that ends the first.
-#pragma omp parallel if (n > kMinParallelLoop)
-    {
-#pragma omp for reduction(+ : sumX) schedule(static)
-        for (Label i = 0; i < n; ++i) sumX += x[i];
-        const Scalar mean = n > 0 ? sumX / n : 0;
-        // Row i of A times the uniform field of the mean, summed as CsrMatrix::multiply
-        // sums it (the same value to the bit) but without storing the product.
-#pragma omp for reduction(+ : s) schedule(static)
-        for (Label i = 0; i < n; ++i) {
-            Scalar rowSum = A.diagonal[i] * mean;
-            for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
-                rowSum += A.value[k] * mean;
-            }
-            s += std::abs(Ax[i] - rowSum) + std::abs(b[i] - rowSum);
-        }
-    }
+    const Scalar sumX = parallelSum(n, [&](Label i) { return x[i]; });
+    const Scalar mean = n > 0 ? sumX / n : 0;
+    // Row i of A times the uniform field of the mean, summed as CsrMatrix::multiply sums it
+    // (the same value to the bit) but without storing the product.
+    const Scalar s = parallelSum(n, [&](Label i) {
+        Scalar rowSum = A.diagonal[i] * mean;
+        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) rowSum += A.value[k] * mean;
+        return std::abs(Ax[i] - rowSum) + std::abs(b[i] - rowSum);
+    });
     return s + 1e-20;
 }
 
@@ -194,11 +177,7 @@ void applyIncompletePreconditioner(const CsrMatrix& A, const ScalarList& rD, con
 
 Scalar dot(const ScalarList& a, const ScalarList& b)
 {
-    Scalar s = 0;
-    const auto n = static_cast<Label>(a.size());
-#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kMinParallelLoop)
-    for (Label i = 0; i < n; ++i) s += a[i] * b[i];
-    return s;
+    return parallelSum(static_cast<Label>(a.size()), [&](Label i) { return a[i] * b[i]; });
 }
 
 bool converged(const SolverPerformance& perf, const LinearSolverSettings& settings)
@@ -257,19 +236,17 @@ SolverPerformance preconditionedConjugateGradient(const CsrMatrix& A, ScalarList
             p = z;
         } else {
             const Scalar beta = rz / rzOld;
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-            for (Label i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+            parallelFor(n, [&](Label i) { p[i] = z[i] + beta * p[i]; });
         }
         rzOld = rz;
         A.multiply(p, q);
         const Scalar pq = dot(p, q);
         if (pq == 0) break;
         const Scalar alpha = rz / pq;
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-        for (Label i = 0; i < n; ++i) {
+        parallelFor(n, [&](Label i) {
             x[i] += alpha * p[i];
             r[i] -= alpha * q[i];
-        }
+        });
         ++perf.iterations;
         perf.finalResidual = sumMagnitude(r) / norm;
         if (perf.iterations >= settings.minIterations && converged(perf, settings)) break;
@@ -302,31 +279,27 @@ SolverPerformance biConjugateGradientStabilised(const CsrMatrix& A, ScalarList& 
         if (rhoNew == 0) break;
         const Scalar beta = (rhoNew / rho) * (alpha / omega);
         rho = rhoNew;
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-        for (Label i = 0; i < n; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
+        parallelFor(n, [&](Label i) { p[i] = r[i] + beta * (p[i] - omega * v[i]); });
         applyIncompletePreconditioner(A, rD, p, y);
         A.multiply(y, v);
         const Scalar r0v = dot(r0, v);
         if (r0v == 0) break;
         alpha = rho / r0v;
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-        for (Label i = 0; i < n; ++i) s[i] = r[i] - alpha * v[i];
+        parallelFor(n, [&](Label i) { s[i] = r[i] - alpha * v[i]; });
         ++perf.iterations;
         perf.finalResidual = sumMagnitude(s) / norm;
         if (perf.iterations >= settings.minIterations && converged(perf, settings)) {
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-            for (Label i = 0; i < n; ++i) x[i] += alpha * y[i];
+            parallelFor(n, [&](Label i) { x[i] += alpha * y[i]; });
             break;
         }
         applyIncompletePreconditioner(A, rD, s, zs);
         A.multiply(zs, t);
         const Scalar tt = dot(t, t);
         omega = tt > 0 ? dot(t, s) / tt : 0;
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-        for (Label i = 0; i < n; ++i) {
+        parallelFor(n, [&](Label i) {
             x[i] += alpha * y[i] + omega * zs[i];
             r[i] = s[i] - omega * t[i];
-        }
+        });
         perf.finalResidual = sumMagnitude(r) / norm;
         if (perf.iterations >= settings.minIterations && converged(perf, settings)) break;
         if (omega == 0) break;
@@ -413,8 +386,7 @@ const AggregationMultigrid& LinearSolverWorkspace::multigrid(const CsrMatrix& A)
     return *multigrid_;
 }
 
-std::shared_ptr<const GaussSeidelOrdering> LinearSolverWorkspace::sharedOrdering(
-    const CsrMatrix& A)
+std::shared_ptr<const GaussSeidelOrdering> LinearSolverWorkspace::sharedOrdering(const CsrMatrix& A)
 {
     if (!ordering_ || orderingRowStart_ != A.rowStart.data() || !ordering_->fits(A)) {
         ordering_ = std::make_shared<GaussSeidelOrdering>(A);

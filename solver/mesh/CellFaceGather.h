@@ -49,13 +49,14 @@ inline T gatherSigned(const CellFaceAddressing& cellFaces, Label c, T sum, Term&
 template <class Body>
 void parallelForFaces(Label nInternal, Label nFaces, Body&& body)
 {
-#pragma omp parallel if (nFaces > kMinParallelLoop)
-    {
-#pragma omp for schedule(static) nowait
-        for (Label f = 0; f < nInternal; ++f) body(f);
-#pragma omp for schedule(static)
-        for (Label f = nInternal; f < nFaces; ++f) body(f);
-    }
+    parallelParts(nFaces, [&](auto&& part) {
+        part(nInternal, [&](Label first, Label last) {
+            for (Label f = first; f < last; ++f) body(f);
+        });
+        part(nFaces - nInternal, [&](Label first, Label last) {
+            for (Label f = nInternal + first; f < nInternal + last; ++f) body(f);
+        });
+    });
 }
 
 // One value per cell from cellValue(c), the cells shared out among the threads.
@@ -63,9 +64,7 @@ template <class T, class CellValue>
 std::vector<T> forEachCell(const PolyMesh& mesh, CellValue&& cellValue)
 {
     std::vector<T> result(mesh.nCells());
-    const Label n = mesh.nCells();
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-    for (Label c = 0; c < n; ++c) result[c] = cellValue(c);
+    parallelFor(mesh.nCells(), [&](Label c) { result[c] = cellValue(c); });
     return result;
 }
 

@@ -43,10 +43,9 @@ ScalarList interfaceNormalFlux(const VolScalarField& alpha)
     ScalarList nHatFlux(mesh.nFaces(), 0.0);
     const auto& S = mesh.faceAreas();
     const Label nFaces = mesh.nFaces();
-#pragma omp parallel for schedule(static) if (nFaces > kMinParallelLoop)
-    for (Label f = 0; f < nFaces; ++f) {
+    parallelFor(nFaces, [&](Label f) {
         nHatFlux[f] = gradAlphaFaces[f].dot(S[f]) / (gradAlphaFaces[f].norm() + deltaN);
-    }
+    });
     return nHatFlux;
 }
 
@@ -127,11 +126,10 @@ void applyFlux(VolScalarField& alpha, const ScalarList& start, const ScalarList&
     const auto& V = mesh.cellVolumes();
     auto& x = alpha.internal();
     const Label nCells = mesh.nCells();
-#pragma omp parallel for schedule(static) if (nCells > kMinParallelLoop)
-    for (Label c = 0; c < nCells; ++c) {
+    parallelFor(nCells, [&](Label c) {
         const Scalar volumeRatio = oldVolumes ? (*oldVolumes)[c] / V[c] : 1.0;
         x[c] = start[c] * volumeRatio - dt * divFlux[c];
-    }
+    });
 }
 
 // Explicit MULES over dt from alphaStart; returns the limited flux of α. Every corrector
@@ -144,7 +142,6 @@ ScalarList explicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart
     const PolyMesh& mesh = alpha.mesh();
     const Label nInternal = mesh.nInternalFaces();
     const Label nFaces = mesh.nFaces();
-    const bool parallel = nFaces > kMinParallelLoop;
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
 
@@ -155,30 +152,26 @@ ScalarList explicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart
         ScalarList lowFlux(nFaces), antidiffusive(nFaces, 0.0);
         // The bounded low-order flux is upwind from the start of the step, so that the
         // low-order update is monotone whatever α the high-order flux was evaluated at.
-#pragma omp parallel for schedule(static) if (parallel)
-        for (Label f = 0; f < nInternal; ++f) {
+        parallelFor(nInternal, [&](Label f) {
             lowFlux[f] = phi[f] * (phi[f] >= 0 ? alphaStart[own[f]] : alphaStart[nei[f]]);
             antidiffusive[f] = high[f] - lowFlux[f];
-        }
+        });
         for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
             const Patch& patch = mesh.patches()[pi];
             const auto& coeffs = alpha.coefficients(static_cast<Label>(pi));
-#pragma omp parallel for schedule(static) if (patch.size > kMinParallelLoop)
-            for (Label i = 0; i < patch.size; ++i) {
+            parallelFor(patch.size, [&](Label i) {
                 const Label f = patch.start + i;
                 const Scalar alphaBoundaryStart =
                     coeffs.internal[i] * alphaStart[own[f]] + coeffs.boundary[i];
                 lowFlux[f] = phi[f] * alphaBoundaryStart;
                 antidiffusive[f] = high[f] - lowFlux[f];
-            }
+            });
         }
         const ScalarList lambda =
             mulesLimiter(mesh, alphaStart, lowFlux, antidiffusive, dt, MulesBounds{0.0, 1.0},
                          settings.nLimiterIter, oldVolumes);
-#pragma omp parallel for schedule(static) if (parallel)
-        for (Label f = 0; f < nFaces; ++f) {
-            alphaFlux[f] = lowFlux[f] + lambda[f] * antidiffusive[f];
-        }
+        parallelFor(nFaces,
+                    [&](Label f) { alphaFlux[f] = lowFlux[f] + lambda[f] * antidiffusive[f]; });
         applyFlux(alpha, alphaStart, alphaFlux, dt, oldVolumes);
     }
     updateBoundary(alpha, phi);
@@ -201,25 +194,21 @@ ScalarList semiImplicitMulesStep(VolScalarField& alpha, const ScalarList& alphaS
 {
     const PolyMesh& mesh = alpha.mesh();
     const Label nFaces = mesh.nFaces();
-    const bool parallel = nFaces > kMinParallelLoop;
     ScalarList alphaFlux =
         implicitUpwindPredictor(alpha, alphaStart, phi, dt, settings, oldVolumes, workspace);
     const ScalarList noFlux(nFaces, 0.0);
     for (int corr = 0; corr < settings.nAlphaCorr; ++corr) {
         updateBoundary(alpha, phi);
         ScalarList correction = highOrderFlux(alpha, phi, settings);
-#pragma omp parallel for schedule(static) if (parallel)
-        for (Label f = 0; f < nFaces; ++f) correction[f] -= alphaFlux[f];
+        parallelFor(nFaces, [&](Label f) { correction[f] -= alphaFlux[f]; });
         const ScalarList current = alpha.internal();
         // The present α already holds the present volumes: no volume ratio.
         const ScalarList lambda = mulesLimiter(mesh, current, noFlux, correction, dt,
                                                MulesBounds{0.0, 1.0}, settings.nLimiterIter);
         const Scalar weight = corr == 0 ? 1.0 : 0.5;
-#pragma omp parallel for schedule(static) if (parallel)
-        for (Label f = 0; f < nFaces; ++f) correction[f] *= weight * lambda[f];
+        parallelFor(nFaces, [&](Label f) { correction[f] *= weight * lambda[f]; });
         applyFlux(alpha, current, correction, dt, nullptr);
-#pragma omp parallel for schedule(static) if (parallel)
-        for (Label f = 0; f < nFaces; ++f) alphaFlux[f] += correction[f];
+        parallelFor(nFaces, [&](Label f) { alphaFlux[f] += correction[f]; });
     }
     updateBoundary(alpha, phi);
     return alphaFlux;
@@ -254,8 +243,7 @@ ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const
     for (int s = 0; s < nSub; ++s) {
         const ScalarList flux = mulesStep(alpha, start, phi, dt, settings, nullptr, workspace);
         const auto n = static_cast<Label>(total.size());
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-        for (Label f = 0; f < n; ++f) total[f] += flux[f] / nSub;
+        parallelFor(n, [&](Label f) { total[f] += flux[f] / nSub; });
         start = alpha.internal();
     }
     return total;

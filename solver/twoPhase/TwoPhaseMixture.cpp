@@ -36,8 +36,7 @@ ScalarList TwoPhaseMixture::density(const ScalarList& alpha) const
 {
     ScalarList r(alpha.size());
     const auto n = static_cast<Label>(alpha.size());
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-    for (Label i = 0; i < n; ++i) r[i] = density(alpha[i]);
+    parallelFor(n, [&](Label i) { r[i] = density(alpha[i]); });
     return r;
 }
 
@@ -45,8 +44,7 @@ ScalarList TwoPhaseMixture::dynamicViscosity(const ScalarList& alpha) const
 {
     ScalarList r(alpha.size());
     const auto n = static_cast<Label>(alpha.size());
-#pragma omp parallel for schedule(static) if (n > kMinParallelLoop)
-    for (Label i = 0; i < n; ++i) r[i] = dynamicViscosity(alpha[i]);
+    parallelFor(n, [&](Label i) { r[i] = dynamicViscosity(alpha[i]); });
     return r;
 }
 

@@ -1,5 +1,9 @@
 // Short dam-break runs on the tutorial mesh: boundedness of α and conservation of water.
+#include <algorithm>
 #include <cstdio>
+#include <tuple>
+
+#include <omp.h>
 #include <gtest/gtest.h>
 
 #include "solver/algorithms/TwoPhasePimple.h"
@@ -80,4 +84,28 @@ TEST(DamBreakSmoke, AlphaBoundedAndWaterConserved)
     std::printf("alpha range [%.3e, 1 + %.3e]\n", aMin, aMax - 1);
     EXPECT_NEAR(dam.model->waterVolume(), v0, 1e-6 * v0);
     std::printf("steps %ld, water %.9g -> %.9g m^3\n", sim.stepCount(), v0, dam.model->waterVolume());
+}
+
+TEST(DamBreakSmoke, TheSameToTheBitOnOneAndTwoThreads)
+{
+    // 9,072 cells: every loop longer than kMinParallelLoop takes its parallel path. The
+    // Gauss–Seidel orderings, the cell gathers and the block sums (ParallelLoops.h) make
+    // the result independent of the threads and of how the loops are shared among them.
+    auto run = [](int threads) {
+        const int before = omp_get_max_threads();
+        omp_set_num_threads(threads);
+        DamBreak dam(2);
+        TimeControls controls;
+        controls.endTime = 0.01;
+        controls.deltaT = 1e-3;
+        Simulation sim(*dam.model, controls);
+        EXPECT_TRUE(sim.run());
+        omp_set_num_threads(before);
+        return std::make_tuple(dam.model->alpha().internal(), dam.model->U().internal(),
+                               dam.model->pRgh().internal(), sim.stepCount());
+    };
+    const auto one = run(1);
+    const auto two = run(std::min(2, omp_get_num_procs()));
+    EXPECT_GT(std::get<3>(one), 5);
+    EXPECT_TRUE(one == two);
 }

@@ -1,0 +1,162 @@
+// How parallel loops share their items among the threads (solver/core/ThreadBalance.h,
+// ParallelLoops.h): the parts follow measured speeds within bounds, every item is visited
+// once wherever the cuts lie, and sums are the same to the bit for any number of threads
+// and any cuts.
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "solver/core/ParallelLoops.h"
+#include "solver/core/ThreadBalance.h"
+
+namespace keelson {
+namespace {
+
+// A balance for two threads that measured thread 0 `ratio` times as fast as thread 1,
+// `moves` times, over enough busy time for each to count.
+ThreadBalance measured(Scalar ratio, int moves)
+{
+    ThreadBalance balance;
+    balance.prepare(2);
+    for (int m = 0; m < moves; ++m) {
+        balance.record(0, static_cast<Label>(1e6 * ratio), 0.05);
+        balance.record(1, 1000000, 0.05);
+        balance.update();
+    }
+    return balance;
+}
+
+// Skews the balance of this thread's loops (the one the loops below start from) so that
+// thread 0 takes 70 % of every loop, then gives the threads back their equal parts.
+struct SkewedLoops {
+    SkewedLoops()
+    {
+        ThreadBalance& balance = ThreadBalance::ofThisThread();
+        balance.prepare(1);
+        balance.prepare(2);
+        for (int m = 0; m < 20; ++m) {
+            balance.record(0, 7000000, 0.05);
+            balance.record(1, 3000000, 0.05);
+            balance.update();
+        }
+    }
+    ~SkewedLoops() { ThreadBalance::ofThisThread().prepare(1); }
+};
+
+TEST(ThreadBalance, StartsEqualAndMovesPartOfTheWayTowardsTheMeasuredSpeeds)
+{
+    ThreadBalance balance;
+    balance.prepare(2);
+    EXPECT_DOUBLE_EQ(balance.share(0), 0.5);
+    // Thread 0 twice as fast: the target share is 2/3, and one move goes half the way.
+    const ThreadBalance once = measured(2.0, 1);
+    EXPECT_NEAR(once.share(0), 0.5 + 0.5 * (2.0 / 3.0 - 0.5), 1e-12);
+    EXPECT_NEAR(once.share(0) + once.share(1), 1.0, 1e-15);
+    // Repeated, it settles at the speeds' ratio, within the band it leaves alone (0.01).
+    EXPECT_NEAR(measured(2.0, 30).share(0), 2.0 / 3.0, 0.01);
+    EXPECT_GT(measured(2.0, 30).share(0), once.share(0));
+}
+
+TEST(ThreadBalance, KeepsItsPartsWithinBoundsAndIgnoresSmallOrShortMeasurements)
+{
+    // However slow a thread looks, it keeps 40 % of an equal part.
+    EXPECT_NEAR(measured(100.0, 30).share(1), 0.4 * 0.5, 1e-12);
+    // Speeds within 1 %: the parts stay where the data already is.
+    EXPECT_DOUBLE_EQ(measured(1.01, 30).share(0), 0.5);
+    // Too little busy time recorded: no move.
+    ThreadBalance balance;
+    balance.prepare(2);
+    balance.record(0, 3000, 1e-4);
+    balance.record(1, 1000, 1e-4);
+    balance.update();
+    EXPECT_DOUBLE_EQ(balance.share(0), 0.5);
+    // A thread that recorded nothing gives no measurement.
+    ThreadBalance oneSided;
+    oneSided.prepare(2);
+    oneSided.record(0, 3000000, 0.05);
+    oneSided.update();
+    EXPECT_DOUBLE_EQ(oneSided.share(0), 0.5);
+    // Another team size starts from equal parts again.
+    ThreadBalance skewed = measured(2.0, 30);
+    skewed.prepare(3);
+    EXPECT_DOUBLE_EQ(skewed.share(0), 1.0 / 3.0);
+}
+
+TEST(ThreadBalance, PartsAreContiguousAndCoverEveryItemOnce)
+{
+    for (const Scalar ratio : {1.0, 1.3, 2.0, 100.0}) {
+        const ThreadBalance balance = measured(ratio, 30);
+        for (const Label n : {0, 1, 7, 8, 4097, 36288}) {
+            const auto [first0, last0] = balance.range(n, 0, 2);
+            const auto [first1, last1] = balance.range(n, 1, 2);
+            EXPECT_EQ(first0, 0);
+            EXPECT_EQ(last0, first1) << n << " items, ratio " << ratio;
+            EXPECT_EQ(last1, n);
+            EXPECT_LE(first0, last0);
+            EXPECT_LE(first1, last1);
+        }
+        // A team not of the prepared size gets equal parts.
+        EXPECT_EQ(balance.range(9, 1, 3), std::make_pair(Label(3), Label(6)));
+    }
+}
+
+TEST(ParallelLoops, VisitEveryItemOnceWithUnequalParts)
+{
+    const SkewedLoops skewed;
+    const int threads = omp_get_max_threads();
+    omp_set_num_threads(std::min(2, omp_get_num_procs()));
+    const Label n = 50001;
+    std::vector<int> visits(n, 0);
+    parallelFor(n, [&](Label i) { ++visits[i]; });
+    parallelPhases(n, [&](auto&& phase) {
+        phase(n, [&](Label first, Label last) {
+            for (Label i = first; i < last; ++i) ++visits[i];
+        });
+        phase(n / 2, [&](Label first, Label last) {
+            for (Label i = first; i < last; ++i) ++visits[2 * i];
+        });
+    });
+    omp_set_num_threads(threads);
+    for (Label i = 0; i < n; ++i) {
+        ASSERT_EQ(visits[i], i % 2 == 0 && i < 2 * (n / 2) ? 3 : 2) << "item " << i;
+    }
+}
+
+TEST(ParallelLoops, SumsAreTheSameToTheBitForAnyThreadsAndParts)
+{
+    std::mt19937 generator(7);
+    std::uniform_real_distribution<Scalar> uniform(-1.0, 1.0);
+    const Label n = 100003;
+    ScalarList v(n);
+    for (Scalar& x : v) x = uniform(generator) * std::pow(10.0, 8 * uniform(generator));
+    // The definition: blocks of kSumBlock summed in order, then the blocks in order.
+    Scalar expected = 0;
+    for (Label start = 0; start < n; start += kSumBlock) {
+        Scalar block = 0;
+        for (Label i = start; i < std::min(n, start + kSumBlock); ++i) block += v[i];
+        expected += block;
+    }
+    const auto sum = [&] { return parallelSum(n, [&](Label i) { return v[i]; }); };
+    const int threads = omp_get_max_threads();
+    omp_set_num_threads(1);
+    const Scalar one = sum();
+    omp_set_num_threads(std::min(2, omp_get_num_procs()));
+    const Scalar two = sum();
+    Scalar skewedTwo = 0;
+    {
+        const SkewedLoops skewed;
+        skewedTwo = sum();
+    }
+    omp_set_num_threads(threads);
+    EXPECT_EQ(one, expected);
+    EXPECT_EQ(two, expected);
+    EXPECT_EQ(skewedTwo, expected);
+}
+
+}  // namespace
+}  // namespace keelson
