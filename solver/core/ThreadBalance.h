@@ -5,13 +5,14 @@
 // part, at the same place in every loop over a list of that length, so that it finds in its
 // own cache what it wrote in the loop before. With equal parts (c_t = t / T) every loop
 // lasts as long as its slowest thread, and threads are not always equally fast: on the
-// project's two-core virtual machine one of them ran the matrix product at times 1.75x
-// slower than the other (52 against 92 us for its half, a run of the dam break) while the
-// other waited at the end of every loop; processors with cores of two kinds have the same
-// trait by design. So the loops record how many items each thread did and how long it was
-// busy, and now and then the cuts c_t move part of the way towards parts proportional to
-// the measured speeds. Every loop a thread starts reads the cuts the same, and they change
-// only between loops.
+// project's two-core virtual machine one of them at times ran its half of the matrix
+// product 1.75x slower than the other (92 against 52 us a call over a run of the dam
+// break, timed per thread in an instrumented build) while the other waited at the end of
+// every loop; processors with cores of two kinds have the same trait by design. So the
+// loops record how many items each thread did and how long it was busy, and now and then
+// the cuts c_t move part of the way towards parts proportional to the measured speeds
+// (keelson-batch reports where they ended in its run log). Every loop a thread starts
+// reads the cuts the same, and they change only between loops.
 //
 // Results do not depend on where the cuts lie: loops that write one item each are the same
 // whichever thread runs them, and sums are formed over fixed blocks (ParallelLoops.h).
