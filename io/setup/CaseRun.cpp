@@ -451,10 +451,13 @@ void CaseRun::writeFields()
     cells.scalars = {{"alpha", &m.alpha().internal()}, {"p_rgh", &m.pRgh().internal()},
                      {"p", &m.p()}};
     cells.vectors = {{"U", &m.U().internal()}};
+    // Empty patches' values are filled from their cells for the file (VolField.h).
+    const ScalarList alphaBoundary = m.alpha().boundaryValuesForOutput();
+    const ScalarList pRghBoundary = m.pRgh().boundaryValuesForOutput();
+    const VectorList uBoundary = m.U().boundaryValuesForOutput();
     results::FieldSet boundary;
-    boundary.scalars = {{"alpha", &m.alpha().boundaryValues()},
-                        {"p_rgh", &m.pRgh().boundaryValues()}};
-    boundary.vectors = {{"U", &m.U().boundaryValues()}};
+    boundary.scalars = {{"alpha", &alphaBoundary}, {"p_rgh", &pRghBoundary}};
+    boundary.vectors = {{"U", &uBoundary}};
     fields_->write(simulation_->time(), *mesh_, cells, boundary);
 }
 

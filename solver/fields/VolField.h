@@ -2,6 +2,12 @@
 // A cell-centred field with its boundary values: the internal values (one per cell),
 // one boundary condition per patch, and the boundary-face values and coefficients those
 // conditions produce (indexed by face − nInternalFaces).
+//
+// Empty patches take no part in the discretisation: their values are the owners' at the
+// first correctBoundaryConditions() after the condition was set, and are not kept up to
+// date (a 2D mesh has half its faces there: not mirroring them at every correction made a
+// dam-break run on one thread 3 % and 13 % faster in two alternating comparisons).
+// boundaryValuesForOutput() fills them from the cells.
 
 #include <stdexcept>
 #include <string>
@@ -22,7 +28,8 @@ public:
           internal_(mesh.nCells(), initial),
           boundaryValues_(mesh.nFaces() - mesh.nInternalFaces(), initial),
           conditions_(mesh.patches().size()),
-          coefficients_(mesh.patches().size())
+          coefficients_(mesh.patches().size()),
+          emptyPatchSet_(mesh.patches().size(), 0)
     {
     }
     VolField(const VolField& other) { *this = other; }
@@ -34,6 +41,7 @@ public:
         internal_ = other.internal_;
         boundaryValues_ = other.boundaryValues_;
         coefficients_ = other.coefficients_;
+        emptyPatchSet_ = other.emptyPatchSet_;
         conditions_.clear();
         for (const auto& c : other.conditions_) conditions_.push_back(c ? c->clone() : nullptr);
         return *this;
@@ -56,9 +64,27 @@ public:
     }
     const std::vector<T>& boundaryValues() const { return boundaryValues_; }
 
+    // The boundary values with those of empty patches set to their owners' present values,
+    // for writing and display.
+    std::vector<T> boundaryValuesForOutput() const
+    {
+        std::vector<T> values = boundaryValues_;
+        const Label nInternal = mesh_->nInternalFaces();
+        for (std::size_t p = 0; p < conditions_.size(); ++p) {
+            if (!conditions_[p] || !conditions_[p]->isEmpty()) continue;
+            const Patch& patch = mesh_->patches()[p];
+            parallelFor(patch.size, [&](Label i) {
+                const Label face = patch.start + i;
+                values[face - nInternal] = internal_[mesh_->owner()[face]];
+            });
+        }
+        return values;
+    }
+
     void setCondition(Label patch, BoundaryConditionPtr<T> condition)
     {
         conditions_.at(patch) = std::move(condition);
+        emptyPatchSet_.at(patch) = 0;
     }
     BoundaryCondition<T>* condition(Label patch) const { return conditions_.at(patch).get(); }
     const BoundaryCoefficients<T>& coefficients(Label patch) const
@@ -78,6 +104,10 @@ public:
                                        patches[p].name + "'");
             }
             auto& coeffs = coefficients_[p];
+            if (conditions_[p]->isEmpty()) {
+                if (emptyPatchSet_[p]) continue;
+                emptyPatchSet_[p] = 1;
+            }
             conditions_[p]->update(*mesh_, patches[p], internal_, context, coeffs);
             // Over an empty patch (half the faces of a 2D mesh) this loop is long enough
             // to share out.
@@ -116,6 +146,7 @@ private:
     std::vector<T> boundaryValues_;
     std::vector<BoundaryConditionPtr<T>> conditions_;
     std::vector<BoundaryCoefficients<T>> coefficients_;
+    std::vector<char> emptyPatchSet_;  // per patch: its empty condition's values are set
 };
 
 using VolScalarField = VolField<Scalar>;

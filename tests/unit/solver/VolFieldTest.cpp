@@ -1,0 +1,69 @@
+// Boundary values of a cell field (solver/fields/VolField.h): the conditions' patches follow
+// the cells at every correction; empty patches, which take no part in the discretisation,
+// are set once and filled from the cells for output; a condition set anew is applied.
+
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "solver/fields/VolField.h"
+#include "tests/support/UnitSquareMesh.h"
+
+namespace keelson {
+namespace {
+
+VolScalarField fieldWithEmptyFrontAndBack(const PolyMesh& mesh)
+{
+    VolScalarField field("T", mesh, 0.0);
+    field.setCondition(mesh.findPatch("sides"), std::make_unique<ZeroGradientCondition<Scalar>>());
+    field.setCondition(mesh.findPatch("frontAndBack"), std::make_unique<EmptyCondition<Scalar>>());
+    for (Label c = 0; c < mesh.nCells(); ++c) field[c] = 1.0 + c;
+    field.correctBoundaryConditions();
+    return field;
+}
+
+TEST(VolField, EmptyPatchesAreFilledFromTheCellsForOutputOnly)
+{
+    const PolyMesh mesh = test::unitSquareMesh(4);
+    VolScalarField field = fieldWithEmptyFrontAndBack(mesh);
+    const Patch& sides = mesh.patches()[mesh.findPatch("sides")];
+    const Patch& empty = mesh.patches()[mesh.findPatch("frontAndBack")];
+    const auto& owner = mesh.owner();
+    // First correction: every patch holds its owners' values.
+    EXPECT_EQ(field.boundaryValue(empty.start), 1.0 + owner[empty.start]);
+    for (Label c = 0; c < mesh.nCells(); ++c) field[c] = -2.0 * c;
+    field.correctBoundaryConditions();
+    // The zero-gradient sides follow the cells; the empty faces keep their first values...
+    EXPECT_EQ(field.boundaryValue(sides.start), -2.0 * owner[sides.start]);
+    EXPECT_EQ(field.boundaryValue(empty.start), 1.0 + owner[empty.start]);
+    // ...and are the present cell values in what is written.
+    const ScalarList output = field.boundaryValuesForOutput();
+    const Label nInternal = mesh.nInternalFaces();
+    for (Label f = empty.start; f < empty.start + empty.size; ++f) {
+        EXPECT_EQ(output[f - nInternal], -2.0 * owner[f]) << "face " << f;
+    }
+    for (Label f = sides.start; f < sides.start + sides.size; ++f) {
+        EXPECT_EQ(output[f - nInternal], field.boundaryValue(f));
+    }
+}
+
+TEST(VolField, AConditionSetAnewIsAppliedAtTheNextCorrection)
+{
+    const PolyMesh mesh = test::unitSquareMesh(4);
+    VolScalarField field = fieldWithEmptyFrontAndBack(mesh);
+    const Label emptyPatch = mesh.findPatch("frontAndBack");
+    const Patch& empty = mesh.patches()[emptyPatch];
+    field.setCondition(emptyPatch, std::make_unique<FixedValueCondition<Scalar>>(5.0));
+    field.correctBoundaryConditions();
+    EXPECT_EQ(field.boundaryValue(empty.start), 5.0);
+    EXPECT_EQ(field.coefficients(emptyPatch).boundary.front(), 5.0);
+    // Back to empty: its coefficients (a = 1, b = 0) replace the fixed value's once more.
+    field.setCondition(emptyPatch, std::make_unique<EmptyCondition<Scalar>>());
+    field.correctBoundaryConditions();
+    EXPECT_EQ(field.coefficients(emptyPatch).internal.front(), 1.0);
+    EXPECT_EQ(field.coefficients(emptyPatch).boundary.front(), 0.0);
+    EXPECT_EQ(field.boundaryValue(empty.start), field[mesh.owner()[empty.start]]);
+}
+
+}  // namespace
+}  // namespace keelson
