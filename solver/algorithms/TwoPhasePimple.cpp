@@ -21,7 +21,7 @@ ScalarList snGrad(const PolyMesh& mesh, const ScalarList& cells, const ScalarLis
     const auto& nei = mesh.neighbour();
     const auto& delta = mesh.deltaCoeffs();
     const Label nInternal = mesh.nInternalFaces();
-    parallelFor(mesh.nFaces(), [&](Label f) {
+    parallelForFaces(mesh.nInternalFaces(), mesh.nFaces(), [&](Label f) {
         const Scalar other = f < nInternal ? cells[nei[f]] : boundary[f - nInternal];
         g[f] = delta[f] * (other - cells[own[f]]);
     });
@@ -71,7 +71,7 @@ void TwoPhasePimple::updateGeometryTerms()
     parallelFor(mesh_.nCells(),
                 [&](Label c) { gh_[c] = gravity_.dot(mesh_.cellCentres()[c] - x0); });
     ghf_.resize(mesh_.nFaces());
-    parallelFor(mesh_.nFaces(),
+    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(),
                 [&](Label f) { ghf_[f] = gravity_.dot(mesh_.faceCentres()[f] - x0); });
 }
 
@@ -119,19 +119,19 @@ void TwoPhasePimple::moveMesh(Scalar deltaT, int outerCorrector)
     }
     // Moves within a step add up: each is exact for its increment, so their sum is the
     // volume swept from the start of the step to the latest position.
-    parallelFor(mesh_.nFaces(), [&](Label f) { sweptThisStep_[f] += swept[f]; });
+    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) { sweptThisStep_[f] += swept[f]; });
     // Space conservation: Σ φ_mesh Δt over a cell's faces equals the change of its volume
     // as the time scheme differentiates it. α (always Euler) and the walls use the swept
     // volume over the step; the backward momentum derivative needs
     // c V − c0 V⁰ + c00 V⁰⁰ = c (V − V⁰) − c00 (V⁰ − V⁰⁰), so its convecting flux carries
     // the difference of the two mesh fluxes.
     meshFlux_.resize(mesh_.nFaces());
-    parallelFor(mesh_.nFaces(), [&](Label f) { meshFlux_[f] = sweptThisStep_[f] / deltaT; });
+    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) { meshFlux_[f] = sweptThisStep_[f] / deltaT; });
     backwardMeshFluxCorrection_.clear();
     if (backward && sweptOld_.size() == sweptThisStep_.size()) {
         const auto coeffs = backwardCoefficients(deltaT, deltaTOld_);
         backwardMeshFluxCorrection_.resize(mesh_.nFaces());
-        parallelFor(mesh_.nFaces(), [&](Label f) {
+        parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) {
             backwardMeshFluxCorrection_[f] =
                 ((coeffs.c - 1.0) * sweptThisStep_[f] - coeffs.c00 * sweptOld_[f]) / deltaT;
         });
@@ -142,7 +142,7 @@ void TwoPhasePimple::moveMesh(Scalar deltaT, int outerCorrector)
     const auto& S = mesh_.faceAreas();
     auto turnWithFaces = [&](ScalarList& flux, const VectorList& cells) {
         const VectorList faces = interpolateCells(mesh_, cells);
-        parallelFor(mesh_.nFaces(), [&](Label f) {
+        parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) {
             const Vec3& uf = f < mesh_.nInternalFaces() ? faces[f] : U_.boundaryValue(f);
             flux[f] += uf.dot(S[f] - areasBefore[f]);
         });
@@ -309,7 +309,7 @@ ScalarList TwoPhasePimple::surfaceTensionFlux() const
     parallelFor(mesh_.nCells(), [&](Label c) { kappa[c] = -kappa[c]; });
     const ScalarList kappaFaces = interpolateCells(mesh_, kappa);
     const ScalarList gradAlpha = snGrad(mesh_, alpha_.internal(), alpha_.boundaryValues());
-    parallelFor(mesh_.nFaces(),
+    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(),
                 [&](Label f) { force[f] = sigma * kappaFaces[f] * gradAlpha[f]; });
     return force;
 }
@@ -329,7 +329,7 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
         const ScalarList rhoFaces = interpolateCells(mesh_, rho_);
         const Label nInternal = mesh_.nInternalFaces();
         ScalarList rhoPhiRelative(mesh_.nFaces());
-        parallelFor(mesh_.nFaces(), [&](Label f) {
+        parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) {
             const Scalar rhoFace = f < nInternal ? rhoFaces[f] : rhoBoundary_[f - nInternal];
             rhoPhiRelative[f] = rhoPhi_[f] - rhoFace * backwardMeshFluxCorrection_[f];
         });
@@ -359,7 +359,7 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
     const auto& S = mesh_.faceAreas();
     VectorList faceStress(mesh_.nFaces());
     const std::vector<char> emptyFace = emptyFaceMask(mesh_);
-    parallelFor(mesh_.nFaces(), [&](Label f) {
+    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) {
         if (emptyFace[f]) return;
         const Tensor3& g = gradUFaces[f];
         faceStress[f] = muFaces[f] * (g * S[f] - (2.0 / 3.0) * g.trace() * S[f]);
@@ -456,7 +456,7 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     const ScalarList snGradRho = densityGradientNormal();
     ScalarList& phig = pressureLists_.phig;
     phig.resize(nFaces);
-    parallelFor(nFaces, [&](Label f) {
+    parallelForFaces(mesh_.nInternalFaces(), nFaces, [&](Label f) {
         if (emptyFace[f]) {
             phiHbyA[f] = 0;
             phig[f] = 0;
@@ -529,7 +529,7 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
 
     ScalarList& velocityFlux = pressureLists_.velocityFlux;
     velocityFlux.resize(nFaces);
-    parallelFor(nFaces, [&](Label f) {
+    parallelForFaces(mesh_.nInternalFaces(), nFaces, [&](Label f) {
         if (emptyFace[f]) {
             phi_[f] = 0;
             velocityFlux[f] = 0;
@@ -585,7 +585,7 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
         updateMixture();
         const Scalar rho1 = mixture_.fluid1().density;
         const Scalar rho2 = mixture_.fluid2().density;
-        parallelFor(mesh_.nFaces(), [&](Label f) {
+        parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) {
             rhoPhi_[f] = alphaPhi[f] * (rho1 - rho2) + phiRelative[f] * rho2;
         });
         checkFinite("alpha transport");

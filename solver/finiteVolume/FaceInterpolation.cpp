@@ -74,7 +74,7 @@ void faceFlux(const PolyMesh& mesh, const VectorList& faceValues, ScalarList& fl
     flux.resize(mesh.nFaces());
     const auto& S = mesh.faceAreas();
     const Label nFaces = mesh.nFaces();
-    parallelFor(nFaces, [&](Label f) { flux[f] = faceValues[f].dot(S[f]); });
+    parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) { flux[f] = faceValues[f].dot(S[f]); });
 }
 
 ScalarList faceFlux(const VolVectorField& U)

@@ -254,7 +254,7 @@ void laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
     }
     if (correctionScheme != LaplacianCorrectionScheme::Uncorrected) {
         const ScalarList correction = laplacianCorrectionFlux(field, gammaFace, correctionScheme);
-        parallelFor(mesh.nFaces(), [&](Label f) { flux[f] += correction[f]; });
+        parallelForFaces(mesh.nInternalFaces(), mesh.nFaces(), [&](Label f) { flux[f] += correction[f]; });
     }
 }
 

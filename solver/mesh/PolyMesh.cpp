@@ -176,7 +176,7 @@ void PolyMesh::computeGeometry()
     faceCentres_.resize(nF);
     faceAreas_.resize(nF);
     magFaceAreas_.resize(nF);
-    parallelFor(nF, [&](Label f) {
+    parallelForFaces(nInternalFaces(), nF, [&](Label f) {
         polygonGeometry(points_, faces_[f], faceCentres_[f], faceAreas_[f]);
         magFaceAreas_[f] = faceAreas_[f].norm();
     });
@@ -229,7 +229,7 @@ void PolyMesh::computeGeometry()
     weights_.resize(nF);
     deltaCoeffs_.resize(nF);
     correctionVectors_.resize(nF);
-    parallelFor(nF, [&](Label f) {
+    parallelForFaces(nInternalFaces(), nF, [&](Label f) {
         const Scalar magS = magFaceAreas_[f];
         const Vec3 n = magS > 0 ? Vec3(faceAreas_[f] / magS) : Vec3::Zero();
         const Vec3& cP = cellCentres_[owner_[f]];
@@ -357,7 +357,7 @@ ScalarList PolyMesh::movePoints(const VectorList& newPoints)
     // triangulated exactly as the cell volumes are, so that the swept volumes of a
     // cell's faces add up to its change of volume (space conservation to round-off).
     ScalarList swept(faces_.size(), 0.0);
-    parallelFor(nFaces(), [&](Label f) {
+    parallelForFaces(nInternalFaces(), nFaces(), [&](Label f) {
         const Face& face = faces_[f];
         const std::size_t n = face.size();
         Vec3 oldCentre = Vec3::Zero();

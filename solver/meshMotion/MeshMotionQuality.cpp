@@ -84,7 +84,7 @@ MeshMotionQuality assessMotionQuality(const PolyMesh& mesh, const VectorList& po
     const auto& neighbour = mesh.neighbour();
 
     VectorList faceCentres(nFaces), faceAreas(nFaces), facePointAverages(nFaces);
-    parallelFor(nFaces, [&](Label f) {
+    parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) {
         polygonGeometry(points, faces[f], faceCentres[f], faceAreas[f]);
         Vec3 average = Vec3::Zero();
         for (Label p : faces[f]) average += points[p];

@@ -43,7 +43,7 @@ ScalarList interfaceNormalFlux(const VolScalarField& alpha)
     ScalarList nHatFlux(mesh.nFaces(), 0.0);
     const auto& S = mesh.faceAreas();
     const Label nFaces = mesh.nFaces();
-    parallelFor(nFaces, [&](Label f) {
+    parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) {
         nHatFlux[f] = gradAlphaFaces[f].dot(S[f]) / (gradAlphaFaces[f].norm() + deltaN);
     });
     return nHatFlux;
@@ -170,7 +170,7 @@ ScalarList explicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart
         const ScalarList lambda =
             mulesLimiter(mesh, alphaStart, lowFlux, antidiffusive, dt, MulesBounds{0.0, 1.0},
                          settings.nLimiterIter, oldVolumes);
-        parallelFor(nFaces,
+        parallelForFaces(mesh.nInternalFaces(), nFaces,
                     [&](Label f) { alphaFlux[f] = lowFlux[f] + lambda[f] * antidiffusive[f]; });
         applyFlux(alpha, alphaStart, alphaFlux, dt, oldVolumes);
     }
@@ -200,15 +200,15 @@ ScalarList semiImplicitMulesStep(VolScalarField& alpha, const ScalarList& alphaS
     for (int corr = 0; corr < settings.nAlphaCorr; ++corr) {
         updateBoundary(alpha, phi);
         ScalarList correction = highOrderFlux(alpha, phi, settings);
-        parallelFor(nFaces, [&](Label f) { correction[f] -= alphaFlux[f]; });
+        parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) { correction[f] -= alphaFlux[f]; });
         const ScalarList current = alpha.internal();
         // The present α already holds the present volumes: no volume ratio.
         const ScalarList lambda = mulesLimiter(mesh, current, noFlux, correction, dt,
                                                MulesBounds{0.0, 1.0}, settings.nLimiterIter);
         const Scalar weight = corr == 0 ? 1.0 : 0.5;
-        parallelFor(nFaces, [&](Label f) { correction[f] *= weight * lambda[f]; });
+        parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) { correction[f] *= weight * lambda[f]; });
         applyFlux(alpha, current, correction, dt, nullptr);
-        parallelFor(nFaces, [&](Label f) { alphaFlux[f] += correction[f]; });
+        parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) { alphaFlux[f] += correction[f]; });
     }
     updateBoundary(alpha, phi);
     return alphaFlux;
@@ -243,7 +243,7 @@ ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const
     for (int s = 0; s < nSub; ++s) {
         const ScalarList flux = mulesStep(alpha, start, phi, dt, settings, nullptr, workspace);
         const auto n = static_cast<Label>(total.size());
-        parallelFor(n, [&](Label f) { total[f] += flux[f] / nSub; });
+        parallelForFaces(alpha.mesh().nInternalFaces(), n, [&](Label f) { total[f] += flux[f] / nSub; });
         start = alpha.internal();
     }
     return total;
