@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -71,19 +72,20 @@ void parallelRanges(Label n, Body&& body)
 }
 
 // Several loops in one region: region(part) calls part(m, body) for each, body(first, last)
-// then running over this thread's part of 0 ... m − 1; with WaitBetween every thread waits
-// for the others after each loop. Shared out when n is long enough; otherwise region runs
-// once, each loop over its whole range.
+// then running over this thread's part of 0 ... m − 1 (a unit standing for itemsPerUnit
+// items, as in shareOfRegion); with WaitBetween every thread waits for the others after
+// each loop. Shared out when n is long enough; otherwise region runs once, each loop over
+// its whole range.
 template <bool WaitBetween, class Region>
 void loopsInOneRegion(Label n, Region&& region)
 {
     if (!shareOut(n)) {
-        region([](Label m, auto&& body) { body(Label(0), m); });
+        region([](Label m, auto&& body, Label = 1) { body(Label(0), m); });
         return;
     }
     parallelRegion([&](ThreadBalance& balance) {
-        region([&](Label m, auto&& body) {
-            shareOfRegion(balance, m, body);
+        region([&](Label m, auto&& body, Label itemsPerUnit = 1) {
+            shareOfRegion(balance, m, body, itemsPerUnit);
             if constexpr (WaitBetween) {
 #pragma omp barrier
             }
@@ -114,34 +116,60 @@ void parallelFor(Label n, Body&& body)
     });
 }
 
+// The partial sums of a sum over fixed blocks: each block of kSumBlock items summed in
+// order. blocks(first, last) forms those of blocks first ≤ b < last (in a region, each
+// thread its part: see sumInRegion); total() adds them in order.
+template <class Term>
+class BlockSums {
+public:
+    BlockSums(Label n, Term term)
+        : n_(n), term_(std::move(term)), partial_(static_cast<std::size_t>(blockCount()))
+    {
+    }
+    Label blockCount() const { return (n_ + kSumBlock - 1) / kSumBlock; }
+    void blocks(Label first, Label last)
+    {
+        for (Label block = first; block < last; ++block) {
+            const Label end = std::min<Label>(n_, (block + 1) * kSumBlock);
+            Scalar s = 0;
+            for (Label i = block * kSumBlock; i < end; ++i) s += term_(i);
+            partial_[static_cast<std::size_t>(block)] = s;
+        }
+    }
+    Scalar total() const
+    {
+        Scalar sum = 0;
+        for (Scalar s : partial_) sum += s;
+        return sum;
+    }
+
+private:
+    Label n_;
+    Term term_;
+    std::vector<Scalar> partial_;
+};
+
+// Inside a parallel region: this thread's part of the blocks of `sums`.
+template <class Term>
+void sumInRegion(ThreadBalance& balance, BlockSums<Term>& sums)
+{
+    shareOfRegion(
+        balance, sums.blockCount(), [&](Label first, Label last) { sums.blocks(first, last); },
+        kSumBlock);
+}
+
 // Σ term(i) for i = 0 ... n − 1: each block of kSumBlock items summed in order, then the
 // blocks in order.
 template <class Term>
 Scalar parallelSum(Label n, Term&& term)
 {
-    const Label nBlocks = (n + kSumBlock - 1) / kSumBlock;
-    auto blockSum = [&](Label block) {
-        const Label last = std::min<Label>(n, (block + 1) * kSumBlock);
-        Scalar s = 0;
-        for (Label i = block * kSumBlock; i < last; ++i) s += term(i);
-        return s;
-    };
-    Scalar sum = 0;
+    BlockSums sums(n, std::ref(term));
     if (!shareOut(n)) {
-        for (Label block = 0; block < nBlocks; ++block) sum += blockSum(block);
-        return sum;
+        sums.blocks(0, sums.blockCount());
+    } else {
+        parallelRegion([&](ThreadBalance& balance) { sumInRegion(balance, sums); });
     }
-    std::vector<Scalar> partial(static_cast<std::size_t>(nBlocks));
-    parallelRegion([&](ThreadBalance& balance) {
-        shareOfRegion(
-            balance, nBlocks,
-            [&](Label first, Label last) {
-                for (Label block = first; block < last; ++block) partial[block] = blockSum(block);
-            },
-            kSumBlock);
-    });
-    for (Scalar s : partial) sum += s;
-    return sum;
+    return sums.total();
 }
 
 // to = from, the values copied by all threads.

@@ -229,23 +229,32 @@ void AggregationMultigrid::cycle(std::size_t l, const ScalarList& b, ScalarList&
                                     : Eigen::VectorXd(coarsest_.solve(rhs));
         return;
     }
-    parallelFor(A.n, [&](Label i) { x[i] = 0.0; });
-    level.smoother->sweep(A, b, x, true);
-    A.multiply(x, level.r);
+    // Each step that only prepares the next shares its region: the zeroing and the
+    // prolongation run in the sweeps' regions, the restriction in the product's.
+    level.smoother->sweep(A, b, x, true, [&](Label first, Label last) {
+        std::fill(x.begin() + first, x.begin() + last, 0.0);
+    });
     const Level& coarse = levels_[l + 1];
-    // Restriction: each coarse cell sums the residuals of its members in ascending order.
-    parallelFor(coarse.A->n, [&](Label I) {
-        Scalar sum = 0.0;
-        for (Label m = level.memberStart[I]; m < level.memberStart[I + 1]; ++m) {
-            const Label i = level.members[m];
-            sum += b[i] - level.r[i];
-        }
-        coarse.b[I] = sum;
+    parallelPhases(A.n, [&](auto&& phase) {
+        phase(A.n, [&](Label first, Label last) { A.multiplyRows(x, level.r, first, last); });
+        // Restriction: each coarse cell sums the residuals of its members in ascending order.
+        phase(coarse.A->n, [&](Label first, Label last) {
+            for (Label I = first; I < last; ++I) {
+                Scalar sum = 0.0;
+                for (Label m = level.memberStart[I]; m < level.memberStart[I + 1]; ++m) {
+                    const Label i = level.members[m];
+                    sum += b[i] - level.r[i];
+                }
+                coarse.b[I] = sum;
+            }
+        });
     });
     cycle(l + 1, coarse.b, coarse.x);
-    parallelFor(A.n,
-                [&](Label i) { x[i] += kCoarseCorrectionScale * coarse.x[level.aggregate[i]]; });
-    level.smoother->sweep(A, b, x, false);
+    level.smoother->sweep(A, b, x, false, [&](Label first, Label last) {
+        for (Label i = first; i < last; ++i) {
+            x[i] += kCoarseCorrectionScale * coarse.x[level.aggregate[i]];
+        }
+    });
 }
 
 void AggregationMultigrid::apply(const ScalarList& r, ScalarList& z) const

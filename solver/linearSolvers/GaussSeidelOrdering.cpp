@@ -95,7 +95,7 @@ bool GaussSeidelOrdering::fits(const CsrMatrix& A) const
 }
 
 void GaussSeidelOrdering::sweep(const CsrMatrix& A, const ScalarList& b, ScalarList& x,
-                                bool forward) const
+                                bool forward, const RowPhase& before) const
 {
     if (!fits(A)) {
         throw std::invalid_argument("GaussSeidelOrdering: made for " + std::to_string(n_) +
@@ -122,6 +122,7 @@ void GaussSeidelOrdering::sweep(const CsrMatrix& A, const ScalarList& b, ScalarL
         }
     };
     if (A.n <= kParallelRows || !shareOut(A.n)) {
+        if (before) before(0, A.n);
         if (forward) interiorBlocks(0, nBlocks);
         for (Label n = 0; n < nColours; ++n) {
             const Label c = forward ? n : nColours - 1 - n;
@@ -136,6 +137,10 @@ void GaussSeidelOrdering::sweep(const CsrMatrix& A, const ScalarList& b, ScalarL
     const Label rowsPerBlock =
         std::max<Label>(1, static_cast<Label>(interiorRows_.size()) / nBlocks);
     parallelRegion([&](ThreadBalance& balance) {
+        if (before) {
+            shareOfRegion(balance, A.n, before);
+#pragma omp barrier
+        }
         auto interior = [&] { shareOfRegion(balance, nBlocks, interiorBlocks, rowsPerBlock); };
         auto borders = [&] {
             for (Label n = 0; n < nColours; ++n) {

@@ -16,6 +16,8 @@
 // by another thread in the same phase, so the result is fixed by the ordering alone. A
 // backward sweep visits the same phases in the reverse order.
 
+#include <functional>
+
 #include "solver/core/Types.h"
 #include "solver/linearSolvers/LinearSolver.h"
 
@@ -27,8 +29,14 @@ public:
     // one (the natural order) for a matrix too small to be swept on several threads.
     explicit GaussSeidelOrdering(const CsrMatrix& A, Label blocks = 8);
 
-    // x_i ← (b_i − Σ_j a_ij x_j) / a_ii for every row, in the forward or backward order.
-    void sweep(const CsrMatrix& A, const ScalarList& b, ScalarList& x, bool forward) const;
+    // Work on rows [first, last) done in the sweep's parallel region before the sweep
+    // itself (all threads finish it first), to save a region of its own.
+    using RowPhase = std::function<void(Label first, Label last)>;
+
+    // x_i ← (b_i − Σ_j a_ij x_j) / a_ii for every row, in the forward or backward order,
+    // after `before` (when given) over all rows.
+    void sweep(const CsrMatrix& A, const ScalarList& b, ScalarList& x, bool forward,
+               const RowPhase& before = {}) const;
 
     // Whether this ordering was made for A's structure.
     bool fits(const CsrMatrix& A) const;

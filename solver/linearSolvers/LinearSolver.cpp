@@ -38,11 +38,7 @@ void copyMatrixCoefficients(const CsrMatrix& from, CsrMatrix& to)
 void CsrMatrix::multiply(const ScalarList& x, ScalarList& y) const
 {
     y.resize(n);
-    parallelFor(n, [&](Label i) {
-        Scalar sum = diagonal[i] * x[i];
-        for (Label k = rowStart[i]; k < rowStart[i + 1]; ++k) sum += value[k] * x[column[k]];
-        y[i] = sum;
-    });
+    parallelRanges(n, [&](Label first, Label last) { multiplyRows(x, y, first, last); });
 }
 
 LduAddressing::LduAddressing(Label cells, const LabelList& owner, const LabelList& neighbour)
@@ -232,23 +228,38 @@ SolverPerformance preconditionedConjugateGradient(const CsrMatrix& A, ScalarList
             applyIncompletePreconditioner(A, rD, r, z);
         }
         const Scalar rz = dot(r, z);
-        if (perf.iterations == 0) {
-            p = z;
-        } else {
-            const Scalar beta = rz / rzOld;
-            parallelFor(n, [&](Label i) { p[i] = z[i] + beta * p[i]; });
-        }
+        const bool first = perf.iterations == 0;
+        const Scalar beta = first ? 0 : rz / rzOld;
         rzOld = rz;
-        A.multiply(p, q);
-        const Scalar pq = dot(p, q);
+        // The new direction, its product and p·q in one region (each step waits for the
+        // one before on all threads), then the update and |r| in another.
+        BlockSums pqSums(n, [&](Label i) { return p[i] * q[i]; });
+        parallelPhases(n, [&](auto&& phase) {
+            phase(n, [&](Label from, Label to) {
+                for (Label i = from; i < to; ++i) p[i] = first ? z[i] : z[i] + beta * p[i];
+            });
+            phase(n, [&](Label from, Label to) { A.multiplyRows(p, q, from, to); });
+            phase(
+                pqSums.blockCount(), [&](Label from, Label to) { pqSums.blocks(from, to); },
+                kSumBlock);
+        });
+        const Scalar pq = pqSums.total();
         if (pq == 0) break;
         const Scalar alpha = rz / pq;
-        parallelFor(n, [&](Label i) {
-            x[i] += alpha * p[i];
-            r[i] -= alpha * q[i];
+        BlockSums residualSums(n, [&](Label i) { return std::abs(r[i]); });
+        parallelPhases(n, [&](auto&& phase) {
+            phase(n, [&](Label from, Label to) {
+                for (Label i = from; i < to; ++i) {
+                    x[i] += alpha * p[i];
+                    r[i] -= alpha * q[i];
+                }
+            });
+            phase(
+                residualSums.blockCount(),
+                [&](Label from, Label to) { residualSums.blocks(from, to); }, kSumBlock);
         });
         ++perf.iterations;
-        perf.finalResidual = sumMagnitude(r) / norm;
+        perf.finalResidual = residualSums.total() / norm;
         if (perf.iterations >= settings.minIterations && converged(perf, settings)) break;
     }
     perf.converged = converged(perf, settings);
@@ -330,9 +341,18 @@ SolverPerformance symmetricGaussSeidel(const CsrMatrix& A, ScalarList& x, const 
         ordering.sweep(A, b, x, true);
         ordering.sweep(A, b, x, false);
         ++perf.iterations;
-        A.multiply(x, Ax);
-        difference(b, Ax, r);
-        perf.finalResidual = sumMagnitude(r) / norm;
+        // The residual and |r| in one region.
+        BlockSums residualSums(n, [&](Label i) { return std::abs(r[i]); });
+        parallelPhases(n, [&](auto&& phase) {
+            phase(n, [&](Label from, Label to) {
+                A.multiplyRows(x, Ax, from, to);
+                for (Label i = from; i < to; ++i) r[i] = b[i] - Ax[i];
+            });
+            phase(
+                residualSums.blockCount(),
+                [&](Label from, Label to) { residualSums.blocks(from, to); }, kSumBlock);
+        });
+        perf.finalResidual = residualSums.total() / norm;
     }
     perf.converged = converged(perf, settings);
     return perf;

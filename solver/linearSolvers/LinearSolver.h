@@ -31,6 +31,15 @@ struct CsrMatrix {
     LabelList transposeEntry;  // index of entry (j, i) for entry (i, j)
 
     void multiply(const ScalarList& x, ScalarList& y) const;
+    // y_i = (A x)_i for the rows first ≤ i < last only (y sized n already).
+    void multiplyRows(const ScalarList& x, ScalarList& y, Label first, Label last) const
+    {
+        for (Label i = first; i < last; ++i) {
+            Scalar sum = diagonal[i] * x[i];
+            for (Label k = rowStart[i]; k < rowStart[i + 1]; ++k) sum += value[k] * x[column[k]];
+            y[i] = sum;
+        }
+    }
 };
 
 // Row/column structure of an LDU matrix on a mesh, built once and reused.
