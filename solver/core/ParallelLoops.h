@@ -41,10 +41,11 @@ void shareOfRegion(ThreadBalance& balance, Label n, Body&& body, Label itemsPerU
 }
 
 // Whether a loop of n items is shared out: long enough, and not already inside a region
-// (a nested region would run on one thread anyway).
+// (a nested region would run on one thread anyway). On one thread the loops still enter
+// their (one-thread) regions, as `keelson-region-times` needs to compare 1 and 2 threads.
 inline bool shareOut(Label n)
 {
-    return n > kMinParallelLoop && omp_get_max_threads() > 1 && !omp_in_parallel();
+    return n > kMinParallelLoop && !omp_in_parallel();
 }
 
 // region(balance) run by every thread of a team, the balance prepared before and updated
