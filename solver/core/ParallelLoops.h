@@ -192,11 +192,22 @@ bool equalInParallel(const std::vector<T>& a, const std::vector<T>& b)
         bool equal = true;
     };
     std::vector<Flag> flags(static_cast<std::size_t>(omp_get_max_threads()) + 1);
-    parallelRanges(n, [&](Label first, Label last) {
+    auto compare = [&](Label first, Label last) {
         bool equal = true;
         for (Label i = first; i < last && equal; ++i) equal = a[i] == b[i];
         flags[static_cast<std::size_t>(omp_get_thread_num())].equal = equal;
-    });
+    };
+    if (!shareOut(n)) {
+        compare(0, n);
+    } else {
+        // Not timed into the balance: a part that stops at its first difference says
+        // nothing about its thread's speed.
+        parallelRegion([&](ThreadBalance& balance) {
+            const auto [first, last] =
+                balance.range(n, omp_get_thread_num(), omp_get_num_threads());
+            compare(first, last);
+        });
+    }
     for (const Flag& f : flags) {
         if (!f.equal) return false;
     }

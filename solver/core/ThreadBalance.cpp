@@ -7,10 +7,9 @@ namespace keelson {
 
 namespace {
 
-// Busy time (summed over the threads) to gather before the cuts move: some tens of loops,
-// so that one loop a thread lost to the host (a virtual CPU taken away for a moment) does
-// not swing them.
-constexpr Scalar kSecondsPerMove = 0.02;
+// Regions whose parts took less than this on some thread are not measured: their times
+// are mostly the clock's and the barrier's.
+constexpr Scalar kLeastMeasuredSeconds = 20e-6;
 // How far the cuts move towards the measured speeds in one move: part of the way, so that
 // they settle instead of swinging.
 constexpr Scalar kStep = 0.5;
@@ -19,6 +18,13 @@ constexpr Scalar kStep = 0.5;
 constexpr Scalar kDeadBand = 0.01;
 // No thread takes less than this fraction, or more than 2 − this, of an equal part.
 constexpr Scalar kLeastOfEqualPart = 0.4;
+
+Scalar median(std::vector<Scalar> v)
+{
+    const auto middle = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+    std::nth_element(v.begin(), middle, v.end());
+    return *middle;
+}
 
 }  // namespace
 
@@ -37,32 +43,44 @@ void ThreadBalance::prepare(int threads)
         cuts_[static_cast<std::size_t>(t)] = static_cast<Scalar>(t) / threads_;
     }
     slots_.assign(static_cast<std::size_t>(threads_), Slot{});
+    relativeSpeeds_.assign(static_cast<std::size_t>(threads_), {});
 }
 
 void ThreadBalance::update()
 {
     if (threads_ <= 1) return;
-    Scalar busy = 0;
-    for (const Slot& s : slots_) busy += s.busy;
-    if (busy < kSecondsPerMove) return;
     const auto T = static_cast<std::size_t>(threads_);
+    // This region's speeds (items per busy second), each against their mean: the threads
+    // ran the same loops, so the ratio is theirs and not the loops'.
     std::vector<Scalar> speed(T);
-    Scalar totalSpeed = 0;
-    bool complete = true;
+    Scalar mean = 0;
+    bool measured = true;
     for (std::size_t t = 0; t < T; ++t) {
-        complete = complete && slots_[t].busy > 0 && slots_[t].items > 0;
-        speed[t] = complete ? slots_[t].items / slots_[t].busy : 0;
-        totalSpeed += speed[t];
+        measured = measured && slots_[t].busy >= kLeastMeasuredSeconds && slots_[t].items > 0;
+        speed[t] = measured ? slots_[t].items / slots_[t].busy : 0;
+        mean += speed[t] / threads_;
     }
     slots_.assign(T, Slot{});
-    if (!complete || !(totalSpeed > 0) || !std::isfinite(totalSpeed)) return;
+    if (!measured || !(mean > 0) || !std::isfinite(mean)) return;
+    for (std::size_t t = 0; t < T; ++t) relativeSpeeds_[t].push_back(speed[t] / mean);
+    if (relativeSpeeds_[0].size() < static_cast<std::size_t>(kRegionsPerMove)) return;
+    // The median over the regions: a thread whose CPU was taken away during a few of them
+    // (the host running something else) is not slower in the others, and giving it less
+    // would only leave the other waiting when it runs at full speed.
+    std::vector<Scalar> typical(T);
+    Scalar total = 0;
+    for (std::size_t t = 0; t < T; ++t) {
+        typical[t] = median(relativeSpeeds_[t]);
+        total += typical[t];
+        relativeSpeeds_[t].clear();
+    }
     const Scalar equal = 1.0 / threads_;
     std::vector<Scalar> share(T);
     bool moved = false;
     Scalar sum = 0;
     for (std::size_t t = 0; t < T; ++t) {
         const Scalar now = cuts_[t + 1] - cuts_[t];
-        const Scalar target = speed[t] / totalSpeed;
+        const Scalar target = typical[t] / total;
         share[t] = std::abs(target - now) < kDeadBand ? now : now + kStep * (target - now);
         share[t] = std::clamp(share[t], kLeastOfEqualPart * equal, (2 - kLeastOfEqualPart) * equal);
         moved = moved || share[t] != now;

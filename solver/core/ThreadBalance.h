@@ -9,10 +9,15 @@
 // product 1.75x slower than the other (92 against 52 us a call over a run of the dam
 // break, timed per thread in an instrumented build) while the other waited at the end of
 // every loop; processors with cores of two kinds have the same trait by design. So the
-// loops record how many items each thread did and how long it was busy, and now and then
-// the cuts c_t move part of the way towards parts proportional to the measured speeds
-// (keelson-batch reports where they ended in its run log). Every loop a thread starts
-// reads the cuts the same, and they change only between loops.
+// loops record how many items each thread did and how long it was busy; each region gives
+// the threads' speeds relative to their mean, and every kRegionsPerMove regions the cuts
+// c_t move part of the way towards parts proportional to the median relative speeds
+// (keelson-batch reports where they ended in its run log). The median, not the total:
+// with a CPU shared with another program the thread on it is stopped for milliseconds now
+// and then and runs at full speed in between, and cuts that followed its total time
+// (the first version) swung between 80/20 and 60/40 and made such a run 10-15 % slower
+// than equal parts (tests/benchmarks/README.md). Every loop a thread starts reads the
+// cuts the same, and they change only between loops.
 //
 // Results do not depend on where the cuts lie: loops that write one item each are the same
 // whichever thread runs them, and sums are formed over fixed blocks (ParallelLoops.h).
@@ -55,9 +60,12 @@ public:
         }
     }
 
-    // After the region, by the thread that started it: moves the cuts when enough has been
-    // recorded since the last move.
+    // After the region, by the thread that started it: takes the region's speeds, and
+    // every kRegionsPerMove measured regions moves the cuts towards the median speeds.
     void update();
+
+    // Regions measured between two moves of the cuts (a few steps of a 36,288-cell case).
+    static constexpr int kRegionsPerMove = 200;
 
     // Thread t's share of the items (c_{t+1} − c_t), for tests and reports.
     Scalar share(int t) const { return cuts_.at(t + 1) - cuts_.at(t); }
@@ -81,6 +89,7 @@ private:
     int threads_ = 0;
     std::vector<Scalar> cuts_;  // c_0 = 0 ... c_T = 1
     std::vector<Slot> slots_;
+    std::vector<std::vector<Scalar>> relativeSpeeds_;  // per thread, one per measured region
 };
 
 }  // namespace keelson

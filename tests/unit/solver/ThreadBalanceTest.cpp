@@ -23,9 +23,22 @@ ThreadBalance measured(Scalar ratio, int moves)
 {
     ThreadBalance balance;
     balance.prepare(2);
-    for (int m = 0; m < moves; ++m) {
-        balance.record(0, static_cast<Label>(1e6 * ratio), 0.05);
-        balance.record(1, 1000000, 0.05);
+    for (int region = 0; region < moves * ThreadBalance::kRegionsPerMove; ++region) {
+        balance.record(0, static_cast<Label>(1000 * ratio), 1e-4);
+        balance.record(1, 1000, 1e-4);
+        balance.update();
+    }
+    return balance;
+}
+
+// The same for `regions` regions.
+ThreadBalance measuredRegions(Scalar ratio, int regions)
+{
+    ThreadBalance balance;
+    balance.prepare(2);
+    for (int region = 0; region < regions; ++region) {
+        balance.record(0, static_cast<Label>(1000 * ratio), 1e-4);
+        balance.record(1, 1000, 1e-4);
         balance.update();
     }
     return balance;
@@ -39,9 +52,9 @@ struct SkewedLoops {
         ThreadBalance& balance = ThreadBalance::ofThisThread();
         balance.prepare(1);
         balance.prepare(2);
-        for (int m = 0; m < 20; ++m) {
-            balance.record(0, 7000000, 0.05);
-            balance.record(1, 3000000, 0.05);
+        for (int region = 0; region < 20 * ThreadBalance::kRegionsPerMove; ++region) {
+            balance.record(0, 7000, 1e-4);
+            balance.record(1, 3000, 1e-4);
             balance.update();
         }
     }
@@ -68,23 +81,37 @@ TEST(ThreadBalance, KeepsItsPartsWithinBoundsAndIgnoresSmallOrShortMeasurements)
     EXPECT_NEAR(measured(100.0, 30).share(1), 0.4 * 0.5, 1e-12);
     // Speeds within 1 %: the parts stay where the data already is.
     EXPECT_DOUBLE_EQ(measured(1.01, 30).share(0), 0.5);
-    // Too little busy time recorded: no move.
+    // Regions too short to time, or where a thread recorded nothing, are not measured.
     ThreadBalance balance;
     balance.prepare(2);
-    balance.record(0, 3000, 1e-4);
-    balance.record(1, 1000, 1e-4);
-    balance.update();
+    for (int region = 0; region < 3 * ThreadBalance::kRegionsPerMove; ++region) {
+        balance.record(0, 30, 1e-6);
+        balance.record(1, 10, 1e-6);
+        balance.update();
+        balance.record(0, 3000, 1e-4);
+        balance.update();
+    }
     EXPECT_DOUBLE_EQ(balance.share(0), 0.5);
-    // A thread that recorded nothing gives no measurement.
-    ThreadBalance oneSided;
-    oneSided.prepare(2);
-    oneSided.record(0, 3000000, 0.05);
-    oneSided.update();
-    EXPECT_DOUBLE_EQ(oneSided.share(0), 0.5);
+    // One region fewer than a move needs: no move.
+    EXPECT_DOUBLE_EQ(measuredRegions(2.0, ThreadBalance::kRegionsPerMove - 1).share(0), 0.5);
     // Another team size starts from equal parts again.
     ThreadBalance skewed = measured(2.0, 30);
     skewed.prepare(3);
     EXPECT_DOUBLE_EQ(skewed.share(0), 1.0 / 3.0);
+}
+
+TEST(ThreadBalance, AThreadStoppedNowAndThenKeepsItsPart)
+{
+    // Thread 1 as fast as thread 0, but stopped for ten times its loop in every fourth
+    // region (its CPU shared with another program): the median speeds are equal.
+    ThreadBalance balance;
+    balance.prepare(2);
+    for (int region = 0; region < 10 * ThreadBalance::kRegionsPerMove; ++region) {
+        balance.record(0, 1000, 1e-4);
+        balance.record(1, 1000, region % 4 == 0 ? 1e-3 : 1e-4);
+        balance.update();
+    }
+    EXPECT_DOUBLE_EQ(balance.share(0), 0.5);
 }
 
 TEST(ThreadBalance, PartsAreContiguousAndCoverEveryItemOnce)
