@@ -44,6 +44,7 @@ void ThreadBalance::prepare(int threads)
     }
     slots_.assign(static_cast<std::size_t>(threads_), Slot{});
     relativeSpeeds_.assign(static_cast<std::size_t>(threads_), {});
+    for (auto& speeds : relativeSpeeds_) speeds.reserve(kRegionsPerMove);
 }
 
 void ThreadBalance::update()
@@ -51,19 +52,21 @@ void ThreadBalance::update()
     if (threads_ <= 1) return;
     const auto T = static_cast<std::size_t>(threads_);
     // This region's speeds (items per busy second), each against their mean: the threads
-    // ran the same loops, so the ratio is theirs and not the loops'.
-    std::vector<Scalar> speed(T);
+    // ran the same loops, so the ratio is theirs and not the loops'. Called after every
+    // region: nothing here allocates until the cuts move.
+    const auto speedOf = [](const Slot& s) { return s.items / s.busy; };
     Scalar mean = 0;
     bool measured = true;
-    for (std::size_t t = 0; t < T; ++t) {
-        measured = measured && slots_[t].busy >= kLeastMeasuredSeconds && slots_[t].items > 0;
-        speed[t] = measured ? slots_[t].items / slots_[t].busy : 0;
-        mean += speed[t] / threads_;
+    for (const Slot& s : slots_) {
+        measured = measured && s.busy >= kLeastMeasuredSeconds && s.items > 0;
+        if (measured) mean += speedOf(s) / threads_;
     }
-    slots_.assign(T, Slot{});
-    if (!measured || !(mean > 0) || !std::isfinite(mean)) return;
-    for (std::size_t t = 0; t < T; ++t) relativeSpeeds_[t].push_back(speed[t] / mean);
-    if (relativeSpeeds_[0].size() < static_cast<std::size_t>(kRegionsPerMove)) return;
+    measured = measured && mean > 0 && std::isfinite(mean);
+    if (measured) {
+        for (std::size_t t = 0; t < T; ++t) relativeSpeeds_[t].push_back(speedOf(slots_[t]) / mean);
+    }
+    std::fill(slots_.begin(), slots_.end(), Slot{});
+    if (!measured || relativeSpeeds_[0].size() < static_cast<std::size_t>(kRegionsPerMove)) return;
     // The median over the regions: a thread whose CPU was taken away during a few of them
     // (the host running something else) is not slower in the others, and giving it less
     // would only leave the other waiting when it runs at full speed.

@@ -15,7 +15,7 @@
 // (keelson-batch reports where they ended in its run log). The median, not the total:
 // with a CPU shared with another program the thread on it is stopped for milliseconds now
 // and then and runs at full speed in between, and cuts that followed its total time
-// (the first version) swung between 80/20 and 60/40 and made such a run 10-15 % slower
+// (the first version) swung between 80/20 and 60/40 and made such a run 8-16 % slower
 // than equal parts (tests/benchmarks/README.md). Every loop a thread starts reads the
 // cuts the same, and they change only between loops.
 //
