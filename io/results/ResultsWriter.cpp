@@ -1,6 +1,9 @@
 #include "io/results/ResultsWriter.h"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <exception>
 #include <stdexcept>
 
 #include "io/results/ResultsLayout.h"
@@ -56,8 +59,32 @@ void ResultsWriter::write(double time, const PolyMesh& mesh, const FieldSet& cel
     const SnapshotInfo info{time, gravity_};
     const std::string cellFile = cellFileName(caseName_, nextIndex_);
     const std::string boundaryFile = boundaryFileName(caseName_, nextIndex_);
-    writeVtu(mesh, cellFields, info, fieldsDirectory(resultsDir_) / cellFile);
-    writeBoundaryVtp(mesh, boundaryFaceFields, info, fieldsDirectory(resultsDir_) / boundaryFile);
+    const std::filesystem::path directory = fieldsDirectory(resultsDir_);
+    std::filesystem::create_directories(directory);
+    // The two files are independent (each builds its own VTK data from the const mesh and
+    // fields, and has its own writer and zlib stream), so with two threads or more they are
+    // written at the same time: the run waits for the longer of the two, not their sum
+    // (on the 36,288-cell dam break they take about the same time). Exceptions cannot leave
+    // an OpenMP section; each is kept and the first rethrown after both have finished.
+    std::exception_ptr cellFailure;
+    std::exception_ptr boundaryFailure;
+#pragma omp parallel sections num_threads(2) if (omp_get_max_threads() > 1 && !omp_in_parallel())
+    {
+#pragma omp section
+        try {
+            writeVtu(mesh, cellFields, info, directory / cellFile);
+        } catch (...) {
+            cellFailure = std::current_exception();
+        }
+#pragma omp section
+        try {
+            writeBoundaryVtp(mesh, boundaryFaceFields, info, directory / boundaryFile);
+        } catch (...) {
+            boundaryFailure = std::current_exception();
+        }
+    }
+    if (cellFailure) std::rethrow_exception(cellFailure);
+    if (boundaryFailure) std::rethrow_exception(boundaryFailure);
     // The collections are updated only after both files are complete.
     cells_.add(time, cellFile);
     boundary_.add(time, boundaryFile);

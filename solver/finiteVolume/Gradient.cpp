@@ -1,10 +1,10 @@
 #include "solver/finiteVolume/Gradient.h"
 
 #include <stdexcept>
+#include <type_traits>
 
 #include <Eigen/LU>
 
-#include "solver/finiteVolume/FaceInterpolation.h"
 #include "solver/mesh/CellFaceGather.h"
 
 namespace keelson {
@@ -17,21 +17,45 @@ GradientScheme gradientSchemeFromString(const std::string& name)
                                 "' (valid: linear, leastSquares)");
 }
 
-VectorList gaussGradient(const PolyMesh& mesh, const ScalarList& faceValues)
+namespace {
+
+// Gauss with linear face values, each cell forming the values of its faces as it gathers
+// them rather than reading them from a face list made first: no list to allocate, zero
+// and fill and then read back (1.2 MB for a scalar, 3.5 MB for a vector on the
+// 36,288-cell dam break; its zeroing was one thread's work). An internal face's value is
+// formed twice, once for each of its two cells, by the same expression as
+// interpolateCells, so the gradient is the same to the bit.
+template <class T, class G>
+std::vector<G> gaussLinearGradient(const VolField<T>& field)
 {
-    // Gauss: ∇φ = Σ_f ±φ_f S_f / V, each cell gathering its own faces in face order.
+    const PolyMesh& mesh = field.mesh();
     const auto& S = mesh.faceAreas();
     const auto& V = mesh.cellVolumes();
+    const auto& w = mesh.weights();
+    const auto& own = mesh.owner();
+    const auto& nei = mesh.neighbour();
+    const Label nInternal = mesh.nInternalFaces();
+    const auto& boundary = field.boundaryValues();
     const Vec3& dirs = mesh.solutionDirections();
     const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
-    return forEachCell<Vec3>(mesh, [&](Label c) {
-        const Vec3 sum = gatherSigned(cellFaces, c, Vec3(Vec3::Zero()),
-                                      [&](Label f) { return Vec3(faceValues[f] * S[f]); });
-        return Vec3((sum / V[c]).cwiseProduct(dirs));
+    const auto faceTerm = [&](Label f) {
+        const T value = f < nInternal ? T(w[f] * field[own[f]] + (1.0 - w[f]) * field[nei[f]])
+                                      : boundary[f - nInternal];
+        if constexpr (std::is_same_v<T, Scalar>) {
+            return G(value * S[f]);
+        } else {
+            return G(S[f] * value.transpose());
+        }
+    };
+    return forEachCell<G>(mesh, [&](Label c) {
+        const G sum = gatherSigned(cellFaces, c, G(G::Zero()), faceTerm);
+        if constexpr (std::is_same_v<T, Scalar>) {
+            return G((sum / V[c]).cwiseProduct(dirs));
+        } else {
+            return G(dirs.asDiagonal() * (sum / V[c]));
+        }
     });
 }
-
-namespace {
 
 // Least-squares gradient: minimises Σ_N w (φ_N − φ_P − d·∇φ)², w = 1/|d|², over the
 // face neighbours and boundary face centres.
@@ -92,24 +116,13 @@ std::vector<G> leastSquaresGradient(const VolField<T>& field)
 VectorList gradient(const VolScalarField& field, GradientScheme scheme)
 {
     if (scheme == GradientScheme::LeastSquares) return leastSquaresGradient<Scalar, Vec3>(field);
-    return gaussGradient(field.mesh(), interpolateLinear(field));
+    return gaussLinearGradient<Scalar, Vec3>(field);
 }
 
 std::vector<Tensor3> gradient(const VolVectorField& field, GradientScheme scheme)
 {
     if (scheme == GradientScheme::LeastSquares) return leastSquaresGradient<Vec3, Tensor3>(field);
-    const PolyMesh& mesh = field.mesh();
-    const VectorList Uf = interpolateLinear(field);
-    const auto& S = mesh.faceAreas();
-    const auto& V = mesh.cellVolumes();
-    const auto dirs = mesh.solutionDirections().asDiagonal();
-    const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
-    return forEachCell<Tensor3>(mesh, [&](Label c) {
-        const Tensor3 sum =
-            gatherSigned(cellFaces, c, Tensor3(Tensor3::Zero()),
-                         [&](Label f) { return Tensor3(S[f] * Uf[f].transpose()); });
-        return Tensor3(dirs * (sum / V[c]));
-    });
+    return gaussLinearGradient<Vec3, Tensor3>(field);
 }
 
 }  // namespace keelson

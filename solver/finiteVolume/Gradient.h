@@ -15,7 +15,4 @@ VectorList gradient(const VolScalarField& field, GradientScheme scheme = Gradien
 std::vector<Tensor3> gradient(const VolVectorField& field,
                               GradientScheme scheme = GradientScheme::GaussLinear);
 
-// Gauss gradient of given face values (one per face).
-VectorList gaussGradient(const PolyMesh& mesh, const ScalarList& faceValues);
-
 }  // namespace keelson
