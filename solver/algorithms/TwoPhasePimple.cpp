@@ -407,7 +407,13 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     const VectorList H = UEqn.H();
     VectorList HbyA(nCells);
     parallelFor(nCells, [&](Label c) { HbyA[c] = rAU[c] * H[c]; });
-    VectorList HbyAFaces = interpolateCells(mesh_, HbyA);
+    // φ_HbyA = HbyA_f · S, the face values formed where they are used (no list of them).
+    ScalarList& phiHbyA = pressureLists_.phiHbyA;
+    phiHbyA.resize(nFaces);
+    parallelForFaces(nInternal, nFaces, [&](Label f) {
+        const Vec3 face = f < nInternal ? linearFaceValue(mesh_, HbyA, f) : HbyA[own[f]];
+        phiHbyA[f] = face.dot(S[f]);
+    });
     // On slip and symmetry patches only the normal component is prescribed (zero): HbyA
     // loses it there, so no flux crosses them whatever the pressure condition is. On the
     // sides of a wedge HbyA is rotated onto the side as U is (WedgeCondition), which leaves
@@ -421,30 +427,29 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
         if (!fixed && !wedge && !slip) continue;
         parallelFor(patch.size, [&](Label i) {
             const Label f = patch.start + i;
+            Vec3 face = HbyA[own[f]];
             if (fixed) {
-                HbyAFaces[f] = U_.boundaryValue(f);
+                face = U_.boundaryValue(f);
             } else if (wedge) {
-                HbyAFaces[f] = wedgeSideRotation(S[f] / magS[f]) * HbyAFaces[f];
+                face = wedgeSideRotation(S[f] / magS[f]) * face;
             } else {
                 const Vec3 n = S[f] / magS[f];
-                HbyAFaces[f] -= n * n.dot(HbyAFaces[f]);
+                face -= n * n.dot(face);
             }
+            phiHbyA[f] = face.dot(S[f]);
         });
     }
-    ScalarList& phiHbyA = pressureLists_.phiHbyA;
-    faceFlux(mesh_, HbyAFaces, phiHbyA);
 
     // Temporal coupling of face flux and cell velocity (a Rhie–Chow term in time):
     // ρ_f A_f⁻¹ c_ddt (φ⁰ − U⁰_f·S)/Δt on internal faces.
     {
-        const VectorList UOldFaces = interpolateCells(mesh_, UOld_);
         ScalarList& rhoRAU = pressureLists_.rhoRAU;
         rhoRAU.resize(nCells);
         parallelFor(nCells, [&](Label c) { rhoRAU[c] = rho_[c] * rAU[c]; });
         ScalarList& rhoRAUf = pressureLists_.rhoRAUf;
         interpolateCells(mesh_, rhoRAU, rhoRAUf);
         parallelFor(nInternal, [&](Label f) {
-            const Scalar phiCorr = phiOld_[f] - UOldFaces[f].dot(S[f]);
+            const Scalar phiCorr = phiOld_[f] - linearFaceValue(mesh_, UOld_, f).dot(S[f]);
             const Scalar coupling =
                 1.0 - std::min(std::abs(phiCorr) / (std::abs(phiOld_[f]) + 1e-300), 1.0);
             phiHbyA[f] += rhoRAUf[f] * coupling * phiCorr / deltaT;
@@ -549,7 +554,6 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     surfaceSum(mesh_, phi_, div);
     const Scalar sumError = parallelSum(nCells, [&](Label c) { return std::abs(div[c]); });
     diagnostics.continuityError = deltaT * sumError / mesh_.totalVolume();
-    (void)own;
 }
 
 StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)

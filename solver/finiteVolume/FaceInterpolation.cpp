@@ -35,13 +35,10 @@ template <class T>
 void interpolateCells(const PolyMesh& mesh, const std::vector<T>& cells, std::vector<T>& faces)
 {
     faces.resize(mesh.nFaces());
-    const auto& w = mesh.weights();
     const auto& own = mesh.owner();
-    const auto& nei = mesh.neighbour();
     const Label nInternal = mesh.nInternalFaces(), nFaces = mesh.nFaces();
     parallelForFaces(nInternal, nFaces, [&](Label f) {
-        faces[f] =
-            f < nInternal ? T(w[f] * cells[own[f]] + (1.0 - w[f]) * cells[nei[f]]) : cells[own[f]];
+        faces[f] = f < nInternal ? linearFaceValue(mesh, cells, f) : cells[own[f]];
     });
 }
 

@@ -7,6 +7,16 @@
 
 namespace keelson {
 
+// w_f φ_P + (1 − w_f) φ_N on internal face f: the value interpolateCells gives it, for
+// loops that use a face value once and need no list of them (the same expression, so the
+// same bits).
+template <class T>
+inline T linearFaceValue(const PolyMesh& mesh, const std::vector<T>& cells, Label f)
+{
+    const Scalar w = mesh.weights()[f];
+    return T(w * cells[mesh.owner()[f]] + (1.0 - w) * cells[mesh.neighbour()[f]]);
+}
+
 // Linear interpolation on internal faces, the boundary-condition value on boundary faces.
 // Result has one value per face.
 template <class T>

@@ -5,6 +5,7 @@
 
 #include <Eigen/LU>
 
+#include "solver/finiteVolume/FaceInterpolation.h"
 #include "solver/mesh/CellFaceGather.h"
 
 namespace keelson {
@@ -23,23 +24,20 @@ namespace {
 // them rather than reading them from a face list made first: no list to allocate, zero
 // and fill and then read back (1.2 MB for a scalar, 3.5 MB for a vector on the
 // 36,288-cell dam break; its zeroing was one thread's work). An internal face's value is
-// formed twice, once for each of its two cells, by the same expression as
-// interpolateCells, so the gradient is the same to the bit.
+// formed twice, once for each of its two cells, by linearFaceValue, so the gradient is the
+// same to the bit as that of interpolateCells' face values.
 template <class T, class G>
 std::vector<G> gaussLinearGradient(const VolField<T>& field)
 {
     const PolyMesh& mesh = field.mesh();
     const auto& S = mesh.faceAreas();
     const auto& V = mesh.cellVolumes();
-    const auto& w = mesh.weights();
-    const auto& own = mesh.owner();
-    const auto& nei = mesh.neighbour();
     const Label nInternal = mesh.nInternalFaces();
     const auto& boundary = field.boundaryValues();
     const Vec3& dirs = mesh.solutionDirections();
     const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
     const auto faceTerm = [&](Label f) {
-        const T value = f < nInternal ? T(w[f] * field[own[f]] + (1.0 - w[f]) * field[nei[f]])
+        const T value = f < nInternal ? linearFaceValue(mesh, field.internal(), f)
                                       : boundary[f - nInternal];
         if constexpr (std::is_same_v<T, Scalar>) {
             return G(value * S[f]);
