@@ -13,9 +13,25 @@ namespace keelson {
 
 ScalarList interfaceNormalFlux(const VolScalarField& alpha)
 {
+    return interfaceNormalFlux(alpha, gradient(alpha));
+}
+
+ScalarList interfaceNormalFlux(const VolScalarField& alpha, const VectorList& gradAlpha)
+{
     const PolyMesh& mesh = alpha.mesh();
-    const VectorList gradAlpha = gradient(alpha);
-    VectorList gradAlphaFaces = interpolateCells(mesh, gradAlpha);
+    const auto& S = mesh.faceAreas();
+    const auto& magS = mesh.faceAreaMagnitudes();
+    const auto& own = mesh.owner();
+    const Label nInternal = mesh.nInternalFaces();
+    // δ_N keeps n̂ finite where α is uniform; scaled with the mean cell size as is usual.
+    const Scalar meanVolume = mesh.totalVolume() / mesh.nCells();
+    const Scalar deltaN = 1e-8 / std::cbrt(meanVolume);
+    ScalarList nHatFlux(mesh.nFaces());
+    const auto setFlux = [&](Label f, const Vec3& faceGradient) {
+        nHatFlux[f] = faceGradient.dot(S[f]) / (faceGradient.norm() + deltaN);
+    };
+    // ∇α on a face is formed where it is used, not kept in a list of face vectors.
+    parallelFor(nInternal, [&](Label f) { setFlux(f, linearFaceValue(mesh, gradAlpha, f)); });
     // On a boundary face ∇α keeps the cell's tangential part but takes the normal part the
     // condition gives (as a Gauss gradient's boundary value does in interFoam): zero on a
     // zeroGradient wall, where the interface then meets the wall at 90° and n̂ has no flux.
@@ -28,24 +44,16 @@ ScalarList interfaceNormalFlux(const VolScalarField& alpha)
         parallelFor(patch.size, [&](Label i) {
             const Label f = patch.start + i;
             if (empty) {
-                gradAlphaFaces[f] = Vec3::Zero();
+                setFlux(f, Vec3::Zero());
                 return;
             }
-            const Vec3 n = mesh.faceAreas()[f] / mesh.faceAreaMagnitudes()[f];
-            const Scalar snGrad =
-                deltaCoeffs[f] * (alpha.boundaryValue(f) - alpha[mesh.owner()[f]]);
-            gradAlphaFaces[f] += n * (snGrad - n.dot(gradAlphaFaces[f]));
+            Vec3 faceGradient = gradAlpha[own[f]];
+            const Vec3 n = S[f] / magS[f];
+            const Scalar snGrad = deltaCoeffs[f] * (alpha.boundaryValue(f) - alpha[own[f]]);
+            faceGradient += n * (snGrad - n.dot(faceGradient));
+            setFlux(f, faceGradient);
         });
     }
-    // δ_N keeps n̂ finite where α is uniform; scaled with the mean cell size as is usual.
-    const Scalar meanVolume = mesh.totalVolume() / mesh.nCells();
-    const Scalar deltaN = 1e-8 / std::cbrt(meanVolume);
-    ScalarList nHatFlux(mesh.nFaces(), 0.0);
-    const auto& S = mesh.faceAreas();
-    const Label nFaces = mesh.nFaces();
-    parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) {
-        nHatFlux[f] = gradAlphaFaces[f].dot(S[f]) / (gradAlphaFaces[f].norm() + deltaN);
-    });
     return nHatFlux;
 }
 
@@ -96,8 +104,7 @@ ScalarList highOrderFlux(const VolScalarField& alpha, const ScalarList& phi,
     const auto& magS = mesh.faceAreaMagnitudes();
     const VectorList grad = gradient(alpha);
     const ScalarList alphaFaces = convectedFaceValues(alpha, phi, settings.scheme, grad);
-    const ScalarList alphaLinear = interpolateLinear(alpha);
-    const ScalarList nHatFlux = interfaceNormalFlux(alpha);
+    const ScalarList nHatFlux = interfaceNormalFlux(alpha, grad);
 
     Scalar maxPhic = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxPhic) if (parallel)
@@ -112,7 +119,8 @@ ScalarList highOrderFlux(const VolScalarField& alpha, const ScalarList& phi,
         }
         const Scalar phic = std::min(settings.cAlpha * std::abs(phi[f]) / magS[f], maxPhic);
         const Scalar phir = phic * nHatFlux[f];
-        high[f] = phi[f] * alphaFaces[f] + phir * alphaLinear[f] * (1.0 - alphaLinear[f]);
+        const Scalar alphaLinear = linearFaceValue(mesh, alpha.internal(), f);
+        high[f] = phi[f] * alphaFaces[f] + phir * alphaLinear * (1.0 - alphaLinear);
     });
     return high;
 }

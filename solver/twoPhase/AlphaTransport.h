@@ -42,5 +42,7 @@ ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const
 // component of ∇α is the one α's condition gives, so a zeroGradient wall sees no flux of n̂
 // (the interface meets it at 90°, as ∂α/∂n = 0 says).
 ScalarList interfaceNormalFlux(const VolScalarField& alpha);
+// The same from the cell gradient of α already at hand (the Gauss gradient, as above).
+ScalarList interfaceNormalFlux(const VolScalarField& alpha, const VectorList& gradAlpha);
 
 }  // namespace keelson
