@@ -344,7 +344,19 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
                 [&](Label b) { muFaces[nInternal + b] = muBoundary[b]; });
     addNegativeLaplacian(UEqn, muFaces, settings_.laplacianCorrected && nonOrthogonal_);
     const std::vector<Tensor3> gradU = gradient(U_, settings_.gradientScheme);
-    std::vector<Tensor3> gradUFaces = interpolateCells(mesh_, gradU);
+    // μ_f (∇U_f · S − ⅔ tr(∇U_f) S) on each face, ∇U_f formed where it is used rather than
+    // kept in a list of face tensors (10 MB on the 36,288-cell dam break).
+    const auto& S = mesh_.faceAreas();
+    const auto& own = mesh_.owner();
+    VectorList faceStress(mesh_.nFaces());
+    const auto setStress = [&](Label f, const Tensor3& g) {
+        faceStress[f] = muFaces[f] * (g * S[f] - (2.0 / 3.0) * g.trace() * S[f]);
+    };
+    const std::vector<char> emptyFace = emptyFaceMask(mesh_);
+    parallelForFaces(nInternal, mesh_.nFaces(), [&](Label f) {
+        if (emptyFace[f]) return;
+        setStress(f, f < nInternal ? linearFaceValue(mesh_, gradU, f) : gradU[own[f]]);
+    });
     // On a wedge side the gradient is the owner's rotated onto the side, R ∇U Rᵀ, as U is
     // (WedgeCondition): unrotated, the two sides would add the spurious explicit stresses
     // +μ u_θ/r² and −μ (∂u_r/∂r)/r, which with large steps drive swirl and radial modes.
@@ -352,18 +364,12 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
         if (patch.type != PatchType::Wedge) continue;
         parallelFor(patch.size, [&](Label i) {
             const Label f = patch.start + i;
-            const Tensor3 R = wedgeSideRotation(mesh_.faceAreas()[f] / mesh_.faceAreaMagnitudes()[f]);
-            gradUFaces[f] = R * gradUFaces[f] * R.transpose();
+            const Tensor3 R = wedgeSideRotation(S[f] / mesh_.faceAreaMagnitudes()[f]);
+            Tensor3 g = gradU[own[f]];
+            g = R * g * R.transpose();
+            setStress(f, g);
         });
     }
-    const auto& S = mesh_.faceAreas();
-    VectorList faceStress(mesh_.nFaces());
-    const std::vector<char> emptyFace = emptyFaceMask(mesh_);
-    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) {
-        if (emptyFace[f]) return;
-        const Tensor3& g = gradUFaces[f];
-        faceStress[f] = muFaces[f] * (g * S[f] - (2.0 / 3.0) * g.trace() * S[f]);
-    });
     const Vec3& dirs = mesh_.solutionDirections();
     const CellFaceAddressing& cellFaces = mesh_.cellFaceAddressing();
     const VectorList explicitStress = forEachCell<Vec3>(mesh_, [&](Label c) {
