@@ -323,8 +323,10 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
     FvVectorMatrix UEqn = backward ? ddtBackward(U_, UOld_, UOldOld_, rho_, rhoOld_, rhoOldOld_,
                                                  deltaT, deltaTOld_, V0, V00)
                                    : ddtEuler(U_, UOld_, rho_, rhoOld_, deltaT, V0);
+    // ∇U serves the convection scheme and the viscous stress below alike.
+    const std::vector<Tensor3> gradU = gradient(U_, settings_.gradientScheme);
     if (backwardMeshFluxCorrection_.empty() || !backward) {
-        addConvection(UEqn, rhoPhi_, settings_.momentumScheme, settings_.gradientScheme);
+        addConvection(UEqn, rhoPhi_, settings_.momentumScheme, gradU);
     } else {
         const ScalarList rhoFaces = interpolateCells(mesh_, rho_);
         const Label nInternal = mesh_.nInternalFaces();
@@ -333,7 +335,7 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
             const Scalar rhoFace = f < nInternal ? rhoFaces[f] : rhoBoundary_[f - nInternal];
             rhoPhiRelative[f] = rhoPhi_[f] - rhoFace * backwardMeshFluxCorrection_[f];
         });
-        addConvection(UEqn, rhoPhiRelative, settings_.momentumScheme, settings_.gradientScheme);
+        addConvection(UEqn, rhoPhiRelative, settings_.momentumScheme, gradU);
     }
 
     // Viscous stress: −∇·(μ∇U) implicit, −∇·(μ dev2(∇Uᵀ)) explicit.
@@ -343,7 +345,6 @@ FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
     parallelFor(mesh_.nFaces() - nInternal,
                 [&](Label b) { muFaces[nInternal + b] = muBoundary[b]; });
     addNegativeLaplacian(UEqn, muFaces, settings_.laplacianCorrected && nonOrthogonal_);
-    const std::vector<Tensor3> gradU = gradient(U_, settings_.gradientScheme);
     // μ_f (∇U_f · S − ⅔ tr(∇U_f) S) on each face, ∇U_f formed where it is used rather than
     // kept in a list of face tensors (10 MB on the 36,288-cell dam break).
     const auto& S = mesh_.faceAreas();

@@ -1,6 +1,8 @@
 #include "solver/finiteVolume/ImplicitOperators.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "solver/mesh/CellFaceGather.h"
 
@@ -62,6 +64,23 @@ template <class T>
 void addConvection(FvMatrix<T>& m, const ScalarList& flux, ConvectionScheme scheme,
                    GradientScheme gradientScheme)
 {
+    const bool needsGradient =
+        scheme != ConvectionScheme::Upwind && scheme != ConvectionScheme::Linear;
+    addConvection(m, flux, scheme,
+                  needsGradient ? gradient(m.field(), gradientScheme)
+                                : std::vector<CellGradient<T>>());
+}
+
+template <class T>
+void addConvection(FvMatrix<T>& m, const ScalarList& flux, ConvectionScheme scheme,
+                   const std::vector<CellGradient<T>>& fieldGradient)
+{
+    if (scheme != ConvectionScheme::Upwind && scheme != ConvectionScheme::Linear &&
+        static_cast<Label>(fieldGradient.size()) != m.field().mesh().nCells()) {
+        throw std::invalid_argument("convection: the field gradient has " +
+                                    std::to_string(fieldGradient.size()) + " values for " +
+                                    std::to_string(m.field().mesh().nCells()) + " cells");
+    }
     VolField<T>& field = m.field();
     const PolyMesh& mesh = field.mesh();
     m.setAsymmetric();
@@ -98,19 +117,7 @@ void addConvection(FvMatrix<T>& m, const ScalarList& flux, ConvectionScheme sche
     }
     if (scheme != ConvectionScheme::Upwind) {
         // Deferred correction: the higher-order minus the upwind face value, explicit.
-        std::vector<T> high;
-        if constexpr (std::is_same_v<T, Scalar>) {
-            const VectorList g = scheme == ConvectionScheme::Linear
-                                     ? VectorList(mesh.nCells(), Vec3::Zero())
-                                     : gradient(field, gradientScheme);
-            high = convectedFaceValues(field, flux, scheme, g);
-        } else {
-            const std::vector<Tensor3> g =
-                scheme == ConvectionScheme::Linear
-                    ? std::vector<Tensor3>(mesh.nCells(), Tensor3::Zero())
-                    : gradient(field, gradientScheme);
-            high = convectedFaceValues(field, flux, scheme, g);
-        }
+        const std::vector<T> high = convectedFaceValues(field, flux, scheme, fieldGradient);
         const auto& x = field.internal();
         std::vector<T> correction(nInternal);
         parallelFor(nInternal, [&](Label f) {
@@ -274,6 +281,10 @@ template FvMatrix<Vec3> convection(VolField<Vec3>&, const ScalarList&, Convectio
                                    GradientScheme);
 template void addConvection(FvMatrix<Scalar>&, const ScalarList&, ConvectionScheme, GradientScheme);
 template void addConvection(FvMatrix<Vec3>&, const ScalarList&, ConvectionScheme, GradientScheme);
+template void addConvection(FvMatrix<Scalar>&, const ScalarList&, ConvectionScheme,
+                            const std::vector<Vec3>&);
+template void addConvection(FvMatrix<Vec3>&, const ScalarList&, ConvectionScheme,
+                            const std::vector<Tensor3>&);
 template void addNegativeLaplacian(FvMatrix<Scalar>&, const ScalarList&, LaplacianCorrectionScheme);
 template void addNegativeLaplacian(FvMatrix<Vec3>&, const ScalarList&, LaplacianCorrectionScheme);
 template void addNegativeLaplacian(FvMatrix<Scalar>&, const ScalarList&, bool);

@@ -3,6 +3,8 @@
 // into an equation. Conventions: the matrix represents the left-hand side, terms move
 // to the right-hand side through `source`.
 
+#include <type_traits>
+
 #include "solver/finiteVolume/FaceInterpolation.h"
 #include "solver/finiteVolume/FvMatrix.h"
 #include "solver/finiteVolume/Gradient.h"
@@ -45,6 +47,18 @@ FvMatrix<T> convection(VolField<T>& field, const ScalarList& flux, ConvectionSch
 template <class T>
 void addConvection(FvMatrix<T>& eqn, const ScalarList& flux, ConvectionScheme scheme,
                    GradientScheme gradientScheme = GradientScheme::GaussLinear);
+
+// The cell gradient of a field of T: a vector for a scalar, (∇U)_ij = ∂U_j/∂x_i for a vector.
+template <class T>
+using CellGradient = std::conditional_t<std::is_same_v<T, Scalar>, Vec3, Tensor3>;
+
+// The same with the cell gradient of the field's present values already at hand, for an
+// equation that needs it for another term too (the momentum equation's viscous stress):
+// a vector's gradient is the costliest part of the convection term. Upwind and linear do
+// not read it (it may be empty for them).
+template <class T>
+void addConvection(FvMatrix<T>& eqn, const ScalarList& flux, ConvectionScheme scheme,
+                   const std::vector<CellGradient<T>>& fieldGradient);
 
 // −∇·(Γ ∇φ) with Γ given on faces. The orthogonal (two-point) part is implicit; the
 // non-orthogonal and skewness parts are explicit (laplacianCorrectionFlux,
