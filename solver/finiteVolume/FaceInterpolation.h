@@ -53,14 +53,6 @@ VectorList reconstruct(const PolyMesh& mesh, const ScalarList& faceValues);
 enum class ConvectionScheme { Upwind, LinearUpwind, VanLeer, LimitedLinear, Linear };
 ConvectionScheme convectionSchemeFromString(const std::string& name);
 
-// Face values by the chosen scheme for flux direction `flux`; `gradient` is the cell
-// gradient of the field (needed by all but upwind and linear). Boundary faces take the
-// boundary value.
-ScalarList convectedFaceValues(const VolScalarField& field, const ScalarList& flux,
-                               ConvectionScheme scheme, const VectorList& gradient);
-VectorList convectedFaceValues(const VolVectorField& field, const ScalarList& flux,
-                               ConvectionScheme scheme, const std::vector<Tensor3>& gradient);
-
 // True for faces on empty patches (no part in the discretisation).
 std::vector<char> emptyFaceMask(const PolyMesh& mesh);
 

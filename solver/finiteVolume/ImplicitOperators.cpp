@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "solver/finiteVolume/ConvectedFaceValue.h"
 #include "solver/mesh/CellFaceGather.h"
 
 namespace keelson {
@@ -64,18 +65,16 @@ template <class T>
 void addConvection(FvMatrix<T>& m, const ScalarList& flux, ConvectionScheme scheme,
                    GradientScheme gradientScheme)
 {
-    const bool needsGradient =
-        scheme != ConvectionScheme::Upwind && scheme != ConvectionScheme::Linear;
     addConvection(m, flux, scheme,
-                  needsGradient ? gradient(m.field(), gradientScheme)
-                                : std::vector<CellGradient<T>>());
+                  convectionDetail::needsGradient(scheme) ? gradient(m.field(), gradientScheme)
+                                                          : std::vector<CellGradient<T>>());
 }
 
 template <class T>
 void addConvection(FvMatrix<T>& m, const ScalarList& flux, ConvectionScheme scheme,
                    const std::vector<CellGradient<T>>& fieldGradient)
 {
-    if (scheme != ConvectionScheme::Upwind && scheme != ConvectionScheme::Linear &&
+    if (convectionDetail::needsGradient(scheme) &&
         static_cast<Label>(fieldGradient.size()) != m.field().mesh().nCells()) {
         throw std::invalid_argument("convection: the field gradient has " +
                                     std::to_string(fieldGradient.size()) + " values for " +
@@ -117,12 +116,12 @@ void addConvection(FvMatrix<T>& m, const ScalarList& flux, ConvectionScheme sche
     }
     if (scheme != ConvectionScheme::Upwind) {
         // Deferred correction: the higher-order minus the upwind face value, explicit.
-        const std::vector<T> high = convectedFaceValues(field, flux, scheme, fieldGradient);
         const auto& x = field.internal();
         std::vector<T> correction(nInternal);
         parallelFor(nInternal, [&](Label f) {
             const T& upwind = flux[f] >= 0 ? x[own[f]] : x[nei[f]];
-            correction[f] = flux[f] * (high[f] - upwind);
+            correction[f] =
+                flux[f] * (convectedFaceValue(field, flux, scheme, fieldGradient, f) - upwind);
         });
         parallelFor(mesh.nCells(), [&](Label c) {
             T s = m.source()[c];

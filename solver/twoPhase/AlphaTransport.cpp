@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "solver/finiteVolume/ConvectedFaceValue.h"
 #include "solver/finiteVolume/Gradient.h"
 #include "solver/finiteVolume/ImplicitOperators.h"
 #include "solver/mesh/CellFaceGather.h"
@@ -103,7 +104,6 @@ ScalarList highOrderFlux(const VolScalarField& alpha, const ScalarList& phi,
     const bool parallel = nFaces > kMinParallelLoop;
     const auto& magS = mesh.faceAreaMagnitudes();
     const VectorList grad = gradient(alpha);
-    const ScalarList alphaFaces = convectedFaceValues(alpha, phi, settings.scheme, grad);
     const ScalarList nHatFlux = interfaceNormalFlux(alpha, grad);
 
     Scalar maxPhic = 0;
@@ -120,7 +120,8 @@ ScalarList highOrderFlux(const VolScalarField& alpha, const ScalarList& phi,
         const Scalar phic = std::min(settings.cAlpha * std::abs(phi[f]) / magS[f], maxPhic);
         const Scalar phir = phic * nHatFlux[f];
         const Scalar alphaLinear = linearFaceValue(mesh, alpha.internal(), f);
-        high[f] = phi[f] * alphaFaces[f] + phir * alphaLinear * (1.0 - alphaLinear);
+        high[f] = phi[f] * convectedFaceValue(alpha, phi, settings.scheme, grad, f) +
+                  phir * alphaLinear * (1.0 - alphaLinear);
     });
     return high;
 }
