@@ -14,9 +14,11 @@ namespace keelson {
 namespace {
 
 // Face-normal gradient δ(φ_N − φ_P) inside, δ_b(φ_b − φ_P) on boundary faces.
-ScalarList snGrad(const PolyMesh& mesh, const ScalarList& cells, const ScalarList& boundary)
+// Into g, resized to the faces (a list kept from step to step needs no zeroing).
+void snGrad(const PolyMesh& mesh, const ScalarList& cells, const ScalarList& boundary,
+            ScalarList& g)
 {
-    ScalarList g(mesh.nFaces(), 0.0);
+    g.resize(mesh.nFaces());
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
     const auto& delta = mesh.deltaCoeffs();
@@ -25,6 +27,12 @@ ScalarList snGrad(const PolyMesh& mesh, const ScalarList& cells, const ScalarLis
         const Scalar other = f < nInternal ? cells[nei[f]] : boundary[f - nInternal];
         g[f] = delta[f] * (other - cells[own[f]]);
     });
+}
+
+ScalarList snGrad(const PolyMesh& mesh, const ScalarList& cells, const ScalarList& boundary)
+{
+    ScalarList g;
+    snGrad(mesh, cells, boundary, g);
     return g;
 }
 
@@ -77,8 +85,15 @@ void TwoPhasePimple::updateGeometryTerms()
 
 ScalarList TwoPhasePimple::densityGradientNormal() const
 {
-    ScalarList g = snGrad(mesh_, rho_, rhoBoundary_);
-    if (!(settings_.laplacianCorrected && nonOrthogonal_)) return g;
+    ScalarList g;
+    densityGradientNormal(g);
+    return g;
+}
+
+void TwoPhasePimple::densityGradientNormal(ScalarList& g) const
+{
+    snGrad(mesh_, rho_, rhoBoundary_, g);
+    if (!(settings_.laplacianCorrected && nonOrthogonal_)) return;
     // The same non-orthogonal correction as the p_rgh Laplacian's, so that buoyancy and
     // pressure gradient are differenced alike on every face: ρ = ρ₂ + (ρ₁ − ρ₂) α.
     const Scalar drho = mixture_.fluid1().density - mixture_.fluid2().density;
@@ -86,7 +101,6 @@ ScalarList TwoPhasePimple::densityGradientNormal() const
     const auto& k = mesh_.nonOrthCorrectionVectors();
     parallelFor(mesh_.nInternalFaces(),
                 [&](Label f) { g[f] += drho * k[f].dot(gradAlphaFaces[f]); });
-    return g;
 }
 
 ScalarList TwoPhasePimple::relativeFlux() const
@@ -307,10 +321,20 @@ ScalarList TwoPhasePimple::surfaceTensionFlux() const
     const ScalarList nHatFlux = interfaceNormalFlux(alpha_);
     ScalarList kappa = divergence(mesh_, nHatFlux);
     parallelFor(mesh_.nCells(), [&](Label c) { kappa[c] = -kappa[c]; });
-    const ScalarList kappaFaces = interpolateCells(mesh_, kappa);
-    const ScalarList gradAlpha = snGrad(mesh_, alpha_.internal(), alpha_.boundaryValues());
-    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(),
-                [&](Label f) { force[f] = sigma * kappaFaces[f] * gradAlpha[f]; });
+    // κ_f linear (the owner's on boundary faces) and snGrad(α) formed face by face, as
+    // interpolateCells and snGrad would give them.
+    const auto& own = mesh_.owner();
+    const auto& nei = mesh_.neighbour();
+    const auto& delta = mesh_.deltaCoeffs();
+    const auto& a = alpha_.internal();
+    const auto& aBoundary = alpha_.boundaryValues();
+    const Label nInternal = mesh_.nInternalFaces();
+    parallelForFaces(nInternal, mesh_.nFaces(), [&](Label f) {
+        const bool internal = f < nInternal;
+        const Scalar kappaFace = internal ? linearFaceValue(mesh_, kappa, f) : kappa[own[f]];
+        const Scalar other = internal ? a[nei[f]] : aBoundary[f - nInternal];
+        force[f] = sigma * kappaFace * (delta[f] * (other - a[own[f]]));
+    });
     return force;
 }
 
@@ -465,7 +489,8 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
 
     // Buoyancy and surface tension enter as the face flux φ_g.
     const ScalarList& stf = surfaceTensionFlux_;
-    const ScalarList snGradRho = densityGradientNormal();
+    ScalarList& snGradRho = pressureLists_.snGradRho;
+    densityGradientNormal(snGradRho);
     ScalarList& phig = pressureLists_.phig;
     phig.resize(nFaces);
     parallelForFaces(mesh_.nInternalFaces(), nFaces, [&](Label f) {

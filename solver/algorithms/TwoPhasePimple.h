@@ -140,6 +140,7 @@ private:
     void moveMesh(Scalar deltaT, int outerCorrector);
     void updateMomentumSource();
     ScalarList densityGradientNormal() const;
+    void densityGradientNormal(ScalarList& g) const;  // into a list kept between calls
     void updateGeometryTerms();
 
     const PolyMesh& mesh_;
@@ -165,8 +166,8 @@ private:
     // Lists of the pressure correction kept from step to step, filled by all threads
     // (FaceInterpolation.h says why they are not made anew).
     struct PressureLists {
-        ScalarList rAUf, rhoRAU, rhoRAUf, phiHbyA, phig, divPhiHbyA, pressureFlux, velocityFlux,
-            divPhi;
+        ScalarList rAUf, rhoRAU, rhoRAUf, phiHbyA, snGradRho, phig, divPhiHbyA, pressureFlux,
+            velocityFlux, divPhi;
     };
     PressureLists pressureLists_;
     // The p_rgh equation of each corrector, reset and assembled in the same storage (made

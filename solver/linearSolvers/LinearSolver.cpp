@@ -90,7 +90,7 @@ void LduAddressing::fill(const ScalarList& diag, const ScalarList& upper, const 
             matrix.transposeEntry[k] = entryIsUpper[k] ? lowerEntry[f] : upperEntry[f];
         }
     }
-    matrix.diagonal = diag;
+    assignInParallel(matrix.diagonal, diag);
     matrix.value.resize(column.size());
     const auto nEntries = static_cast<Label>(column.size());
     parallelFor(nEntries, [&](Label k) {
