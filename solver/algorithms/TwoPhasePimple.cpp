@@ -338,15 +338,22 @@ ScalarList TwoPhasePimple::surfaceTensionFlux() const
     return force;
 }
 
-FvVectorMatrix TwoPhasePimple::assembleMomentum(Scalar deltaT)
+FvVectorMatrix& TwoPhasePimple::assembleMomentum(Scalar deltaT)
 {
     updateVelocityBoundary();
     const bool backward = settings_.ddtScheme == "backward" && stepsTaken_ > 0;
     const ScalarList* V0 = meshFlux_.empty() ? nullptr : &volumesOld_;
     const ScalarList* V00 = meshFlux_.empty() ? nullptr : &volumesOldOld_;
-    FvVectorMatrix UEqn = backward ? ddtBackward(U_, UOld_, UOldOld_, rho_, rhoOld_, rhoOldOld_,
-                                                 deltaT, deltaTOld_, V0, V00)
-                                   : ddtEuler(U_, UOld_, rho_, rhoOld_, deltaT, V0);
+    if (!momentumEquation_ || &momentumEquation_->field() != &U_) {
+        momentumEquation_ = std::make_unique<FvVectorMatrix>(U_);
+    }
+    FvVectorMatrix& UEqn = *momentumEquation_;
+    if (backward) {
+        setDdtBackward(UEqn, UOld_, UOldOld_, rho_, rhoOld_, rhoOldOld_, deltaT, deltaTOld_, V0,
+                       V00);
+    } else {
+        setDdtEuler(UEqn, UOld_, rho_, rhoOld_, deltaT, V0);
+    }
     // ∇U serves the convection scheme and the viscous stress below alike.
     const std::vector<Tensor3> gradU = gradient(U_, settings_.gradientScheme);
     if (backwardMeshFluxCorrection_.empty() || !backward) {
@@ -629,7 +636,7 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
         surfaceTensionFlux_ = surfaceTensionFlux();
         updateMomentumSource();
 
-        FvVectorMatrix UEqn = assembleMomentum(deltaT);
+        FvVectorMatrix& UEqn = assembleMomentum(deltaT);
         if (settings_.momentumPredictor) {
             // Solve with the pressure, buoyancy and surface-tension forces of the last
             // corrector reconstructed from their face fluxes.

@@ -132,7 +132,8 @@ private:
     void updateMixture();
     void updateVelocityBoundary();
     void updatePressureBoundary();
-    FvVectorMatrix assembleMomentum(Scalar deltaT);
+    // The momentum equation of the step, assembled in momentumEquation_.
+    FvVectorMatrix& assembleMomentum(Scalar deltaT);
     void correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool finalOuter,
                          StepDiagnostics& diagnostics);
     ScalarList surfaceTensionFlux() const;
@@ -173,6 +174,8 @@ private:
     // The p_rgh equation of each corrector, reset and assembled in the same storage (made
     // anew when it is not pRgh_'s, as after a move).
     std::unique_ptr<FvScalarMatrix> pressureEquation_;
+    // The same for the momentum equation (made anew when it is not U_'s).
+    std::unique_ptr<FvVectorMatrix> momentumEquation_;
     bool nonOrthogonal_ = false;
 
     // Old-time levels.

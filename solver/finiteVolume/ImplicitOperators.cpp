@@ -9,20 +9,42 @@
 
 namespace keelson {
 
+namespace {
+
+// diag and source of the Euler time derivative written into m (nothing else touched).
 template <class T>
-FvMatrix<T> ddtEuler(VolField<T>& field, const std::vector<T>& oldValues, const ScalarList& rho,
-                     const ScalarList& rhoOld, Scalar deltaT, const ScalarList* oldVolumes)
+void fillDdtEuler(FvMatrix<T>& m, const std::vector<T>& oldValues, const ScalarList& rho,
+                  const ScalarList& rhoOld, Scalar deltaT, const ScalarList* oldVolumes)
 {
-    FvMatrix<T> m(field);
-    const auto& V = field.mesh().cellVolumes();
+    const auto& V = m.mesh().cellVolumes();
     const auto& V0 = oldVolumes ? *oldVolumes : V;
     const Scalar rDeltaT = 1.0 / deltaT;
-    parallelFor(field.mesh().nCells(), [&](Label c) {
+    parallelFor(m.mesh().nCells(), [&](Label c) {
         m.diag()[c] = rho[c] * V[c] * rDeltaT;
         m.source()[c] = rhoOld[c] * V0[c] * rDeltaT * oldValues[c];
     });
-    return m;
 }
+
+// The same for the backward derivative.
+template <class T>
+void fillDdtBackward(FvMatrix<T>& m, const std::vector<T>& old, const std::vector<T>& oldOld,
+                     const ScalarList& rho, const ScalarList& rhoOld, const ScalarList& rhoOldOld,
+                     Scalar deltaT, Scalar deltaT0, const ScalarList* oldVolumes,
+                     const ScalarList* oldOldVolumes)
+{
+    const auto [c, c0, c00] = backwardCoefficients(deltaT, deltaT0);
+    const auto& V = m.mesh().cellVolumes();
+    const auto& V0 = oldVolumes ? *oldVolumes : V;
+    const auto& V00 = oldOldVolumes ? *oldOldVolumes : V0;
+    const Scalar rDeltaT = 1.0 / deltaT;
+    parallelFor(m.mesh().nCells(), [&](Label i) {
+        m.diag()[i] = c * rho[i] * V[i] * rDeltaT;
+        m.source()[i] =
+            rDeltaT * (c0 * rhoOld[i] * V0[i] * old[i] - c00 * rhoOldOld[i] * V00[i] * oldOld[i]);
+    });
+}
+
+}  // namespace
 
 BackwardCoefficients backwardCoefficients(Scalar deltaT, Scalar deltaT0)
 {
@@ -33,23 +55,43 @@ BackwardCoefficients backwardCoefficients(Scalar deltaT, Scalar deltaT0)
 }
 
 template <class T>
+FvMatrix<T> ddtEuler(VolField<T>& field, const std::vector<T>& oldValues, const ScalarList& rho,
+                     const ScalarList& rhoOld, Scalar deltaT, const ScalarList* oldVolumes)
+{
+    FvMatrix<T> m(field);
+    fillDdtEuler(m, oldValues, rho, rhoOld, deltaT, oldVolumes);
+    return m;
+}
+
+template <class T>
+void setDdtEuler(FvMatrix<T>& m, const std::vector<T>& oldValues, const ScalarList& rho,
+                 const ScalarList& rhoOld, Scalar deltaT, const ScalarList* oldVolumes)
+{
+    m.reset();
+    fillDdtEuler(m, oldValues, rho, rhoOld, deltaT, oldVolumes);
+}
+
+template <class T>
 FvMatrix<T> ddtBackward(VolField<T>& field, const std::vector<T>& old, const std::vector<T>& oldOld,
                         const ScalarList& rho, const ScalarList& rhoOld,
                         const ScalarList& rhoOldOld, Scalar deltaT, Scalar deltaT0,
                         const ScalarList* oldVolumes, const ScalarList* oldOldVolumes)
 {
-    const auto [c, c0, c00] = backwardCoefficients(deltaT, deltaT0);
     FvMatrix<T> m(field);
-    const auto& V = field.mesh().cellVolumes();
-    const auto& V0 = oldVolumes ? *oldVolumes : V;
-    const auto& V00 = oldOldVolumes ? *oldOldVolumes : V0;
-    const Scalar rDeltaT = 1.0 / deltaT;
-    parallelFor(field.mesh().nCells(), [&](Label i) {
-        m.diag()[i] = c * rho[i] * V[i] * rDeltaT;
-        m.source()[i] =
-            rDeltaT * (c0 * rhoOld[i] * V0[i] * old[i] - c00 * rhoOldOld[i] * V00[i] * oldOld[i]);
-    });
+    fillDdtBackward(m, old, oldOld, rho, rhoOld, rhoOldOld, deltaT, deltaT0, oldVolumes,
+                    oldOldVolumes);
     return m;
+}
+
+template <class T>
+void setDdtBackward(FvMatrix<T>& m, const std::vector<T>& old, const std::vector<T>& oldOld,
+                    const ScalarList& rho, const ScalarList& rhoOld, const ScalarList& rhoOldOld,
+                    Scalar deltaT, Scalar deltaT0, const ScalarList* oldVolumes,
+                    const ScalarList* oldOldVolumes)
+{
+    m.reset();
+    fillDdtBackward(m, old, oldOld, rho, rhoOld, rhoOldOld, deltaT, deltaT0, oldVolumes,
+                    oldOldVolumes);
 }
 
 template <class T>
@@ -268,6 +310,16 @@ template FvMatrix<Scalar> ddtEuler(VolField<Scalar>&, const ScalarList&, const S
                                    const ScalarList&, Scalar, const ScalarList*);
 template FvMatrix<Vec3> ddtEuler(VolField<Vec3>&, const VectorList&, const ScalarList&,
                                  const ScalarList&, Scalar, const ScalarList*);
+template void setDdtEuler(FvMatrix<Scalar>&, const ScalarList&, const ScalarList&,
+                          const ScalarList&, Scalar, const ScalarList*);
+template void setDdtEuler(FvMatrix<Vec3>&, const VectorList&, const ScalarList&,
+                          const ScalarList&, Scalar, const ScalarList*);
+template void setDdtBackward(FvMatrix<Scalar>&, const ScalarList&, const ScalarList&,
+                             const ScalarList&, const ScalarList&, const ScalarList&, Scalar,
+                             Scalar, const ScalarList*, const ScalarList*);
+template void setDdtBackward(FvMatrix<Vec3>&, const VectorList&, const VectorList&,
+                             const ScalarList&, const ScalarList&, const ScalarList&, Scalar,
+                             Scalar, const ScalarList*, const ScalarList*);
 template FvMatrix<Scalar> ddtBackward(VolField<Scalar>&, const ScalarList&, const ScalarList&,
                                       const ScalarList&, const ScalarList&, const ScalarList&,
                                       Scalar, Scalar, const ScalarList*, const ScalarList*);

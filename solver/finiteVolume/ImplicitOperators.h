@@ -29,6 +29,19 @@ FvMatrix<T> ddtBackward(VolField<T>& field, const std::vector<T>& old, const std
                         const ScalarList* oldVolumes = nullptr,
                         const ScalarList* oldOldVolumes = nullptr);
 
+// The same two written into `eqn`, a matrix of the field kept from step to step, which
+// they make the time derivative alone (every other coefficient zeroed, on all threads):
+// an equation assembled every step needs no new matrix, whose lists one thread zeroes
+// (5 MB for a vector on a 2D mesh of 36,288 cells).
+template <class T>
+void setDdtEuler(FvMatrix<T>& eqn, const std::vector<T>& oldValues, const ScalarList& rho,
+                 const ScalarList& rhoOld, Scalar deltaT, const ScalarList* oldVolumes = nullptr);
+template <class T>
+void setDdtBackward(FvMatrix<T>& eqn, const std::vector<T>& old, const std::vector<T>& oldOld,
+                    const ScalarList& rho, const ScalarList& rhoOld, const ScalarList& rhoOldOld,
+                    Scalar deltaT, Scalar deltaT0, const ScalarList* oldVolumes = nullptr,
+                    const ScalarList* oldOldVolumes = nullptr);
+
 // Coefficients of the variable-step backward difference dψ/dt ≈ (c ψ − c0 ψ⁰ + c00 ψ⁰⁰)/Δt.
 struct BackwardCoefficients {
     Scalar c, c0, c00;
