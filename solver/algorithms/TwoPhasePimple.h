@@ -163,8 +163,7 @@ private:
     ScalarList surfaceTensionFlux_;  // σ κ_f snGrad(α) for the current α
     LinearSolverWorkspace pressureWorkspace_;  // the p_rgh matrix's multigrid, once a step
     // The structure and Gauss–Seidel order of the U and α predictor matrices, kept.
-    LinearSolverWorkspace velocityWorkspace_;
-    AlphaWorkspace alphaWorkspace_;
+    LinearSolverWorkspace velocityWorkspace_, alphaWorkspace_;
     // Lists of the pressure correction kept from step to step, filled by all threads
     // (FaceInterpolation.h says why they are not made anew).
     struct PressureLists {

@@ -71,14 +71,14 @@ void updateBoundary(VolScalarField& alpha, const ScalarList& phi)
 // step) and its face flux, which is the low-order flux of the corrections.
 ScalarList implicitUpwindPredictor(VolScalarField& alpha, const ScalarList& alphaStart,
                                    const ScalarList& phi, Scalar dt, const AlphaSettings& settings,
-                                   const ScalarList* oldVolumes, LinearSolverWorkspace& workspace)
+                                   const ScalarList* oldVolumes, LinearSolverWorkspace* workspace)
 {
     const PolyMesh& mesh = alpha.mesh();
     updateBoundary(alpha, phi);
     const ScalarList ones(mesh.nCells(), 1.0);
     FvScalarMatrix eqn = ddtEuler(alpha, alphaStart, ones, ones, dt, oldVolumes);
     addConvection(eqn, phi, ConvectionScheme::Upwind);
-    eqn.solve(settings.predictorSolver, &workspace);
+    eqn.solve(settings.predictorSolver, workspace);
     updateBoundary(alpha, phi);
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
@@ -95,8 +95,8 @@ ScalarList implicitUpwindPredictor(VolScalarField& alpha, const ScalarList& alph
 // The high-order face flux of α at its present value: the TVD-interpolated convective flux
 // plus the compression flux φ_r α_f (1 − α_f) with linear α_f inside; boundary faces carry
 // the boundary value and no compression.
-void highOrderFlux(const VolScalarField& alpha, const ScalarList& phi,
-                   const AlphaSettings& settings, ScalarList& high)
+ScalarList highOrderFlux(const VolScalarField& alpha, const ScalarList& phi,
+                         const AlphaSettings& settings)
 {
     const PolyMesh& mesh = alpha.mesh();
     const Label nInternal = mesh.nInternalFaces();
@@ -111,7 +111,7 @@ void highOrderFlux(const VolScalarField& alpha, const ScalarList& phi,
     for (Label f = 0; f < nFaces; ++f) {
         if (magS[f] > 0) maxPhic = std::max(maxPhic, std::abs(phi[f]) / magS[f]);
     }
-    high.resize(nFaces);
+    ScalarList high(nFaces, 0.0);
     parallelForFaces(nInternal, nFaces, [&](Label f) {
         if (f >= nInternal) {
             high[f] = phi[f] * alpha.boundaryValue(f);
@@ -123,6 +123,7 @@ void highOrderFlux(const VolScalarField& alpha, const ScalarList& phi,
         high[f] = phi[f] * convectedFaceValue(alpha, phi, settings.scheme, grad, f) +
                   phir * alphaLinear * (1.0 - alphaLinear);
     });
+    return high;
 }
 
 // α = (α⁰ V⁰ − Δt Σ ±F) / V (V⁰ = V on a static mesh).
@@ -156,8 +157,7 @@ ScalarList explicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart
     ScalarList alphaFlux(nFaces, 0.0);
     for (int corr = 0; corr < settings.nAlphaCorr; ++corr) {
         updateBoundary(alpha, phi);
-        ScalarList high;
-        highOrderFlux(alpha, phi, settings, high);
+        const ScalarList high = highOrderFlux(alpha, phi, settings);
         ScalarList lowFlux(nFaces), antidiffusive(nFaces, 0.0);
         // The bounded low-order flux is upwind from the start of the step, so that the
         // low-order update is monotone whatever α the high-order flux was evaluated at.
@@ -199,25 +199,21 @@ ScalarList explicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart
 // Returns the accumulated flux of α, consistent with the final α.
 ScalarList semiImplicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart,
                                  const ScalarList& phi, Scalar dt, const AlphaSettings& settings,
-                                 const ScalarList* oldVolumes, AlphaWorkspace& workspace)
+                                 const ScalarList* oldVolumes, LinearSolverWorkspace* workspace)
 {
     const PolyMesh& mesh = alpha.mesh();
-    const auto nFaces = static_cast<Label>(mesh.nFaces());
-    ScalarList alphaFlux = implicitUpwindPredictor(alpha, alphaStart, phi, dt, settings,
-                                                   oldVolumes, workspace.solver);
-    ScalarList& noFlux = workspace.noFlux;
-    if (static_cast<Label>(noFlux.size()) != nFaces) noFlux.assign(nFaces, 0.0);
-    ScalarList& correction = workspace.correction;
-    ScalarList& current = workspace.current;
-    const ScalarList& lambda = workspace.lambda;
+    const Label nFaces = mesh.nFaces();
+    ScalarList alphaFlux =
+        implicitUpwindPredictor(alpha, alphaStart, phi, dt, settings, oldVolumes, workspace);
+    const ScalarList noFlux(nFaces, 0.0);
     for (int corr = 0; corr < settings.nAlphaCorr; ++corr) {
         updateBoundary(alpha, phi);
-        highOrderFlux(alpha, phi, settings, correction);
+        ScalarList correction = highOrderFlux(alpha, phi, settings);
         parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) { correction[f] -= alphaFlux[f]; });
-        assignInParallel(current, alpha.internal());
+        const ScalarList current = alpha.internal();
         // The present α already holds the present volumes: no volume ratio.
-        mulesLimiter(mesh, current, noFlux, correction, dt, MulesBounds{0.0, 1.0},
-                     settings.nLimiterIter, workspace.lambda, workspace.limiter);
+        const ScalarList lambda = mulesLimiter(mesh, current, noFlux, correction, dt,
+                                               MulesBounds{0.0, 1.0}, settings.nLimiterIter);
         const Scalar weight = corr == 0 ? 1.0 : 0.5;
         parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) { correction[f] *= weight * lambda[f]; });
         applyFlux(alpha, current, correction, dt, nullptr);
@@ -230,7 +226,7 @@ ScalarList semiImplicitMulesStep(VolScalarField& alpha, const ScalarList& alphaS
 // One MULES step of length dt from alphaStart; returns the flux of α over the step.
 ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const ScalarList& phi,
                      Scalar dt, const AlphaSettings& settings, const ScalarList* oldVolumes,
-                     AlphaWorkspace& workspace)
+                     LinearSolverWorkspace* workspace)
 {
     return settings.semiImplicit
                ? semiImplicitMulesStep(alpha, alphaStart, phi, dt, settings, oldVolumes, workspace)
@@ -241,10 +237,8 @@ ScalarList mulesStep(VolScalarField& alpha, const ScalarList& alphaStart, const 
 
 ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const ScalarList& phi,
                         Scalar deltaT, const AlphaSettings& settings, const ScalarList* oldVolumes,
-                        AlphaWorkspace* givenWorkspace)
+                        LinearSolverWorkspace* workspace)
 {
-    AlphaWorkspace local;
-    AlphaWorkspace& workspace = givenWorkspace ? *givenWorkspace : local;
     const int nSub = std::max(settings.nAlphaSubCycles, 1);
     if (nSub == 1) return mulesStep(alpha, alphaOld, phi, deltaT, settings, oldVolumes, workspace);
     if (oldVolumes) {

@@ -9,7 +9,6 @@
 #include "solver/fields/VolField.h"
 #include "solver/finiteVolume/FaceInterpolation.h"
 #include "solver/linearSolvers/LinearSolver.h"
-#include "solver/twoPhase/MulesLimiter.h"
 
 namespace keelson {
 
@@ -26,28 +25,18 @@ struct AlphaSettings {
     ConvectionScheme scheme = ConvectionScheme::VanLeer;
 };
 
-// What α's transport keeps from one step to the next: the predictor's matrix structure
-// and row order, and the lists of the semi-implicit step (a new list of doubles is zeroed
-// by one thread before the threads fill it; a step would zero about 10 MB of them on the
-// 36,288-cell dam break).
-struct AlphaWorkspace {
-    LinearSolverWorkspace solver;
-    MulesLimiterLists limiter;
-    ScalarList lambda, correction, current, noFlux;
-};
-
 // Advances α over Δt in place from `alphaOld` (cell values at the start of the step),
 // with volumetric flux φ. Returns the face flux of α [m³/s] averaged over the step,
 // from which the mass flux ρφ = φ_α (ρ₁ − ρ₂) + φ ρ₂ is formed.
 // On a moving mesh φ is the flux relative to the moving faces (φ − φ_mesh) and
 // `oldVolumes` the cell volumes at the start of the step, so that
 // (α V − α⁰ V⁰)/Δt + Σ φ_α = 0; sub-cycling is then refused (the volumes in between are
-// not known). A workspace (optional) keeps what a step can reuse; the result is the same
-// with or without it.
+// not known). A workspace (optional) keeps the predictor's matrix structure and row
+// order from one step to the next.
 ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const ScalarList& phi,
                         Scalar deltaT, const AlphaSettings& settings,
                         const ScalarList* oldVolumes = nullptr,
-                        AlphaWorkspace* workspace = nullptr);
+                        LinearSolverWorkspace* workspace = nullptr);
 
 // Interface normal on faces n̂_f·S_f (zero where ∇α vanishes). On boundary faces the normal
 // component of ∇α is the one α's condition gives, so a zeroGradient wall sees no flux of n̂

@@ -37,18 +37,6 @@ ScalarList mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const Sc
                         const ScalarList& antidiffusiveFlux, Scalar deltaT, MulesBounds bounds,
                         int iterations, const ScalarList* oldVolumes)
 {
-    ScalarList lambda(mesh.nFaces(), 0.0);
-    MulesLimiterLists lists;
-    mulesLimiter(mesh, psiOld, lowFlux, antidiffusiveFlux, deltaT, bounds, iterations, lambda,
-                 lists, oldVolumes);
-    return lambda;
-}
-
-void mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const ScalarList& lowFlux,
-                  const ScalarList& antidiffusiveFlux, Scalar deltaT, MulesBounds bounds,
-                  int iterations, ScalarList& lambda, MulesLimiterLists& lists,
-                  const ScalarList* oldVolumes)
-{
     const Label nC = mesh.nCells();
     const Label nFaces = mesh.nFaces();
     const Label nInternal = mesh.nInternalFaces();
@@ -58,15 +46,8 @@ void mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const ScalarLi
     const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
 
     // The low-order solution, each cell gathering its faces' fluxes in face order.
-    for (ScalarList* list : {&lists.psiLow, &lists.qPlus, &lists.qMinus, &lists.sumIn,
-                             &lists.sumOut, &lists.lambdaPlus, &lists.lambdaMinus}) {
-        list->resize(static_cast<std::size_t>(nC));
-    }
-    ScalarList& psiLow = lists.psiLow;
-    ScalarList& qPlus = lists.qPlus;
-    ScalarList& qMinus = lists.qMinus;
-    ScalarList& sumIn = lists.sumIn;
-    ScalarList& sumOut = lists.sumOut;
+    ScalarList psiLow(nC);
+    ScalarList qPlus(nC), qMinus(nC), sumIn(nC), sumOut(nC);
     parallelPhases(nC, [&](auto&& phase) {
         phase(nC, [&](Label first, Label last) {
             for (Label c = first; c < last; ++c) {
@@ -106,23 +87,16 @@ void mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const ScalarLi
     // Iteration k credits each cell with the antidiffusive flux that already leaves
     // (enters) it at the limited values of iteration k − 1; starting from λ = 0 the
     // sequence increases and every iterate is bounded (Zalesak's limiter is the first).
-    // λ = 0 before the first iteration, which therefore credits no limited flux and need
-    // not read λ (a kept list holds the last call's values); every face it later reads is
-    // written by each iteration.
-    lambda.resize(static_cast<std::size_t>(nFaces));
-    ScalarList& lambdaPlus = lists.lambdaPlus;
-    ScalarList& lambdaMinus = lists.lambdaMinus;
+    ScalarList lambda(nFaces, 0.0);
+    ScalarList lambdaPlus(nC), lambdaMinus(nC);
     constexpr Scalar tiny = 1e-300;
     const int nIterations = std::max(iterations, 1);
     parallelPhases(nC, [&](auto&& phase) {
         for (int iteration = 0; iteration < nIterations; ++iteration) {
             phase(nC, [&](Label first, Label last) {
                 for (Label c = first; c < last; ++c) {
-                    Scalar limitedIn = 0.0, limitedOut = 0.0;
-                    if (iteration > 0) {
-                        inAndOut(cellFaces, c, antidiffusiveFlux, &lambda, limitedIn,
-                                 limitedOut);
-                    }
+                    Scalar limitedIn, limitedOut;
+                    inAndOut(cellFaces, c, antidiffusiveFlux, &lambda, limitedIn, limitedOut);
                     lambdaPlus[c] =
                         std::clamp((qPlus[c] + limitedOut) / (sumIn[c] + tiny), 0.0, 1.0);
                     lambdaMinus[c] =
@@ -148,6 +122,7 @@ void mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const ScalarLi
             });
         }
     });
+    return lambda;
 }
 
 }  // namespace keelson

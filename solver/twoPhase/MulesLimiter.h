@@ -22,17 +22,4 @@ ScalarList mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const Sc
                         const ScalarList& antidiffusiveFlux, Scalar deltaT, MulesBounds bounds,
                         int iterations, const ScalarList* oldVolumes = nullptr);
 
-// The cell lists the limiter works in, for a caller that limits every step to keep: a
-// new list of doubles is zeroed by one thread before the threads fill it.
-struct MulesLimiterLists {
-    ScalarList psiLow, qPlus, qMinus, sumIn, sumOut, lambdaPlus, lambdaMinus;
-};
-
-// The same into `lambda`, a face list the caller keeps (resized to the faces; its values
-// on empty faces stay as they are, zero for a list only this function writes).
-void mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const ScalarList& lowFlux,
-                  const ScalarList& antidiffusiveFlux, Scalar deltaT, MulesBounds bounds,
-                  int iterations, ScalarList& lambda, MulesLimiterLists& lists,
-                  const ScalarList* oldVolumes = nullptr);
-
 }  // namespace keelson

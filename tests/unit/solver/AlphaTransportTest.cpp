@@ -121,27 +121,6 @@ TEST(AlphaTransport, SemiImplicitMulesIsBoundedConservativeAndConsistentWithItsF
     }
 }
 
-TEST(AlphaTransport, AWorkspaceUsedBeforeGivesTheSameStepAsNone)
-{
-    // The workspace keeps the limiter's and the step's lists: what a step leaves in them
-    // must not reach the next one.
-    const PolyMesh mesh = test::unitSquareMesh(24);
-    const ScalarList phi = swirlFlux(mesh);
-    const Scalar dt = 2.5 / 24;
-    AlphaSettings settings;
-    settings.semiImplicit = true;
-    AlphaWorkspace workspace;
-    VolScalarField kept = waterDisc(mesh), fresh = waterDisc(mesh);
-    for (int step = 0; step < 3; ++step) {
-        const ScalarList keptOld = kept.internal(), freshOld = fresh.internal();
-        const ScalarList keptFlux =
-            advanceAlpha(kept, keptOld, phi, dt, settings, nullptr, &workspace);
-        const ScalarList freshFlux = advanceAlpha(fresh, freshOld, phi, dt, settings);
-        EXPECT_EQ(keptFlux, freshFlux) << "step " << step;
-        EXPECT_EQ(kept.internal(), fresh.internal()) << "step " << step;
-    }
-}
-
 TEST(AlphaTransport, SecondCorrectionIsAppliedAtHalfWeight)
 {
     // Two correctors end half-way between the first corrector's α and the fully corrected
