@@ -13,20 +13,23 @@ namespace keelson {
 
 namespace {
 
-// Face-normal gradient δ(φ_N − φ_P) inside, δ_b(φ_b − φ_P) on boundary faces.
-// Into g, resized to the faces (a list kept from step to step needs no zeroing).
+// Face-normal gradient δ(φ_N − φ_P) on internal face f, δ_b(φ_b − φ_P) on a boundary face.
+Scalar faceNormalGradient(const PolyMesh& mesh, const ScalarList& cells,
+                          const ScalarList& boundary, Label f)
+{
+    const Label nInternal = mesh.nInternalFaces();
+    const Scalar other = f < nInternal ? cells[mesh.neighbour()[f]] : boundary[f - nInternal];
+    return mesh.deltaCoeffs()[f] * (other - cells[mesh.owner()[f]]);
+}
+
+// On every face, into g, resized to the faces (a list kept from step to step needs no
+// zeroing).
 void snGrad(const PolyMesh& mesh, const ScalarList& cells, const ScalarList& boundary,
             ScalarList& g)
 {
     g.resize(mesh.nFaces());
-    const auto& own = mesh.owner();
-    const auto& nei = mesh.neighbour();
-    const auto& delta = mesh.deltaCoeffs();
-    const Label nInternal = mesh.nInternalFaces();
-    parallelForFaces(mesh.nInternalFaces(), mesh.nFaces(), [&](Label f) {
-        const Scalar other = f < nInternal ? cells[nei[f]] : boundary[f - nInternal];
-        g[f] = delta[f] * (other - cells[own[f]]);
-    });
+    parallelForFaces(mesh.nInternalFaces(), mesh.nFaces(),
+                     [&](Label f) { g[f] = faceNormalGradient(mesh, cells, boundary, f); });
 }
 
 ScalarList snGrad(const PolyMesh& mesh, const ScalarList& cells, const ScalarList& boundary)
@@ -324,16 +327,11 @@ ScalarList TwoPhasePimple::surfaceTensionFlux() const
     // κ_f linear (the owner's on boundary faces) and snGrad(α) formed face by face, as
     // interpolateCells and snGrad would give them.
     const auto& own = mesh_.owner();
-    const auto& nei = mesh_.neighbour();
-    const auto& delta = mesh_.deltaCoeffs();
-    const auto& a = alpha_.internal();
-    const auto& aBoundary = alpha_.boundaryValues();
     const Label nInternal = mesh_.nInternalFaces();
     parallelForFaces(nInternal, mesh_.nFaces(), [&](Label f) {
-        const bool internal = f < nInternal;
-        const Scalar kappaFace = internal ? linearFaceValue(mesh_, kappa, f) : kappa[own[f]];
-        const Scalar other = internal ? a[nei[f]] : aBoundary[f - nInternal];
-        force[f] = sigma * kappaFace * (delta[f] * (other - a[own[f]]));
+        const Scalar kappaFace = f < nInternal ? linearFaceValue(mesh_, kappa, f) : kappa[own[f]];
+        force[f] = sigma * kappaFace *
+                   faceNormalGradient(mesh_, alpha_.internal(), alpha_.boundaryValues(), f);
     });
     return force;
 }

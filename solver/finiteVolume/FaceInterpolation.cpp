@@ -61,17 +61,11 @@ template void interpolateCells(const PolyMesh&, const std::vector<Vec3>&, std::v
 
 ScalarList faceFlux(const PolyMesh& mesh, const VectorList& faceValues)
 {
-    ScalarList flux;
-    faceFlux(mesh, faceValues, flux);
-    return flux;
-}
-
-void faceFlux(const PolyMesh& mesh, const VectorList& faceValues, ScalarList& flux)
-{
-    flux.resize(mesh.nFaces());
+    ScalarList flux(mesh.nFaces());
     const auto& S = mesh.faceAreas();
     const Label nFaces = mesh.nFaces();
     parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) { flux[f] = faceValues[f].dot(S[f]); });
+    return flux;
 }
 
 ScalarList faceFlux(const VolVectorField& U)

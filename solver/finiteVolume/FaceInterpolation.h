@@ -26,7 +26,7 @@ std::vector<T> interpolateLinear(const VolField<T>& field);
 template <class T>
 std::vector<T> interpolateCells(const PolyMesh& mesh, const std::vector<T>& cells);
 
-// This form, and those of faceFlux and surfaceSum below that take an output list, write
+// This form, and that of surfaceSum below that takes an output list, write
 // into a list the caller keeps from step to step (resized to the mesh when it is not): a
 // new list of doubles is zeroed by one thread before the threads fill it, and the zeroing
 // leaves all of it in that thread's cache. The output list is not one of the inputs.
@@ -36,7 +36,6 @@ void interpolateCells(const PolyMesh& mesh, const std::vector<T>& cells, std::ve
 // U_f · S_f on every face [m³/s].
 ScalarList faceFlux(const VolVectorField& U);
 ScalarList faceFlux(const PolyMesh& mesh, const VectorList& faceValues);
-void faceFlux(const PolyMesh& mesh, const VectorList& faceValues, ScalarList& flux);
 
 // Σ_f ±F_f over each cell's faces (+ for owner, − for neighbour), empty patches skipped:
 // the volume integral of the divergence of a face flux.
