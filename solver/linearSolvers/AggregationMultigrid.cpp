@@ -79,6 +79,20 @@ void aggregateMembers(const LabelList& aggregate, Label nCoarse, LabelList& star
     }
 }
 
+// A coarse row's entries in ascending column. Straight insertion: a row holds a handful of
+// entries (four to five on average on the dam break's levels), too few for std::sort's
+// set-up to pay; the Galerkin products' share of a one-thread run of the 36,288-cell dam
+// break fell from 2.50 % to 2.27 % of the samples (perf), the result the same to the bit.
+void sortByColumn(std::vector<std::pair<Label, Scalar>>& row)
+{
+    for (std::size_t a = 1; a < row.size(); ++a) {
+        const auto entry = row[a];
+        std::size_t b = a;
+        for (; b > 0 && row[b - 1].first > entry.first; --b) row[b] = row[b - 1];
+        row[b] = entry;
+    }
+}
+
 // P^T A P for the piecewise-constant prolongation of `aggregate` (nCoarse aggregates).
 // Every coarse row is summed over its members in ascending order by one thread, and the
 // rows are laid out in order, so the product is the same for any number of threads.
@@ -128,7 +142,7 @@ CsrMatrix galerkinProduct(const CsrMatrix& A, const LabelList& aggregate, Label 
                 }
             }
             for (const auto& [J, v] : row) slot[J] = -1;
-            std::sort(row.begin(), row.end());
+            sortByColumn(row);
             for (const auto& [J, v] : row) {
                 columns.push_back(J);
                 values.push_back(v);
@@ -230,10 +244,9 @@ void AggregationMultigrid::cycle(std::size_t l, const ScalarList& b, ScalarList&
         return;
     }
     // Each step that only prepares the next shares its region: the zeroing and the
-    // prolongation run in the sweeps' regions, the restriction in the product's.
-    level.smoother->sweep(A, b, x, true, [&](Label first, Label last) {
-        std::fill(x.begin() + first, x.begin() + last, 0.0);
-    });
+    // prolongation run in the sweeps' regions (the zeroing block by block, as each block is
+    // swept), the restriction in the product's.
+    level.smoother->forwardSweepFromZero(A, b, x);
     const Level& coarse = levels_[l + 1];
     parallelPhases(A.n, [&](auto&& phase) {
         phase(A.n, [&](Label first, Label last) { A.multiplyRows(x, level.r, first, last); });

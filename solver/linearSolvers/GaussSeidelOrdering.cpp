@@ -67,6 +67,7 @@ GaussSeidelOrdering::GaussSeidelOrdering(const CsrMatrix& A, Label blocks)
     auto blockOf = [&](Label row) {
         return static_cast<Label>(static_cast<long long>(row) * blocks / std::max<Label>(A.n, 1));
     };
+    blockStart_.assign(blocks + 1, 0);
     interiorStart_.assign(blocks + 1, 0);
     interiorRows_.clear();
     interiorRows_.reserve(A.n);
@@ -74,6 +75,7 @@ GaussSeidelOrdering::GaussSeidelOrdering(const CsrMatrix& A, Label blocks)
     // Rows ascend, and so do their blocks: the interior rows come out grouped by block.
     for (Label i = 0; i < A.n; ++i) {
         const Label own = blockOf(i);
+        ++blockStart_[own + 1];
         bool interior = true;
         for (Label k = A.rowStart[i]; k < A.rowStart[i + 1] && interior; ++k) {
             interior = blockOf(A.column[k]) == own;
@@ -85,7 +87,10 @@ GaussSeidelOrdering::GaussSeidelOrdering(const CsrMatrix& A, Label blocks)
             border.push_back(i);
         }
     }
-    for (Label blk = 0; blk < blocks; ++blk) interiorStart_[blk + 1] += interiorStart_[blk];
+    for (Label blk = 0; blk < blocks; ++blk) {
+        blockStart_[blk + 1] += blockStart_[blk];
+        interiorStart_[blk + 1] += interiorStart_[blk];
+    }
     colourRows(A, border, colourStart_, borderRows_);
 }
 
@@ -97,6 +102,20 @@ bool GaussSeidelOrdering::fits(const CsrMatrix& A) const
 void GaussSeidelOrdering::sweep(const CsrMatrix& A, const ScalarList& b, ScalarList& x,
                                 bool forward, const RowPhase& before) const
 {
+    sweepRows(A, b, x, forward, before, false);
+}
+
+void GaussSeidelOrdering::forwardSweepFromZero(const CsrMatrix& A, const ScalarList& b,
+                                               ScalarList& x) const
+{
+    x.resize(static_cast<std::size_t>(A.n));
+    sweepRows(A, b, x, true, {}, true);
+}
+
+void GaussSeidelOrdering::sweepRows(const CsrMatrix& A, const ScalarList& b, ScalarList& x,
+                                    bool forward, const RowPhase& before,
+                                    bool zeroBlocksFirst) const
+{
     if (!fits(A)) {
         throw std::invalid_argument("GaussSeidelOrdering: made for " + std::to_string(n_) +
                                     " rows, used on " + std::to_string(A.n));
@@ -105,6 +124,11 @@ void GaussSeidelOrdering::sweep(const CsrMatrix& A, const ScalarList& b, ScalarL
     const Label nColours = colours();
     auto interiorBlocks = [&](Label first, Label last) {
         for (Label blk = first; blk < last; ++blk) {
+            // A block's interior rows read only rows of the block, and the border rows
+            // come after every block: zeroed here, no row is read before it is zero.
+            if (zeroBlocksFirst) {
+                std::fill(x.begin() + blockStart_[blk], x.begin() + blockStart_[blk + 1], 0.0);
+            }
             if (forward) {
                 for (Label m = interiorStart_[blk]; m < interiorStart_[blk + 1]; ++m) {
                     relaxRow(A, b, x, interiorRows_[m]);

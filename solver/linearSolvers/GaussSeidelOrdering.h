@@ -38,6 +38,11 @@ public:
     void sweep(const CsrMatrix& A, const ScalarList& b, ScalarList& x, bool forward,
                const RowPhase& before = {}) const;
 
+    // A forward sweep from x = 0 (x is resized to A's rows): each block's rows are zeroed
+    // by the thread that sweeps the block, just before it does. The same result as zeroing
+    // x and then sweeping, without a pass of its own and the wait after it.
+    void forwardSweepFromZero(const CsrMatrix& A, const ScalarList& b, ScalarList& x) const;
+
     // Whether this ordering was made for A's structure.
     bool fits(const CsrMatrix& A) const;
 
@@ -45,8 +50,14 @@ public:
     Label colours() const { return static_cast<Label>(colourStart_.size()) - 1; }
 
 private:
+    // The sweep; with zeroBlocksFirst, each block's rows are set to zero just before the
+    // block is swept (forward only).
+    void sweepRows(const CsrMatrix& A, const ScalarList& b, ScalarList& x, bool forward,
+                   const RowPhase& before, bool zeroBlocksFirst) const;
+
     Label n_ = 0;
     Label entries_ = 0;
+    LabelList blockStart_;                    // block k holds rows [blockStart_[k], blockStart_[k + 1])
     LabelList interiorStart_, interiorRows_;  // per block, its interior rows ascending
     LabelList colourStart_, borderRows_;      // the border rows grouped by colour
 };

@@ -9,10 +9,21 @@
 // one triad and the bandwidth on each and their ratio. First it times an empty parallel
 // region on two threads: the fixed cost of starting and joining the threads, which every
 // parallel loop pays once and which decides how long a loop must be to gain from them.
+// Then the same on one thread, and a barrier inside a region on one and on two threads:
+// libgomp ends a barrier (and a region) with a FUTEX_WAKE system call by the last thread to
+// arrive, whether or not another thread sleeps, so on a machine with costly system calls
+// (a virtual machine) a barrier costs about one such call even in a one-thread team. On
+// Linux it also times that call alone, waking nobody.
 //
 //   keelson-memory-scaling [rounds]      (default 7)
 
 #include <omp.h>
+
+#if defined(__linux__)
+#include <linux/futex.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
 
 #include <algorithm>
 #include <cstdio>
@@ -47,6 +58,36 @@ double emptyRegionSeconds(int threads, int repeats)
     return sink > 0 ? seconds : 0.0;
 }
 
+// Seconds per `#pragma omp barrier` in a region of `threads` threads.
+double barrierSeconds(int threads, int repeats)
+{
+    double seconds = 0;
+#pragma omp parallel num_threads(threads)
+    {
+#pragma omp barrier
+        const double start = omp_get_wtime();
+        for (int r = 0; r < repeats; ++r) {
+#pragma omp barrier
+        }
+#pragma omp master
+        seconds = (omp_get_wtime() - start) / repeats;
+    }
+    return seconds;
+}
+
+#if defined(__linux__)
+// Seconds per FUTEX_WAKE on a word no thread waits on: the call libgomp's barrier makes.
+double futexWakeSeconds(int repeats)
+{
+    int word = 0;
+    const double start = omp_get_wtime();
+    for (int r = 0; r < repeats; ++r) {
+        syscall(SYS_futex, &word, FUTEX_WAKE_PRIVATE, 1, nullptr, nullptr, 0);
+    }
+    return (omp_get_wtime() - start) / repeats;
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -56,9 +97,20 @@ int main(int argc, char** argv)
         "triad a = b + s c, three arrays of doubles; best of %d rounds, 1 and 2 "
         "threads alternating\n",
         rounds);
-    double region = 1e300;
-    for (int r = 0; r < rounds; ++r) region = std::min(region, emptyRegionSeconds(2, 20000));
-    std::printf("an empty parallel region on 2 threads: %.2f us\n", region * 1e6);
+    for (int threads = 2; threads >= 1; --threads) {
+        double region = 1e300, barrier = 1e300;
+        for (int r = 0; r < rounds; ++r) {
+            region = std::min(region, emptyRegionSeconds(threads, 20000));
+            barrier = std::min(barrier, barrierSeconds(threads, 20000));
+        }
+        std::printf("on %d thread%s: an empty parallel region %.2f us, a barrier in a region %.2f us\n",
+                    threads, threads == 1 ? "" : "s", region * 1e6, barrier * 1e6);
+    }
+#if defined(__linux__)
+    double wake = 1e300;
+    for (int r = 0; r < rounds; ++r) wake = std::min(wake, futexWakeSeconds(20000));
+    std::printf("a FUTEX_WAKE system call that wakes nobody: %.2f us\n", wake * 1e6);
+#endif
     std::printf("%14s %10s %22s %22s %8s\n", "working set", "values", "1 thread", "2 threads",
                 "ratio");
     for (const long n : {12096L, 48384L, 145152L, 580608L, 2322432L, 16000000L}) {

@@ -238,6 +238,26 @@ TEST(GaussSeidelOrdering, SweepsEveryRowOnceTheSameForAnyNumberOfThreads)
     EXPECT_EQ(&workspace.gaussSeidelOrdering(M), &workspace.gaussSeidelOrdering(M));
 }
 
+TEST(GaussSeidelOrdering, AForwardSweepFromZeroIsZeroingThenSweepingToTheBit)
+{
+    // Parallel path (8 blocks) and one-thread path (one block), on one and two threads;
+    // x starts with values a sweep must not read, and of the wrong size.
+    for (const CsrMatrix& A : {gridLaplacian(100, 100, 1.5), gridLaplacian(30, 20, 1.5)}) {
+        const GaussSeidelOrdering ordering(A);
+        const ScalarList b = randomVector(A.n, 21);
+        ScalarList expected(A.n, 0.0);
+        ordering.sweep(A, b, expected, true);
+        for (int threads : {1, 2}) {
+            const int before = omp_get_max_threads();
+            omp_set_num_threads(threads);
+            ScalarList x = randomVector(A.n + 3, 22);
+            ordering.forwardSweepFromZero(A, b, x);
+            omp_set_num_threads(before);
+            EXPECT_EQ(x, expected) << A.n << " rows, " << threads << " threads";
+        }
+    }
+}
+
 TEST(AggregationMultigrid, RefusesANonPositiveDiagonalAndAnUnknownPreconditioner)
 {
     CsrMatrix A = gridLaplacian(4, 4);
