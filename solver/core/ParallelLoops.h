@@ -40,6 +40,12 @@ void shareOfRegion(ThreadBalance& balance, Label n, Body&& body, Label itemsPerU
     balance.record(t, (last - first) * itemsPerUnit, omp_get_wtime() - start);
 }
 
+// Inside a parallel region: returns when every thread of the team has called it.
+inline void waitForTeam(ThreadBalance& balance)
+{
+    balance.waitForTeam(omp_get_num_threads());
+}
+
 // Whether a loop of n items is shared out: long enough, and not already inside a region
 // (a nested region would run on one thread anyway). On one thread the loops still enter
 // their (one-thread) regions, as `keelson-region-times` needs to compare 1 and 2 threads.
@@ -87,9 +93,7 @@ void loopsInOneRegion(Label n, Region&& region)
     parallelRegion([&](ThreadBalance& balance) {
         region([&](Label m, auto&& body, Label itemsPerUnit = 1) {
             shareOfRegion(balance, m, body, itemsPerUnit);
-            if constexpr (WaitBetween) {
-#pragma omp barrier
-            }
+            if constexpr (WaitBetween) waitForTeam(balance);
         });
     });
 }

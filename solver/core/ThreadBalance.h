@@ -22,9 +22,11 @@
 // Results do not depend on where the cuts lie: loops that write one item each are the same
 // whichever thread runs them, and sums are formed over fixed blocks (ParallelLoops.h).
 
+#include <memory>
 #include <utility>
 #include <vector>
 
+#include "solver/core/TeamBarrier.h"
 #include "solver/core/Types.h"
 
 namespace keelson {
@@ -50,6 +52,10 @@ public:
         }
         return {cutOf(n, t), cutOf(n, t + 1)};
     }
+
+    // Inside a region: returns when all `teamSize` threads of its team have called it
+    // (the barrier between dependent loops, TeamBarrier.h).
+    void waitForTeam(int teamSize) { barrier_->wait(teamSize); }
 
     // Thread t did `items` items in `seconds` (inside a region; each thread its own slot).
     void record(int t, Label items, Scalar seconds)
@@ -90,6 +96,9 @@ private:
     std::vector<Scalar> cuts_;  // c_0 = 0 ... c_T = 1
     std::vector<Slot> slots_;
     std::vector<std::vector<Scalar>> relativeSpeeds_;  // per thread, one per measured region
+    // Shared by the team of each region started from this balance's thread; held apart
+    // so that a balance can be moved (the barrier cannot).
+    std::unique_ptr<TeamBarrier> barrier_ = std::make_unique<TeamBarrier>();
 };
 
 }  // namespace keelson

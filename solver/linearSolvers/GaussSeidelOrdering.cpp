@@ -163,7 +163,7 @@ void GaussSeidelOrdering::sweepRows(const CsrMatrix& A, const ScalarList& b, Sca
     parallelRegion([&](ThreadBalance& balance) {
         if (before) {
             shareOfRegion(balance, A.n, before);
-#pragma omp barrier
+            waitForTeam(balance);
         }
         auto interior = [&] { shareOfRegion(balance, nBlocks, interiorBlocks, rowsPerBlock); };
         auto borders = [&] {
@@ -171,12 +171,12 @@ void GaussSeidelOrdering::sweepRows(const CsrMatrix& A, const ScalarList& b, Sca
                 const Label c = forward ? n : nColours - 1 - n;
                 shareOfRegion(balance, colourStart_[c + 1] - colourStart_[c],
                               [&](Label first, Label last) { borderColour(c, first, last); });
-#pragma omp barrier
+                waitForTeam(balance);
             }
         };
         if (forward) {
             interior();
-#pragma omp barrier
+            waitForTeam(balance);
             borders();
         } else {
             borders();

@@ -5,6 +5,7 @@
 # the two-thread speed-up of loops limited by memory traffic. Run by hand.
 add_executable(keelson-memory-scaling memory/MemoryScaling.cpp)
 target_link_libraries(keelson-memory-scaling PRIVATE OpenMP::OpenMP_CXX)
+target_include_directories(keelson-memory-scaling PRIVATE ${PROJECT_SOURCE_DIR})
 
 # How fast each CPU computes, alone and with the others busy (README.md here): a static
 # partition waits for the slowest. Linux only (thread affinity). Run by hand.

@@ -13,7 +13,8 @@
 // libgomp ends a barrier (and a region) with a FUTEX_WAKE system call by the last thread to
 // arrive, whether or not another thread sleeps, so on a machine with costly system calls
 // (a virtual machine) a barrier costs about one such call even in a one-thread team. On
-// Linux it also times that call alone, waking nobody.
+// Linux it also times that call alone, waking nobody. Last, Keelson's own barrier between
+// the loops of a region (solver/core/TeamBarrier.h), which spins instead.
 //
 //   keelson-memory-scaling [rounds]      (default 7)
 
@@ -29,6 +30,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
+
+#include "solver/core/TeamBarrier.h"
 
 namespace {
 
@@ -58,16 +61,23 @@ double emptyRegionSeconds(int threads, int repeats)
     return sink > 0 ? seconds : 0.0;
 }
 
-// Seconds per `#pragma omp barrier` in a region of `threads` threads.
-double barrierSeconds(int threads, int repeats)
+// Seconds per `#pragma omp barrier` (or, with `own`, per keelson::TeamBarrier::wait) in a
+// region of `threads` threads.
+double barrierSeconds(int threads, int repeats, bool own = false)
 {
     double seconds = 0;
+    keelson::TeamBarrier team;
 #pragma omp parallel num_threads(threads)
     {
 #pragma omp barrier
+        const int size = omp_get_num_threads();
         const double start = omp_get_wtime();
         for (int r = 0; r < repeats; ++r) {
+            if (own) {
+                team.wait(size);
+            } else {
 #pragma omp barrier
+            }
         }
 #pragma omp master
         seconds = (omp_get_wtime() - start) / repeats;
@@ -111,6 +121,9 @@ int main(int argc, char** argv)
     for (int r = 0; r < rounds; ++r) wake = std::min(wake, futexWakeSeconds(20000));
     std::printf("a FUTEX_WAKE system call that wakes nobody: %.2f us\n", wake * 1e6);
 #endif
+    double own = 1e300;
+    for (int r = 0; r < rounds; ++r) own = std::min(own, barrierSeconds(2, 20000, true));
+    std::printf("keelson::TeamBarrier on 2 threads: %.2f us\n", own * 1e6);
     std::printf("%14s %10s %22s %22s %8s\n", "working set", "values", "1 thread", "2 threads",
                 "ratio");
     for (const long n : {12096L, 48384L, 145152L, 580608L, 2322432L, 16000000L}) {
