@@ -2,7 +2,8 @@
 """Puts the region times of a one-thread and a two-thread run side by side (RegionTimes.c):
 per OpenMP region function, its calls, seconds inside on one and on two threads, their
 ratio, and what the two-thread run lost against half the one-thread time, largest loss
-first; names from addr2line. Also the totals: time inside parallel regions on each.
+first; names from addr2line. Also the totals: time inside parallel regions on each, and the same by how long a call
+takes on one thread (short regions pay the threads' start, end and barriers most).
 
     compareRegions.py ONE.txt TWO.txt [--rows N]
 """
@@ -65,6 +66,15 @@ def main():
     print('inside parallel regions: %.3f s on 1 thread, %.3f s on 2 threads (%.2fx), '
           '%d region calls' % (total1, total2, total1 / max(total2, 1e-12),
                                sum(r[3] for r in rows)))
+    # Regions by the one-thread time of a call.
+    bounds = [(0, 50e-6, '< 50 us'), (50e-6, 200e-6, '50-200 us'), (200e-6, 1e-3, '0.2-1 ms'),
+              (1e-3, float('inf'), '>= 1 ms')]
+    for low, high, name in bounds:
+        part = [r for r in rows if low <= r[1] / max(r[3], 1) < high]
+        p1, p2 = sum(r[1] for r in part), sum(r[2] for r in part)
+        print('  calls of %-9s on 1 thread: %7.3f s on 1 thread, %7.3f s on 2 (%.2fx), '
+              '%.3f s lost, %d calls' % (name, p1, p2, p1 / max(p2, 1e-12),
+                                         sum(r[0] for r in part), sum(r[3] for r in part)))
     print('%8s %8s %8s %6s %8s %9s  %s' % ('loss[s]', '1thr[s]', '2thr[s]', 'ratio', 'calls',
                                           'us/call', 'region function'))
     for loss, t1, t2, calls, name in rows[:args.rows]:
