@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """How long each thread of a run waits in the OpenMP runtime, from a perf profile with call
 graphs: a sample whose innermost frame lies in libgomp is a thread waiting (at a barrier,
-at the end of a region, or docked between regions while the main thread works alone).
+at the end of a region, or docked between regions while the main thread works alone; a
+worker waiting at a region's end has no Keelson frame left on its stack either).
 Prints per thread its samples and the share spent waiting, and for each thread the
 innermost Keelson functions it was waiting in, most samples first.
 
@@ -54,7 +55,7 @@ def main():
                 where = re.sub(r'\(anonymous namespace\)', 'anon', keelson[0])
                 where = re.sub(r'\(.*', '', where)[:110]
             else:
-                where = 'between regions (no Keelson frame)'
+                where = 'no Keelson frame (between regions, or at a region\'s end)'
             entry[2][where] += 1
     for number, tid in enumerate(sorted(per_thread)):
         total, waiting, where = per_thread[tid]
