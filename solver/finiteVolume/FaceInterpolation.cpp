@@ -55,7 +55,6 @@ template std::vector<Scalar> interpolateLinear(const VolField<Scalar>&);
 template std::vector<Vec3> interpolateLinear(const VolField<Vec3>&);
 template std::vector<Scalar> interpolateCells(const PolyMesh&, const std::vector<Scalar>&);
 template std::vector<Vec3> interpolateCells(const PolyMesh&, const std::vector<Vec3>&);
-template std::vector<Tensor3> interpolateCells(const PolyMesh&, const std::vector<Tensor3>&);
 template void interpolateCells(const PolyMesh&, const std::vector<Scalar>&, std::vector<Scalar>&);
 template void interpolateCells(const PolyMesh&, const std::vector<Vec3>&, std::vector<Vec3>&);
 
