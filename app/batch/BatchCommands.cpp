@@ -217,14 +217,18 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
     done << (completed ? "finished" : "stopped") << ": " << run->simulation().stepCount()
          << " steps in " << wall << " s wall time";
     // How the loops ended up shared among the threads (solver/core/ThreadBalance.h): far
-    // from equal parts, one CPU ran slower than the others.
+    // from equal overall parts, one CPU ran slower than the others; the idle seconds are
+    // what the parts of each loop site still left uneven.
     const ThreadBalance& balance = ThreadBalance::ofThisThread();
     if (balance.threads() > 1) {
-        done << " on " << balance.threads() << " threads (parts of each loop";
+        done << " on " << balance.threads() << " threads (overall parts";
         for (int t = 0; t < balance.threads(); ++t) {
             done << (t == 0 ? " " : " / ") << std::lround(100 * balance.share(t)) << " %";
         }
-        done << ")";
+        char idle[96];
+        std::snprintf(idle, sizeof idle, "; idle at the loops' ends %.2f s of %.2f s busy",
+                      balance.idleSecondsAtSites(), balance.busySecondsAtSites());
+        done << idle << ")";
     }
     logLine(done.str());
     std::printf("results:  %s\n", fs::absolute(run->resultsDirectory()).string().c_str());

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -26,18 +27,20 @@ constexpr Label kMinParallelLoop = 4096;
 // added in order): fixed, so that the sum does not depend on the threads.
 constexpr Label kSumBlock = 2048;
 
-// Inside a parallel region: this thread's part [first, last) of n units, timed into the
-// balance that the region's starter prepared. A unit stands for `itemsPerUnit` items (the
-// rows of a block, the values of a sum's block), so that the threads' speeds are counted
-// in one measure over all loops.
+// Inside a parallel region: this thread's part [first, last) of n units, cut and timed at
+// the loop site of Body (one per lambda) in the balance that the region's starter
+// prepared. A unit stands for `itemsPerUnit` items (the rows of a block, the values of a
+// sum's block), so that the threads' overall speeds are counted in one measure over all
+// loops.
 template <class Body>
 void shareOfRegion(ThreadBalance& balance, Label n, Body&& body, Label itemsPerUnit = 1)
 {
+    const int site = loopSite<std::decay_t<Body>>();
     const int t = omp_get_thread_num();
-    const auto [first, last] = balance.range(n, t, omp_get_num_threads());
+    const auto [first, last] = balance.range(site, n, t, omp_get_num_threads());
     const double start = omp_get_wtime();
     body(first, last);
-    balance.record(t, (last - first) * itemsPerUnit, omp_get_wtime() - start);
+    balance.record(site, t, (last - first) * itemsPerUnit, omp_get_wtime() - start);
 }
 
 // Inside a parallel region: returns when every thread of the team has called it.

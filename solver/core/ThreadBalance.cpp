@@ -1,6 +1,7 @@
 #include "solver/core/ThreadBalance.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace keelson {
@@ -26,47 +27,49 @@ Scalar median(std::vector<Scalar> v)
     return *middle;
 }
 
+std::atomic<int> loopSiteCount{0};
+
 }  // namespace
 
-ThreadBalance& ThreadBalance::ofThisThread()
+void LoopCuts::reset(int threads)
 {
-    thread_local ThreadBalance balance;
-    return balance;
-}
-
-void ThreadBalance::prepare(int threads)
-{
-    if (threads == threads_) return;
-    threads_ = std::max(threads, 1);
-    cuts_.resize(static_cast<std::size_t>(threads_) + 1);
-    for (int t = 0; t <= threads_; ++t) {
-        cuts_[static_cast<std::size_t>(t)] = static_cast<Scalar>(t) / threads_;
+    threads = std::max(threads, 1);
+    cuts_.resize(static_cast<std::size_t>(threads) + 1);
+    for (int t = 0; t <= threads; ++t) {
+        cuts_[static_cast<std::size_t>(t)] = static_cast<Scalar>(t) / threads;
     }
-    slots_.assign(static_cast<std::size_t>(threads_), Slot{});
-    relativeSpeeds_.assign(static_cast<std::size_t>(threads_), {});
-    for (auto& speeds : relativeSpeeds_) speeds.reserve(kRegionsPerMove);
+    slots_.assign(static_cast<std::size_t>(threads), Slot{});
+    relativeSpeeds_.assign(static_cast<std::size_t>(threads), {});
+    idle_ = 0;
+    busy_ = 0;
 }
 
-void ThreadBalance::update()
+void LoopCuts::update(int regionsPerMove)
 {
-    if (threads_ <= 1) return;
-    const auto T = static_cast<std::size_t>(threads_);
+    const std::size_t T = slots_.size();
+    if (T <= 1) return;
     // This region's speeds (items per busy second), each against their mean: the threads
     // ran the same loops, so the ratio is theirs and not the loops'. Called after every
-    // region: nothing here allocates until the cuts move.
+    // region: nothing here allocates until the first moves.
     const auto speedOf = [](const Slot& s) { return s.items / s.busy; };
     Scalar mean = 0;
+    Scalar longest = 0;
     bool measured = true;
     for (const Slot& s : slots_) {
+        longest = std::max(longest, s.busy);
         measured = measured && s.busy >= kLeastMeasuredSeconds && s.items > 0;
-        if (measured) mean += speedOf(s) / threads_;
+        if (measured) mean += speedOf(s) / static_cast<Scalar>(T);
+    }
+    for (const Slot& s : slots_) {
+        idle_ += longest - s.busy;
+        busy_ += s.busy;
     }
     measured = measured && mean > 0 && std::isfinite(mean);
     if (measured) {
         for (std::size_t t = 0; t < T; ++t) relativeSpeeds_[t].push_back(speedOf(slots_[t]) / mean);
     }
     std::fill(slots_.begin(), slots_.end(), Slot{});
-    if (!measured || relativeSpeeds_[0].size() < static_cast<std::size_t>(kRegionsPerMove)) return;
+    if (!measured || relativeSpeeds_[0].size() < static_cast<std::size_t>(regionsPerMove)) return;
     // The median over the regions: a thread whose CPU was taken away during a few of them
     // (the host running something else) is not slower in the others, and giving it less
     // would only leave the other waiting when it runs at full speed.
@@ -77,7 +80,7 @@ void ThreadBalance::update()
         total += typical[t];
         relativeSpeeds_[t].clear();
     }
-    const Scalar equal = 1.0 / threads_;
+    const Scalar equal = 1.0 / static_cast<Scalar>(T);
     std::vector<Scalar> share(T);
     bool moved = false;
     Scalar sum = 0;
@@ -92,6 +95,68 @@ void ThreadBalance::update()
     if (!moved) return;
     for (std::size_t t = 0; t < T; ++t) cuts_[t + 1] = cuts_[t] + share[t] / sum;
     cuts_[T] = 1;
+}
+
+ThreadBalance& ThreadBalance::ofThisThread()
+{
+    thread_local ThreadBalance balance;
+    return balance;
+}
+
+int ThreadBalance::registerLoopSite()
+{
+    return loopSiteCount.fetch_add(1);
+}
+
+int ThreadBalance::loopSitesRegistered()
+{
+    return loopSiteCount.load();
+}
+
+void ThreadBalance::prepare(int threads)
+{
+    if (threads != threads_) {
+        threads_ = std::max(threads, 1);
+        overall_.reset(threads_);
+        for (Site& s : sites_) s.cuts.reset(threads_);
+    }
+    const auto known = static_cast<std::size_t>(loopSitesRegistered());
+    if (sites_.size() < known) {
+        const std::size_t first = sites_.size();
+        sites_.resize(known);
+        for (std::size_t s = first; s < known; ++s) sites_[s].cuts.reset(threads_);
+        sitesInRegion_.reserve(known);
+    }
+}
+
+void ThreadBalance::update()
+{
+    if (threads_ <= 1) {
+        for (int site : sitesInRegion_) sites_[static_cast<std::size_t>(site)].ranInRegion = false;
+        sitesInRegion_.clear();
+        return;
+    }
+    overall_.update(kRegionsPerMove);
+    for (int site : sitesInRegion_) {
+        Site& s = sites_[static_cast<std::size_t>(site)];
+        s.cuts.update(kSiteRegionsPerMove);
+        s.ranInRegion = false;
+    }
+    sitesInRegion_.clear();
+}
+
+Scalar ThreadBalance::idleSecondsAtSites() const
+{
+    Scalar idle = 0;
+    for (const Site& s : sites_) idle += s.cuts.idleSeconds();
+    return idle;
+}
+
+Scalar ThreadBalance::busySecondsAtSites() const
+{
+    Scalar busy = 0;
+    for (const Site& s : sites_) busy += s.cuts.busySeconds();
+    return busy;
 }
 
 }  // namespace keelson

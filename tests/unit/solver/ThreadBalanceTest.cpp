@@ -45,18 +45,25 @@ ThreadBalance measuredRegions(Scalar ratio, int regions)
 }
 
 // Skews the balance of this thread's loops (the one the loops below start from) so that
-// thread 0 takes 70 % of every loop, then gives the threads back their equal parts.
+// thread 0 takes 70 % of every loop, at every loop site met so far and overall, then gives
+// the threads back their equal parts.
 struct SkewedLoops {
     SkewedLoops()
     {
         ThreadBalance& balance = ThreadBalance::ofThisThread();
         balance.prepare(1);
         balance.prepare(2);
+        const int sites = ThreadBalance::loopSitesRegistered();
         for (int region = 0; region < 20 * ThreadBalance::kRegionsPerMove; ++region) {
             balance.record(0, 7000, 1e-4);
             balance.record(1, 3000, 1e-4);
+            for (int site = 0; site < sites; ++site) {
+                balance.record(site, 0, 7000, 1e-4);
+                balance.record(site, 1, 3000, 1e-4);
+            }
             balance.update();
         }
+        for (int site = 0; site < sites; ++site) EXPECT_NEAR(balance.share(site, 0), 0.7, 0.01);
     }
     ~SkewedLoops() { ThreadBalance::ofThisThread().prepare(1); }
 };
@@ -114,6 +121,60 @@ TEST(ThreadBalance, AThreadStoppedNowAndThenKeepsItsPart)
     EXPECT_DOUBLE_EQ(balance.share(0), 0.5);
 }
 
+TEST(ThreadBalance, EachLoopSiteLearnsPartsOfItsOwn)
+{
+    // Thread 0 twice as fast as thread 1 in the loops of one site, half as fast in those of
+    // another (where, say, the interface lies in its part): each site settles at its own
+    // ratio, and the overall parts, from both, stay equal.
+    const int fastFirst = ThreadBalance::registerLoopSite();
+    const int slowFirst = ThreadBalance::registerLoopSite();
+    ThreadBalance balance;
+    balance.prepare(2);
+    for (int region = 0; region < 30 * ThreadBalance::kSiteRegionsPerMove; ++region) {
+        balance.record(fastFirst, 0, 2000, 1e-4);
+        balance.record(fastFirst, 1, 1000, 1e-4);
+        balance.record(slowFirst, 0, 1000, 1e-4);
+        balance.record(slowFirst, 1, 2000, 1e-4);
+        balance.update();
+    }
+    EXPECT_NEAR(balance.share(fastFirst, 0), 2.0 / 3.0, 0.01);
+    EXPECT_NEAR(balance.share(slowFirst, 0), 1.0 / 3.0, 0.01);
+    EXPECT_DOUBLE_EQ(balance.share(0), 0.5);
+    EXPECT_EQ(balance.range(fastFirst, 3000, 1, 2).first, balance.range(fastFirst, 3000, 0, 2).second);
+    EXPECT_NEAR(balance.range(fastFirst, 3000, 0, 2).second, 2000, 30);
+    EXPECT_NEAR(balance.range(slowFirst, 3000, 0, 2).second, 1000, 30);
+    // A site first met after the balance was prepared takes the overall parts until the
+    // next region makes room for it.
+    const int late = ThreadBalance::registerLoopSite();
+    balance.record(late, 0, 5000, 1e-4);
+    balance.record(late, 1, 1000, 1e-4);
+    balance.update();
+    EXPECT_EQ(balance.range(late, 3000, 0, 2), balance.range(3000, 0, 2));
+    balance.prepare(2);
+    EXPECT_DOUBLE_EQ(balance.share(late, 0), 0.5);
+}
+
+TEST(ThreadBalance, CountsTheTimeThreadsWaitAtTheEndsOfTheLoops)
+{
+    const int site = ThreadBalance::registerLoopSite();
+    ThreadBalance balance;
+    balance.prepare(2);
+    // Thread 0 busy 300 us, thread 1 100 us: thread 1 waits 200 us for thread 0.
+    balance.record(site, 0, 1000, 3e-4);
+    balance.record(site, 1, 1000, 1e-4);
+    balance.update();
+    // Two calls in one region add up before the comparison: 100 + 200 against 300 us.
+    balance.record(site, 0, 1000, 1e-4);
+    balance.record(site, 0, 1000, 2e-4);
+    balance.record(site, 1, 1000, 3e-4);
+    balance.update();
+    EXPECT_NEAR(balance.idleSecondsAtSites(), 2e-4, 1e-15);
+    EXPECT_NEAR(balance.busySecondsAtSites(), 1e-3, 1e-15);
+    // A new team size starts the count again.
+    balance.prepare(3);
+    EXPECT_DOUBLE_EQ(balance.idleSecondsAtSites(), 0.0);
+}
+
 TEST(ThreadBalance, PartsAreContiguousAndCoverEveryItemOnce)
 {
     for (const Scalar ratio : {1.0, 1.3, 2.0, 100.0}) {
@@ -134,23 +195,30 @@ TEST(ThreadBalance, PartsAreContiguousAndCoverEveryItemOnce)
 
 TEST(ParallelLoops, VisitEveryItemOnceWithUnequalParts)
 {
-    const SkewedLoops skewed;
     const int threads = omp_get_max_threads();
     omp_set_num_threads(std::min(2, omp_get_num_procs()));
     const Label n = 50001;
     std::vector<int> visits(n, 0);
-    parallelFor(n, [&](Label i) { ++visits[i]; });
-    parallelPhases(n, [&](auto&& phase) {
-        phase(n, [&](Label first, Label last) {
-            for (Label i = first; i < last; ++i) ++visits[i];
+    const auto visitAll = [&] {
+        parallelFor(n, [&](Label i) { ++visits[i]; });
+        parallelPhases(n, [&](auto&& phase) {
+            phase(n, [&](Label first, Label last) {
+                for (Label i = first; i < last; ++i) ++visits[i];
+            });
+            phase(n / 2, [&](Label first, Label last) {
+                for (Label i = first; i < last; ++i) ++visits[2 * i];
+            });
         });
-        phase(n / 2, [&](Label first, Label last) {
-            for (Label i = first; i < last; ++i) ++visits[2 * i];
-        });
-    });
+    };
+    // Once with equal parts, which meets the loops' sites, then with the sites skewed.
+    visitAll();
+    {
+        const SkewedLoops skewed;
+        visitAll();
+    }
     omp_set_num_threads(threads);
     for (Label i = 0; i < n; ++i) {
-        ASSERT_EQ(visits[i], i % 2 == 0 && i < 2 * (n / 2) ? 3 : 2) << "item " << i;
+        ASSERT_EQ(visits[i], i % 2 == 0 && i < 2 * (n / 2) ? 6 : 4) << "item " << i;
     }
 }
 
