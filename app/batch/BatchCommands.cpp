@@ -1,8 +1,10 @@
 #include "app/batch/BatchCommands.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -231,6 +233,22 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
         done << idle << ")";
     }
     logLine(done.str());
+    // For finding the loops that scale badly (tests/benchmarks/README.md): each loop
+    // site's busy and idle seconds, written where KEELSON_LOOP_SITE_TIMES says.
+    if (const char* sitesFile = std::getenv("KEELSON_LOOP_SITE_TIMES")) {
+        std::ofstream out(sitesFile);
+        out << "busy [s],idle [s],share of thread 0 [-],site\n";
+        for (const ThreadBalance::SiteTimes& site : balance.siteTimes()) {
+            std::string name = site.name;
+            std::replace(name.begin(), name.end(), '"', '\'');
+            out << site.busy << ',' << site.idle << ',' << site.shareOfFirst << ",\"" << name
+                << "\"\n";
+        }
+        if (!out) {
+            std::fprintf(stderr, "keelson-batch: cannot write the loop site times to %s\n",
+                         sitesFile);
+        }
+    }
     std::printf("results:  %s\n", fs::absolute(run->resultsDirectory()).string().c_str());
     std::printf("fields:   %s\n", fs::absolute(run->fieldsCollection()).string().c_str());
     std::printf("monitors: %s\n", fs::absolute(run->monitorsFile()).string().c_str());

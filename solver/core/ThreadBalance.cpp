@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 
 namespace keelson {
 
@@ -29,6 +30,14 @@ Scalar median(std::vector<Scalar> v)
 
 std::atomic<int> loopSiteCount{0};
 
+// The sites' names, by number (registered from inside regions too).
+std::mutex loopSiteNamesMutex;
+std::vector<std::string>& loopSiteNames()
+{
+    static std::vector<std::string> names;
+    return names;
+}
+
 }  // namespace
 
 void LoopCuts::reset(int threads)
@@ -47,6 +56,10 @@ void LoopCuts::reset(int threads)
 void LoopCuts::update(int regionsPerMove)
 {
     const std::size_t T = slots_.size();
+    if (T == 1) {
+        busy_ += slots_[0].busy;
+        slots_[0] = Slot{};
+    }
     if (T <= 1) return;
     // This region's speeds (items per busy second), each against their mean: the threads
     // ran the same loops, so the ratio is theirs and not the loops'. Called after every
@@ -103,9 +116,13 @@ ThreadBalance& ThreadBalance::ofThisThread()
     return balance;
 }
 
-int ThreadBalance::registerLoopSite()
+int ThreadBalance::registerLoopSite(const char* name)
 {
-    return loopSiteCount.fetch_add(1);
+    const std::lock_guard<std::mutex> lock(loopSiteNamesMutex);
+    const int site = loopSiteCount.load();
+    loopSiteNames().emplace_back(name);
+    loopSiteCount.store(site + 1);
+    return site;
 }
 
 int ThreadBalance::loopSitesRegistered()
@@ -131,11 +148,6 @@ void ThreadBalance::prepare(int threads)
 
 void ThreadBalance::update()
 {
-    if (threads_ <= 1) {
-        for (int site : sitesInRegion_) sites_[static_cast<std::size_t>(site)].ranInRegion = false;
-        sitesInRegion_.clear();
-        return;
-    }
     overall_.update(kRegionsPerMove);
     for (int site : sitesInRegion_) {
         Site& s = sites_[static_cast<std::size_t>(site)];
@@ -150,6 +162,17 @@ Scalar ThreadBalance::idleSecondsAtSites() const
     Scalar idle = 0;
     for (const Site& s : sites_) idle += s.cuts.idleSeconds();
     return idle;
+}
+
+std::vector<ThreadBalance::SiteTimes> ThreadBalance::siteTimes() const
+{
+    std::vector<SiteTimes> times;
+    const std::lock_guard<std::mutex> lock(loopSiteNamesMutex);
+    for (std::size_t s = 0; s < sites_.size(); ++s) {
+        times.push_back({loopSiteNames().at(s), sites_[s].cuts.busySeconds(),
+                         sites_[s].cuts.idleSeconds(), sites_[s].cuts.share(0)});
+    }
+    return times;
 }
 
 Scalar ThreadBalance::busySecondsAtSites() const

@@ -35,6 +35,7 @@
 // whichever thread runs them, and sums are formed over fixed blocks (ParallelLoops.h).
 
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -79,7 +80,8 @@ public:
 
     // Over the regions measured so far (short ones too): the seconds threads spent done
     // with their parts while another thread of the team was still busy with its own,
-    // Σ over regions of Σ_t (max busy − busy_t); and the busy seconds of all threads.
+    // Σ over regions of Σ_t (max busy − busy_t); and the busy seconds of all threads (of
+    // the one thread too, for comparing one and two).
     Scalar idleSeconds() const { return idle_; }
     Scalar busySeconds() const { return busy_; }
 
@@ -113,7 +115,8 @@ public:
     static ThreadBalance& ofThisThread();
 
     // A new loop site's number (once per site: loopSite<Body>()), and how many there are.
-    static int registerLoopSite();
+    // The name says where it is (the compiler's name of the loop body's type).
+    static int registerLoopSite(const char* name = "");
     static int loopSitesRegistered();
 
     // Before a parallel region of `threads` threads is started: resets the cuts to equal
@@ -182,6 +185,17 @@ public:
     Scalar idleSecondsAtSites() const;
     Scalar busySecondsAtSites() const;
 
+    // Per loop site met so far: its name, the threads' busy and idle seconds (busy ones on
+    // one thread too) and thread 0's share, for finding the loops that scale badly
+    // (tests/benchmarks/regions/compareLoopSites.py).
+    struct SiteTimes {
+        std::string name;
+        Scalar busy = 0;
+        Scalar idle = 0;
+        Scalar shareOfFirst = 1;
+    };
+    std::vector<SiteTimes> siteTimes() const;
+
 private:
     struct Site {
         LoopCuts cuts;
@@ -201,7 +215,7 @@ private:
 template <class Body>
 int loopSite()
 {
-    static const int site = ThreadBalance::registerLoopSite();
+    static const int site = ThreadBalance::registerLoopSite(__PRETTY_FUNCTION__);
     return site;
 }
 

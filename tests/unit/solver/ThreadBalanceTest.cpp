@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -173,6 +174,32 @@ TEST(ThreadBalance, CountsTheTimeThreadsWaitAtTheEndsOfTheLoops)
     // A new team size starts the count again.
     balance.prepare(3);
     EXPECT_DOUBLE_EQ(balance.idleSecondsAtSites(), 0.0);
+}
+
+TEST(ThreadBalance, ReportsTheTimesOfEachSiteByName)
+{
+    const int site = ThreadBalance::registerLoopSite("the test's loop");
+    ThreadBalance balance;
+    balance.prepare(1);
+    // On one thread the busy time is counted too, for comparing one thread and two.
+    balance.record(site, 0, 100, 2e-4);
+    balance.update();
+    const std::vector<ThreadBalance::SiteTimes> times = balance.siteTimes();
+    ASSERT_GT(times.size(), static_cast<std::size_t>(site));
+    EXPECT_EQ(times[static_cast<std::size_t>(site)].name, "the test's loop");
+    EXPECT_NEAR(times[static_cast<std::size_t>(site)].busy, 2e-4, 1e-15);
+    EXPECT_DOUBLE_EQ(times[static_cast<std::size_t>(site)].idle, 0.0);
+    EXPECT_DOUBLE_EQ(times[static_cast<std::size_t>(site)].shareOfFirst, 1.0);
+    // A site met by a loop is named after its body's type (reported once the region
+    // after the one that met it has made room for it).
+    const auto loop = [] { parallelFor(kMinParallelLoop + 1, [](Label) {}); };
+    loop();
+    loop();
+    bool named = false;
+    for (const auto& t : ThreadBalance::ofThisThread().siteTimes()) {
+        named = named || t.name.find("ReportsTheTimesOfEachSiteByName") != std::string::npos;
+    }
+    EXPECT_TRUE(named);
 }
 
 TEST(ThreadBalance, PartsAreContiguousAndCoverEveryItemOnce)
