@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "solver/core/ParallelLoops.h"
 #include "solver/finiteVolume/ImplicitOperators.h"
 #include "solver/mesh/CellFaceGather.h"
 
@@ -14,8 +15,8 @@ namespace keelson {
 namespace {
 
 // Face-normal gradient δ(φ_N − φ_P) on internal face f, δ_b(φ_b − φ_P) on a boundary face.
-Scalar faceNormalGradient(const PolyMesh& mesh, const ScalarList& cells,
-                          const ScalarList& boundary, Label f)
+Scalar faceNormalGradient(const PolyMesh& mesh, const ScalarList& cells, const ScalarList& boundary,
+                          Label f)
 {
     const Label nInternal = mesh.nInternalFaces();
     const Scalar other = f < nInternal ? cells[mesh.neighbour()[f]] : boundary[f - nInternal];
@@ -83,7 +84,7 @@ void TwoPhasePimple::updateGeometryTerms()
                 [&](Label c) { gh_[c] = gravity_.dot(mesh_.cellCentres()[c] - x0); });
     ghf_.resize(mesh_.nFaces());
     parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(),
-                [&](Label f) { ghf_[f] = gravity_.dot(mesh_.faceCentres()[f] - x0); });
+                     [&](Label f) { ghf_[f] = gravity_.dot(mesh_.faceCentres()[f] - x0); });
 }
 
 ScalarList TwoPhasePimple::densityGradientNormal() const
@@ -136,14 +137,16 @@ void TwoPhasePimple::moveMesh(Scalar deltaT, int outerCorrector)
     }
     // Moves within a step add up: each is exact for its increment, so their sum is the
     // volume swept from the start of the step to the latest position.
-    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) { sweptThisStep_[f] += swept[f]; });
+    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(),
+                     [&](Label f) { sweptThisStep_[f] += swept[f]; });
     // Space conservation: Σ φ_mesh Δt over a cell's faces equals the change of its volume
     // as the time scheme differentiates it. α (always Euler) and the walls use the swept
     // volume over the step; the backward momentum derivative needs
     // c V − c0 V⁰ + c00 V⁰⁰ = c (V − V⁰) − c00 (V⁰ − V⁰⁰), so its convecting flux carries
     // the difference of the two mesh fluxes.
     meshFlux_.resize(mesh_.nFaces());
-    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) { meshFlux_[f] = sweptThisStep_[f] / deltaT; });
+    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(),
+                     [&](Label f) { meshFlux_[f] = sweptThisStep_[f] / deltaT; });
     backwardMeshFluxCorrection_.clear();
     if (backward && sweptOld_.size() == sweptThisStep_.size()) {
         const auto coeffs = backwardCoefficients(deltaT, deltaTOld_);
@@ -185,8 +188,8 @@ void TwoPhasePimple::setWallVelocity(Label patch, const VectorList& faceVelociti
                                     "', not movingWallVelocity, so its velocity cannot be set");
     }
     if (static_cast<Label>(faceVelocities.size()) != p.size) {
-        throw std::invalid_argument("patch '" + p.name + "': " +
-                                    std::to_string(faceVelocities.size()) +
+        throw std::invalid_argument("patch '" + p.name +
+                                    "': " + std::to_string(faceVelocities.size()) +
                                     " wall velocities for " + std::to_string(p.size) + " faces");
     }
     wall->wallVelocity() = faceVelocities;
@@ -267,21 +270,23 @@ Scalar TwoPhasePimple::courantNumber(Scalar deltaT, bool interfaceOnly) const
     // Faces of empty patches carry no flux (correctPressure zeroes it) and are left out.
     const CellFaceAddressing& cellFaces = mesh_.cellFaceAddressing();
     const Label nCells = mesh_.nCells();
-    Scalar co = 0;
-#pragma omp parallel for schedule(static) reduction(max : co) if (nCells > kMinParallelLoop)
-    for (Label c = 0; c < nCells; ++c) {
-        if (interfaceOnly && !(alpha_[c] > 0.01 && alpha_[c] < 0.99)) continue;
+    const auto cellCourant = [&](Label c) {
+        if (interfaceOnly && !(alpha_[c] > 0.01 && alpha_[c] < 0.99)) return 0.0;
         Scalar s = 0.0;
         for (Label k = cellFaces.start[c]; k < cellFaces.start[c + 1]; ++k) {
             const Label entry = cellFaces.entries[k];
             s += magRelative(entry >= 0 ? entry : ~entry);
         }
-        co = std::max(co, 0.5 * s / mesh_.cellVolumes()[c] * deltaT);
-    }
-    return co;
+        return 0.5 * s / mesh_.cellVolumes()[c] * deltaT;
+    };
+    return parallelReduce(nCells, Scalar(0), cellCourant,
+                          [](Scalar a, Scalar b) { return std::max(a, b); });
 }
 
-Scalar TwoPhasePimple::courantNumber(Scalar deltaT) const { return courantNumber(deltaT, false); }
+Scalar TwoPhasePimple::courantNumber(Scalar deltaT) const
+{
+    return courantNumber(deltaT, false);
+}
 
 Scalar TwoPhasePimple::interfaceCourantNumber(Scalar deltaT) const
 {
@@ -308,9 +313,8 @@ void TwoPhasePimple::updateMomentumSource()
     // Balanced like gravity: the force density enters on faces, f_f·S, next to the
     // pressure gradient, so that a force a pressure jump can hold adds no velocity.
     VectorList density(mesh_.nCells());
-    parallelFor(mesh_.nCells(), [&](Label c) {
-        density[c] = momentumSourceForces_[c] / mesh_.cellVolumes()[c];
-    });
+    parallelFor(mesh_.nCells(),
+                [&](Label c) { density[c] = momentumSourceForces_[c] / mesh_.cellVolumes()[c]; });
     const VectorList faces = interpolateCells(mesh_, density);
     sourceFlux_ = faceFlux(mesh_, faces);
 }
@@ -651,8 +655,8 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
             ScalarList forceFlux(mesh_.nFaces(), 0.0);
             for (Label f = 0; f < mesh_.nFaces(); ++f) {
                 if (emptyFace[f]) continue;
-                forceFlux[f] = (stf[f] - ghf_[f] * snGradRho[f] - snGradP[f]) *
-                               mesh_.faceAreaMagnitudes()[f];
+                forceFlux[f] =
+                    (stf[f] - ghf_[f] * snGradRho[f] - snGradP[f]) * mesh_.faceAreaMagnitudes()[f];
                 if (!sourceFlux_.empty()) forceFlux[f] += sourceFlux_[f];
             }
             const VectorList force = reconstruct(mesh_, forceFlux);
@@ -676,16 +680,18 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
     deltaTOld_ = deltaT;
     ++stepsTaken_;
     const auto& a = alpha_.internal();
-    Scalar mn = a.empty() ? 0.0 : a[0], mx = mn;
-    const auto nCells = static_cast<Label>(a.size());
-#pragma omp parallel for schedule(static) reduction(min : mn) reduction(max : mx) \
-    if (nCells > kMinParallelLoop)
-    for (Label c = 0; c < nCells; ++c) {
-        mn = std::min(mn, a[c]);
-        mx = std::max(mx, a[c]);
-    }
-    diagnostics.alphaMin = mn;
-    diagnostics.alphaMax = mx;
+    using Bounds = std::pair<Scalar, Scalar>;
+    const Scalar start = a.empty() ? 0.0 : a[0];
+    const Bounds bounds = parallelReduce(
+        static_cast<Label>(a.size()), Bounds{start, start},
+        [&](Label c) {
+            return Bounds{a[c], a[c]};
+        },
+        [](const Bounds& x, const Bounds& y) {
+            return Bounds{std::min(x.first, y.first), std::max(x.second, y.second)};
+        });
+    diagnostics.alphaMin = bounds.first;
+    diagnostics.alphaMax = bounds.second;
     return diagnostics;
 }
 
@@ -694,19 +700,20 @@ void TwoPhasePimple::checkFinite(const std::string& stage) const
     auto report = [&](const std::string& field, Label cell) {
         std::ostringstream s;
         const Vec3& c = mesh_.cellCentres()[cell];
-        s << "non-finite " << field << " after " << stage << " in cell " << cell << " at ("
-          << c.x() << ", " << c.y() << ", " << c.z() << ") m";
+        s << "non-finite " << field << " after " << stage << " in cell " << cell << " at (" << c.x()
+          << ", " << c.y() << ", " << c.z() << ") m";
         throw std::runtime_error(s.str());
     };
     // The first cell with a non-finite value, found by all threads, reported by one.
     const Label nCells = mesh_.nCells();
-    Label first = nCells;
-#pragma omp parallel for schedule(static) reduction(min : first) if (nCells > kMinParallelLoop)
-    for (Label c = 0; c < nCells; ++c) {
-        if (!std::isfinite(alpha_[c]) || !std::isfinite(pRgh_[c]) || !U_[c].allFinite()) {
-            first = std::min(first, c);
-        }
-    }
+    const Label first = parallelReduce(
+        nCells, nCells,
+        [&](Label c) {
+            const bool finite =
+                std::isfinite(alpha_[c]) && std::isfinite(pRgh_[c]) && U_[c].allFinite();
+            return finite ? nCells : c;
+        },
+        [](Label x, Label y) { return std::min(x, y); });
     if (first == nCells) return;
     if (!std::isfinite(alpha_[first])) report("alpha", first);
     if (!std::isfinite(pRgh_[first])) report("p_rgh", first);

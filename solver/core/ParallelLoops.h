@@ -180,6 +180,35 @@ Scalar parallelSum(Label n, Term&& term)
     return sums.total();
 }
 
+// combine(... combine(identity, term(0)) ..., term(n − 1)), by all threads, each over its
+// part, the parts' results then combined in order. For a combine that is associative and
+// commutative (a maximum, a minimum, the first index where something holds) the result
+// does not depend on the threads or where the parts lie. Unlike an OpenMP reduction, the
+// parts follow the loop site's measured speeds (ThreadBalance.h).
+template <class T, class Term, class Combine>
+T parallelReduce(Label n, T identity, Term&& term, Combine&& combine)
+{
+    auto part = [&](Label first, Label last) {
+        T value = identity;
+        for (Label i = first; i < last; ++i) value = combine(value, term(i));
+        return value;
+    };
+    if (!shareOut(n)) return part(0, n);
+    // One result a thread, each on its own cache line.
+    struct alignas(64) Slot {
+        T value;
+    };
+    std::vector<Slot> parts(static_cast<std::size_t>(omp_get_max_threads()), Slot{identity});
+    parallelRegion([&](ThreadBalance& balance) {
+        shareOfRegion(balance, n, [&](Label first, Label last) {
+            parts[static_cast<std::size_t>(omp_get_thread_num())].value = part(first, last);
+        });
+    });
+    T result = identity;
+    for (const Slot& p : parts) result = combine(result, p.value);
+    return result;
+}
+
 // to = from, the values copied by all threads.
 template <class T>
 void assignInParallel(std::vector<T>& to, const std::vector<T>& from)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "solver/core/ParallelLoops.h"
 #include "solver/finiteVolume/Gradient.h"
 #include "solver/finiteVolume/PointInterpolation.h"
 #include "solver/mesh/CellFaceGather.h"
@@ -123,8 +124,7 @@ std::vector<T> laplacianCorrectionFlux(const VolField<T>& field, const ScalarLis
     const auto grad = gradient(field, GradientScheme::LeastSquares);
     std::vector<T> pointValues;
     if (anyNonOrthogonal && pointTangential) pointValues = interpolateToPoints(field, &pointMask);
-#pragma omp parallel for schedule(static)
-    for (Label f = 0; f < nInternal; ++f) {
+    parallelFor(nInternal, [&](Label f) {
         T correction = zeroOf(T{});
         if (skewed[f])
             correction += delta[f] * project(skew[f], (grad[nei[f]] - grad[own[f]]).eval());
@@ -143,7 +143,7 @@ std::vector<T> laplacianCorrectionFlux(const VolField<T>& field, const ScalarLis
             }
         }
         flux[f] = gammaFace[f] * magS[f] * correction;
-    }
+    });
     for (Label f = nInternal; f < mesh.nFaces(); ++f) {
         if (fixedBoundary[f]) flux[f] = gammaFace[f] * magS[f] * project(k[f], grad[own[f]]);
     }

@@ -4,6 +4,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "solver/core/ParallelLoops.h"
+
 namespace keelson {
 
 namespace {
@@ -77,18 +79,17 @@ std::vector<T> interpolateToPoints(const VolField<T>& field, const std::vector<c
         zero = Vec3::Zero();
     }
     std::vector<T> values(mesh.nPoints(), zero);
-#pragma omp parallel for schedule(static)
-    for (Label p = 0; p < mesh.nPoints(); ++p) {
-        if (pointMask && !(*pointMask)[p]) continue;
+    parallelFor(mesh.nPoints(), [&](Label p) {
+        if (pointMask && !(*pointMask)[p]) return;
         const Vec3& x = mesh.points()[p];
         const Label* facesBegin = boundaryFaces.faces.data() + boundaryFaces.offsets[p];
         const Label* facesEnd = boundaryFaces.faces.data() + boundaryFaces.offsets[p + 1];
         const LabelList& cells = pointCells[p];
-        if (cells.empty()) continue;
+        if (cells.empty()) return;
         // Offsets are scaled by the distance to the first cell so that the sums are O(1),
         // values taken relative to that cell's against cancellation.
         const Vec3 firstOffset = (C[cells[0]] - x).cwiseProduct(dirs);
-        if (!(firstOffset.squaredNorm() > 0)) continue;
+        if (!(firstOffset.squaredNorm() > 0)) return;
         const Scalar rScale = 1.0 / firstOffset.norm();
         const T reference = field[cells[0]];
         // Centred weighted least squares from one pass of moments: with W = Σ w, the
@@ -139,7 +140,7 @@ std::vector<T> interpolateToPoints(const VolField<T>& field, const std::vector<c
             values[p] =
                 reference + meanValue - (meanTimesPseudoInverse.transpose() * rhs).transpose();
         }
-    }
+    });
     return values;
 }
 

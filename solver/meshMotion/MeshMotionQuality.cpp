@@ -8,8 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include <omp.h>
-
+#include "solver/core/ParallelLoops.h"
 #include "solver/mesh/CellFaceGather.h"
 
 namespace keelson {
@@ -18,28 +17,23 @@ namespace {
 
 // The index i in [0, n) with the smallest key(i) below `bound`, the first of equal ones
 // (what a serial scan with < finds), and its key; (bound, -1) when there is none. The
-// threads scan ascending ranges and are combined in that order, so the answer does not
-// depend on their number.
+// combination below picks the same whatever the order, so the answer does not depend on
+// the threads.
 template <class Key>
 std::pair<Scalar, Label> firstMinimum(Label n, Scalar bound, Key&& key)
 {
-    std::vector<std::pair<Scalar, Label>> best(static_cast<std::size_t>(omp_get_max_threads()),
-                                               {bound, -1});
-#pragma omp parallel if (n > kMinParallelLoop)
-    {
-        std::pair<Scalar, Label> mine{bound, -1};
-#pragma omp for schedule(static)
-        for (Label i = 0; i < n; ++i) {
-            const Scalar k = key(i);
-            if (k < mine.first) mine = {k, i};
-        }
-        best[static_cast<std::size_t>(omp_get_thread_num())] = mine;
-    }
-    std::pair<Scalar, Label> result{bound, -1};
-    for (const auto& candidate : best) {
-        if (candidate.first < result.first) result = candidate;
-    }
-    return result;
+    using Candidate = std::pair<Scalar, Label>;
+    // The smaller key wins, and of equal keys the lower index: the same as a serial scan.
+    return parallelReduce(
+        n, Candidate{bound, -1},
+        [&](Label i) {
+            return Candidate{key(i), i};
+        },
+        [](const Candidate& x, const Candidate& y) {
+            const bool earlierTie =
+                y.first == x.first && x.second >= 0 && y.second >= 0 && y.second < x.second;
+            return y.first < x.first || earlierTie ? y : x;
+        });
 }
 
 std::string formatLocation(const Vec3& x)

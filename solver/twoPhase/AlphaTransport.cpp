@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "solver/core/ParallelLoops.h"
 #include "solver/finiteVolume/ConvectedFaceValue.h"
 #include "solver/finiteVolume/Gradient.h"
 #include "solver/finiteVolume/ImplicitOperators.h"
@@ -101,16 +102,13 @@ ScalarList highOrderFlux(const VolScalarField& alpha, const ScalarList& phi,
     const PolyMesh& mesh = alpha.mesh();
     const Label nInternal = mesh.nInternalFaces();
     const Label nFaces = mesh.nFaces();
-    const bool parallel = nFaces > kMinParallelLoop;
     const auto& magS = mesh.faceAreaMagnitudes();
     const VectorList grad = gradient(alpha);
     const ScalarList nHatFlux = interfaceNormalFlux(alpha, grad);
 
-    Scalar maxPhic = 0;
-#pragma omp parallel for schedule(static) reduction(max : maxPhic) if (parallel)
-    for (Label f = 0; f < nFaces; ++f) {
-        if (magS[f] > 0) maxPhic = std::max(maxPhic, std::abs(phi[f]) / magS[f]);
-    }
+    const Scalar maxPhic = parallelReduce(
+        nFaces, Scalar(0), [&](Label f) { return magS[f] > 0 ? std::abs(phi[f]) / magS[f] : 0.0; },
+        [](Scalar a, Scalar b) { return std::max(a, b); });
     ScalarList high(nFaces, 0.0);
     parallelForFaces(nInternal, nFaces, [&](Label f) {
         if (f >= nInternal) {
@@ -179,8 +177,9 @@ ScalarList explicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart
         const ScalarList lambda =
             mulesLimiter(mesh, alphaStart, lowFlux, antidiffusive, dt, MulesBounds{0.0, 1.0},
                          settings.nLimiterIter, oldVolumes);
-        parallelForFaces(mesh.nInternalFaces(), nFaces,
-                    [&](Label f) { alphaFlux[f] = lowFlux[f] + lambda[f] * antidiffusive[f]; });
+        parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) {
+            alphaFlux[f] = lowFlux[f] + lambda[f] * antidiffusive[f];
+        });
         applyFlux(alpha, alphaStart, alphaFlux, dt, oldVolumes);
     }
     updateBoundary(alpha, phi);
@@ -209,15 +208,18 @@ ScalarList semiImplicitMulesStep(VolScalarField& alpha, const ScalarList& alphaS
     for (int corr = 0; corr < settings.nAlphaCorr; ++corr) {
         updateBoundary(alpha, phi);
         ScalarList correction = highOrderFlux(alpha, phi, settings);
-        parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) { correction[f] -= alphaFlux[f]; });
+        parallelForFaces(mesh.nInternalFaces(), nFaces,
+                         [&](Label f) { correction[f] -= alphaFlux[f]; });
         const ScalarList current = alpha.internal();
         // The present α already holds the present volumes: no volume ratio.
         const ScalarList lambda = mulesLimiter(mesh, current, noFlux, correction, dt,
                                                MulesBounds{0.0, 1.0}, settings.nLimiterIter);
         const Scalar weight = corr == 0 ? 1.0 : 0.5;
-        parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) { correction[f] *= weight * lambda[f]; });
+        parallelForFaces(mesh.nInternalFaces(), nFaces,
+                         [&](Label f) { correction[f] *= weight * lambda[f]; });
         applyFlux(alpha, current, correction, dt, nullptr);
-        parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) { alphaFlux[f] += correction[f]; });
+        parallelForFaces(mesh.nInternalFaces(), nFaces,
+                         [&](Label f) { alphaFlux[f] += correction[f]; });
     }
     updateBoundary(alpha, phi);
     return alphaFlux;
@@ -252,7 +254,8 @@ ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const
     for (int s = 0; s < nSub; ++s) {
         const ScalarList flux = mulesStep(alpha, start, phi, dt, settings, nullptr, workspace);
         const auto n = static_cast<Label>(total.size());
-        parallelForFaces(alpha.mesh().nInternalFaces(), n, [&](Label f) { total[f] += flux[f] / nSub; });
+        parallelForFaces(alpha.mesh().nInternalFaces(), n,
+                         [&](Label f) { total[f] += flux[f] / nSub; });
         start = alpha.internal();
     }
     return total;
