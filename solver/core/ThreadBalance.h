@@ -23,10 +23,11 @@
 // cuts of its own besides the overall ones, because an item's work is not the same
 // everywhere: the α flux and limiter loops work only near the interface, which lies in
 // one thread's part more than in the other's, and the blocks of a Gauss–Seidel sweep hold
-// unequal numbers of rows. With one set of cuts for all loops, the two threads of a dam
-// break run (36,288 cells, 298 steps) sat idle at the ends of the loops for 2.0-2.5 s of
-// the 20-22 s they were busy (four runs); with cuts at each site, 1.3-1.6 s (four runs;
-// keelson-batch logs this figure, tests/benchmarks/README.md, session 12).
+// unequal numbers of interior rows. With one set of cuts for all loops, the two threads of
+// a dam break run (36,288 cells, 298 steps) sat idle at the ends of the loops for 2.0-2.5 s
+// of the 20.4-23.3 s they were busy (four runs); with cuts at each site, 1.3-1.6 s of
+// 20.8-23.5 s (four runs; keelson-batch logs both figures, tests/benchmarks/README.md,
+// session 12).
 // A site learns as the overall cuts do, from fewer regions a move, since some sites run
 // once a step. The overall cuts serve the loops not timed at a site and are the ones
 // reported.
