@@ -232,6 +232,11 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
                       balance.idleSecondsAtSites(), balance.busySecondsAtSites());
         done << idle << ")";
     }
+    // The rest of the wall time is the main thread's work alone (solver/core/ThreadBalance.h).
+    char regions[128];
+    std::snprintf(regions, sizeof regions, "; %lld parallel regions, %.2f s in them",
+                  balance.regions(), balance.regionSeconds());
+    done << regions;
     logLine(done.str());
     // For finding the loops that scale badly (tests/benchmarks/README.md): each loop
     // site's busy and idle seconds, written where KEELSON_LOOP_SITE_TIMES says.

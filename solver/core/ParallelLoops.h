@@ -63,10 +63,12 @@ template <class Region>
 void parallelRegion(Region&& region)
 {
     ThreadBalance& balance = ThreadBalance::ofThisThread();
+    const double start = omp_get_wtime();
     balance.prepare(omp_get_max_threads());
 #pragma omp parallel num_threads(balance.threads())
     region(balance);
     balance.update();
+    balance.noteRegion(omp_get_wtime() - start);
 }
 
 // body(first, last) over parts of 0 ... n − 1, one part a thread (one call with the whole

@@ -197,6 +197,17 @@ public:
     };
     std::vector<SiteTimes> siteTimes() const;
 
+    // The regions started from this balance's thread and the wall seconds from before
+    // each one's start to after its end (parallelRegion): the rest of a run's wall time
+    // is its thread's work alone, which no second thread shortens.
+    void noteRegion(Scalar wallSeconds)
+    {
+        ++regions_;
+        regionSeconds_ += wallSeconds;
+    }
+    long long regions() const { return regions_; }
+    Scalar regionSeconds() const { return regionSeconds_; }
+
 private:
     struct Site {
         LoopCuts cuts;
@@ -206,6 +217,8 @@ private:
     LoopCuts overall_;
     std::vector<Site> sites_;
     std::vector<int> sitesInRegion_;
+    long long regions_ = 0;
+    Scalar regionSeconds_ = 0;
     // Shared by the team of each region started from this balance's thread; held apart
     // so that a balance can be moved (the barrier cannot).
     std::unique_ptr<TeamBarrier> barrier_ = std::make_unique<TeamBarrier>();

@@ -18,8 +18,10 @@
 # machine give the peer on the same case.
 # Before each pair of Keelson runs, keelson-cpu-speeds (BENCH_CPU_SPEEDS, default: the one
 # in the build that keelson-batch comes from, if built) times each CPU alone and prints how
-# much slower the slowest is: on a virtual machine one CPU is at times much slower than
-# the other, and a run on two threads then waits for it.
+# much slower the slowest is, on a chain of arithmetic and on sweeps of lists that live in
+# the caches, and the most all CPUs together can do against the fastest alone on the
+# sweeps: on a virtual machine one CPU is at times much slower than the other, which
+# bounds what a run on two threads can gain over one on the faster CPU.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/damBreakCommon.sh"
 

@@ -141,7 +141,8 @@ TEST(ThreadBalance, EachLoopSiteLearnsPartsOfItsOwn)
     EXPECT_NEAR(balance.share(fastFirst, 0), 2.0 / 3.0, 0.01);
     EXPECT_NEAR(balance.share(slowFirst, 0), 1.0 / 3.0, 0.01);
     EXPECT_DOUBLE_EQ(balance.share(0), 0.5);
-    EXPECT_EQ(balance.range(fastFirst, 3000, 1, 2).first, balance.range(fastFirst, 3000, 0, 2).second);
+    EXPECT_EQ(balance.range(fastFirst, 3000, 1, 2).first,
+              balance.range(fastFirst, 3000, 0, 2).second);
     EXPECT_NEAR(balance.range(fastFirst, 3000, 0, 2).second, 2000, 30);
     EXPECT_NEAR(balance.range(slowFirst, 3000, 0, 2).second, 1000, 30);
     // A site first met after the balance was prepared takes the overall parts until the
@@ -247,6 +248,30 @@ TEST(ParallelLoops, VisitEveryItemOnceWithUnequalParts)
     for (Label i = 0; i < n; ++i) {
         ASSERT_EQ(visits[i], i % 2 == 0 && i < 2 * (n / 2) ? 6 : 4) << "item " << i;
     }
+}
+
+TEST(ParallelLoops, CountTheRegionsTheyStartAndTheWallTimeInThem)
+{
+    ThreadBalance& balance = ThreadBalance::ofThisThread();
+    const long long regionsBefore = balance.regions();
+    const Scalar secondsBefore = balance.regionSeconds();
+    const Label n = 3 * kMinParallelLoop;
+    std::vector<double> x(n, 0.0);
+    // A region that lasts at least 20 ms on its slowest thread, then a loop too short to be
+    // shared out, which starts no region.
+    const double start = omp_get_wtime();
+    parallelRanges(n, [&](Label first, Label last) {
+        const double begun = omp_get_wtime();
+        while (omp_get_wtime() - begun < 0.02) {
+            for (Label i = first; i < last; ++i) x[i] += 1.0;
+        }
+    });
+    const double elapsed = omp_get_wtime() - start;
+    parallelFor(kMinParallelLoop / 2, [&](Label i) { x[i] += 1.0; });
+    EXPECT_EQ(balance.regions(), regionsBefore + 1);
+    const Scalar inRegion = balance.regionSeconds() - secondsBefore;
+    EXPECT_GE(inRegion, 0.02);
+    EXPECT_LE(inRegion, elapsed);
 }
 
 TEST(ParallelLoops, SumsAreTheSameToTheBitForAnyThreadsAndParts)
