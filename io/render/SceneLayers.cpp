@@ -88,6 +88,13 @@ std::optional<Vec3> storedGravity(vtkDataSet* data)
 std::optional<Vec3> thicknessDirection(vtkPolyData* boundary)
 {
     if (boundary == nullptr) return std::nullopt;
+    if (vtkDataArray* stored = boundary->GetFieldData()->GetArray("thicknessDirection")) {
+        if (stored->GetNumberOfComponents() == 3 && stored->GetNumberOfTuples() > 0) {
+            const double* v = stored->GetTuple3(0);
+            const Vec3 normal(v[0], v[1], v[2]);
+            if (normal.norm() > 0) return normal.normalized();
+        }
+    }
     for (const PatchInfo& patch : patchInfo(boundary)) {
         if (patch.type != "empty") continue;
         vtkSmartPointer<vtkPolyData> faces = selectPatches(boundary, {patch.index});

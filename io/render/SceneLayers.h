@@ -27,7 +27,9 @@ vtkDataArray* requireCellArray(vtkDataSet* data, const FieldAppearance& field);
 // The "gravity" field data of the results, if there is a non-zero one.
 std::optional<Vec3> storedGravity(vtkDataSet* data);
 
-// The unit normal of the faces of "empty" patches, when the boundary has any (a 2D mesh).
+// The direction a 2D mesh is one cell thick: the boundary's "thicknessDirection" field data
+// (results::boundaryToVtk), or in results written before it was, the unit normal of the
+// faces of its "empty" patches; none for a 3D mesh.
 std::optional<Vec3> thicknessDirection(vtkPolyData* boundary);
 
 // `cells` with point data interpolated from the cell array `arrayName` (cell data kept).

@@ -126,8 +126,9 @@ vtkSmartPointer<vtkPolyData> boundaryToVtk(const PolyMesh& mesh)
     vtkNew<vtkCellArray> polygons;
     vtkNew<vtkIntArray> patchIndex;
     patchIndex->SetName("patch");
-    const Label nBoundaryFaces = mesh.nFaces() - mesh.nInternalFaces();
-    patchIndex->SetNumberOfValues(nBoundaryFaces);
+    const LabelList kept = boundaryFacesToVtk(mesh);
+    patchIndex->SetNumberOfValues(static_cast<vtkIdType>(kept.size()));
+    vtkIdType written = 0;
     vtkNew<vtkStringArray> names;
     names->SetName("patchNames");
     vtkNew<vtkStringArray> types;
@@ -137,6 +138,7 @@ vtkSmartPointer<vtkPolyData> boundaryToVtk(const PolyMesh& mesh)
         const Patch& patch = mesh.patches()[p];
         names->InsertNextValue(patch.name);
         types->InsertNextValue(toString(patch.type));
+        if (patch.type == PatchType::Empty) continue;
         for (Label f = patch.start; f < patch.start + patch.size; ++f) {
             const PolyMesh::Face& loop = mesh.faces()[f];
             ids.clear();
@@ -149,7 +151,7 @@ vtkSmartPointer<vtkPolyData> boundaryToVtk(const PolyMesh& mesh)
                 ids.push_back(local);
             }
             polygons->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-            patchIndex->SetValue(f - mesh.nInternalFaces(), static_cast<int>(p));
+            patchIndex->SetValue(written++, static_cast<int>(p));
         }
     }
     surface->SetPoints(points);
@@ -157,7 +159,30 @@ vtkSmartPointer<vtkPolyData> boundaryToVtk(const PolyMesh& mesh)
     surface->GetCellData()->AddArray(patchIndex);
     surface->GetFieldData()->AddArray(names);
     surface->GetFieldData()->AddArray(types);
+    // The faces left out still say which way a 2D mesh is thin (the figures look along it).
+    for (const Patch& patch : mesh.patches()) {
+        if (patch.type != PatchType::Empty || patch.size == 0) continue;
+        const Vec3 normal = mesh.faceAreas()[patch.start].normalized();
+        vtkNew<vtkDoubleArray> thickness;
+        thickness->SetName("thicknessDirection");
+        thickness->SetNumberOfComponents(3);
+        thickness->InsertNextTuple3(normal.x(), normal.y(), normal.z());
+        surface->GetFieldData()->AddArray(thickness);
+        break;
+    }
     return surface;
+}
+
+LabelList boundaryFacesToVtk(const PolyMesh& mesh)
+{
+    LabelList kept;
+    for (const Patch& patch : mesh.patches()) {
+        if (patch.type == PatchType::Empty) continue;
+        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
+            kept.push_back(f - mesh.nInternalFaces());
+        }
+    }
+    return kept;
 }
 
 }  // namespace keelson::results

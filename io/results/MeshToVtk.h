@@ -23,8 +23,18 @@ std::optional<std::array<Label, 8>> hexahedronPoints(const PolyMesh& mesh, Label
 
 vtkSmartPointer<vtkUnstructuredGrid> cellsToVtk(const PolyMesh& mesh);
 
-// Cell data "patch" (int, index into mesh.patches()); field data "patchNames" and
-// "patchTypes" (strings, one per patch, types as toString(PatchType)).
+// The faces of every patch but the empty ones, in mesh order. Cell data "patch" (int, index
+// into mesh.patches()); field data "patchNames" and "patchTypes" (strings, one per patch,
+// the empty ones too, types as toString(PatchType)). Empty patches are the front and back
+// planes of a one-cell-thick 2D mesh: they take no part in the discretisation, are never
+// drawn (render/PatchColours), and held all but 832 of the 73,408 boundary faces of the
+// 36,288-cell dam break, whose boundary file took longer to write than its cells'. A mesh
+// with an empty patch also gets field data "thicknessDirection" (3 components), the unit
+// normal of its first face: the direction a 2D mesh is one cell thick.
 vtkSmartPointer<vtkPolyData> boundaryToVtk(const PolyMesh& mesh);
+
+// The boundary faces boundaryToVtk keeps, in its order, as indices among the boundary
+// faces (face − nInternalFaces()).
+LabelList boundaryFacesToVtk(const PolyMesh& mesh);
 
 }  // namespace keelson::results

@@ -10,7 +10,8 @@
 //     fields/<case>.pvd                    collection of the cell fields (ParaView opens it)
 //     fields/<case>_<NNNNNN>.vtu           cells + cell fields of write number NNNNNN
 //     fields/<case>.boundary.pvd           collection of the boundary patches
-//     fields/<case>.boundary_<NNNNNN>.vtp  boundary faces + "patch" index + face fields
+//     fields/<case>.boundary_<NNNNNN>.vtp  boundary faces but the empty patches' + "patch"
+//                                          index + face fields
 //     figures/<name>.png                   figures
 //
 // Cell field names (VTU cell data): "alpha" (water volume fraction, also read as

@@ -32,16 +32,22 @@ void checkField(const std::string& name, std::size_t size, std::size_t expected,
     }
 }
 
+// Fields of `expected` values each, as cell data: all of them, or (with `rows`) the values
+// rows[0], rows[1], ... in that order.
 void addFields(vtkDataSet* data, const FieldSet& fields, std::size_t expected, const char* where,
-               const std::filesystem::path& file)
+               const std::filesystem::path& file, const LabelList* rows = nullptr)
 {
+    const std::size_t count = rows ? rows->size() : expected;
+    const auto row = [&](std::size_t i) {
+        return rows ? static_cast<std::size_t>((*rows)[i]) : i;
+    };
     for (const auto& [name, values] : fields.scalars) {
         checkField(name, values ? values->size() : 0, expected, where, file);
         vtkNew<vtkDoubleArray> array;
         array->SetName(name.c_str());
-        array->SetNumberOfValues(static_cast<vtkIdType>(expected));
-        for (std::size_t i = 0; i < expected; ++i) {
-            array->SetValue(static_cast<vtkIdType>(i), (*values)[i]);
+        array->SetNumberOfValues(static_cast<vtkIdType>(count));
+        for (std::size_t i = 0; i < count; ++i) {
+            array->SetValue(static_cast<vtkIdType>(i), (*values)[row(i)]);
         }
         data->GetCellData()->AddArray(array);
     }
@@ -50,9 +56,9 @@ void addFields(vtkDataSet* data, const FieldSet& fields, std::size_t expected, c
         vtkNew<vtkDoubleArray> array;
         array->SetName(name.c_str());
         array->SetNumberOfComponents(3);
-        array->SetNumberOfTuples(static_cast<vtkIdType>(expected));
-        for (std::size_t i = 0; i < expected; ++i) {
-            const Vec3& v = (*values)[i];
+        array->SetNumberOfTuples(static_cast<vtkIdType>(count));
+        for (std::size_t i = 0; i < count; ++i) {
+            const Vec3& v = (*values)[row(i)];
             array->SetTuple3(static_cast<vtkIdType>(i), v.x(), v.y(), v.z());
         }
         data->GetCellData()->AddArray(array);
@@ -108,9 +114,10 @@ void writeBoundaryVtp(const PolyMesh& mesh, const FieldSet& boundaryFaceFields,
                       const SnapshotInfo& info, const std::filesystem::path& file)
 {
     vtkSmartPointer<vtkPolyData> boundary = boundaryToVtk(mesh);
+    const LabelList kept = boundaryFacesToVtk(mesh);
     addFields(boundary, boundaryFaceFields,
               static_cast<std::size_t>(mesh.nFaces() - mesh.nInternalFaces()), "boundary face",
-              file);
+              file, &kept);
     addSnapshotInfo(boundary, info);
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputData(boundary);

@@ -1,6 +1,7 @@
 #pragma once
 // Writes a PolyMesh with cell fields to a VTK XML unstructured grid (.vtu), and its boundary
-// patches with face fields to a VTK XML polydata file (.vtp). Both are binary, appended and
+// patches but the empty ones (MeshToVtk.h) with face fields to a VTK XML polydata file
+// (.vtp). Both are binary, appended and
 // zlib-compressed (vtkXMLUnstructuredGridWriter / vtkXMLPolyDataWriter), readable by
 // ParaView and by ResultsReader.
 //
@@ -21,7 +22,8 @@
 namespace keelson::results {
 
 // Named fields; the lists must outlive the call. Cell fields have nCells() values, face
-// fields nFaces() - nInternalFaces() values (boundary faces in mesh order).
+// fields nFaces() - nInternalFaces() values (boundary faces in mesh order; the values on
+// empty patches are not written).
 struct FieldSet {
     std::vector<std::pair<std::string, const ScalarList*>> scalars;
     std::vector<std::pair<std::string, const VectorList*>> vectors;

@@ -8,20 +8,27 @@
 #include <Eigen/Geometry>
 
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
 #include <vtkMatrix4x4.h>
 #include <vtkMassProperties.h>
 #include <vtkNew.h>
 #include <vtkTriangleFilter.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
+#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include "io/render/Scene.h"
 #include "io/render/SceneLayers.h"
+#include "io/results/MeshToVtk.h"
 #include "io/results/ResultsReader.h"
+#include "tests/image/HexBlockMesh.h"
 #include "tests/image/SyntheticResults.h"
 
 namespace keelson::render {
@@ -204,6 +211,50 @@ TEST(RenderScene, EveryCameraPresetFitsTheDomainIntoTheRegionLeftForData)
     vtkNew<vtkCamera> bow;
     placeCamera(bow, CameraPreset::Bow, frame, bounds, 1.6, region);
     EXPECT_NEAR(bow->GetDirectionOfProjection()[0], -1.0, 1e-12);
+}
+
+TEST(RenderScene, TheThicknessOfA2DMeshIsKnownWithoutItsEmptyFaces)
+{
+    testing::HexBlock block;
+    block.cells = {4, 3, 1};
+    block.sides[4] = {"frontAndBack", PatchType::Empty};
+    block.sides[5] = {"frontAndBack", PatchType::Empty};
+    const PolyMesh mesh = testing::buildHexBlock(block);
+    // Written now: no empty faces, the direction in the field data.
+    vtkSmartPointer<vtkPolyData> boundary = results::boundaryToVtk(mesh);
+    const std::optional<Vec3> now = layers::thicknessDirection(boundary);
+    ASSERT_TRUE(now.has_value());
+    EXPECT_NEAR(std::abs(now->z()), 1.0, 1e-12);
+    // A 3D mesh has none.
+    testing::HexBlock solid;
+    solid.cells = {2, 2, 2};
+    EXPECT_FALSE(layers::thicknessDirection(results::boundaryToVtk(testing::buildHexBlock(solid))));
+
+    // Written by an earlier version: the empty faces themselves, no field data.
+    vtkNew<vtkPoints> points;
+    for (const auto& [x, y] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}}) {
+        points->InsertNextPoint(x, y, 0.5);
+    }
+    vtkNew<vtkCellArray> quads;
+    const vtkIdType quad[4] = {0, 1, 2, 3};
+    quads->InsertNextCell(4, quad);
+    vtkNew<vtkIntArray> patch;
+    patch->SetName("patch");
+    patch->InsertNextValue(0);
+    vtkNew<vtkStringArray> names, types;
+    names->SetName("patchNames");
+    names->InsertNextValue("frontAndBack");
+    types->SetName("patchTypes");
+    types->InsertNextValue("empty");
+    vtkNew<vtkPolyData> older;
+    older->SetPoints(points);
+    older->SetPolys(quads);
+    older->GetCellData()->AddArray(patch);
+    older->GetFieldData()->AddArray(names);
+    older->GetFieldData()->AddArray(types);
+    const std::optional<Vec3> before = layers::thicknessDirection(older);
+    ASSERT_TRUE(before.has_value());
+    EXPECT_NEAR(std::abs(before->z()), 1.0, 1e-12);
 }
 
 TEST(RenderScene, TankWallsAreToldApartFromWallsInsideTheDomain)

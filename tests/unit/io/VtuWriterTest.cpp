@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
@@ -143,7 +144,7 @@ TEST(VtuWriter, WrittenFieldsReadBackIdentically)
     EXPECT_EQ(Vec3(read->GetFieldData()->GetArray("gravity")->GetTuple3(0)), Vec3(0, -9.81, 0));
 }
 
-TEST(VtuWriter, BoundaryFacesKeepTheirPatchesAndValues)
+TEST(VtuWriter, BoundaryFacesKeepTheirPatchesAndValuesButEmptyPatchesAreLeftOut)
 {
     testing::HexBlock block;
     block.cells = {4, 3, 2};
@@ -162,13 +163,24 @@ TEST(VtuWriter, BoundaryFacesKeepTheirPatchesAndValues)
     reader->SetFileName(file.string().c_str());
     reader->Update();
     vtkPolyData* read = reader->GetOutput();
-    ASSERT_EQ(read->GetNumberOfCells(), nBoundary);
+    // The boundary faces of the inlet, the outlet and the walls, in mesh order: 3 x 2 on
+    // each end, 4 x 2 on each of the two walls; none of the 2 x 4 x 3 on frontAndBack.
+    std::vector<Label> kept;
+    for (Label f = 0; f < nBoundary; ++f) {
+        if (mesh.patches()[mesh.whichPatch(mesh.nInternalFaces() + f)].type != PatchType::Empty) {
+            kept.push_back(f);
+        }
+    }
+    ASSERT_EQ(kept.size(), 2u * 6u + 2u * 8u);
+    EXPECT_EQ(results::boundaryFacesToVtk(mesh), kept);
+    ASSERT_EQ(read->GetNumberOfCells(), static_cast<vtkIdType>(kept.size()));
     auto* names =
         vtkStringArray::SafeDownCast(read->GetFieldData()->GetAbstractArray("patchNames"));
     auto* types =
         vtkStringArray::SafeDownCast(read->GetFieldData()->GetAbstractArray("patchTypes"));
     ASSERT_NE(names, nullptr);
     ASSERT_NE(types, nullptr);
+    // Every patch is named, the empty one too (with no faces).
     ASSERT_EQ(names->GetNumberOfValues(), 4);
     EXPECT_EQ(names->GetValue(2), "walls");
     EXPECT_EQ(types->GetValue(3), "empty");
@@ -176,20 +188,23 @@ TEST(VtuWriter, BoundaryFacesKeepTheirPatchesAndValues)
     vtkDataArray* p = read->GetCellData()->GetArray("p");
     ASSERT_NE(patch, nullptr);
     ASSERT_NE(p, nullptr);
-    for (Label f = 0; f < nBoundary; ++f) {
-        EXPECT_EQ(patch->GetTuple1(f), mesh.whichPatch(mesh.nInternalFaces() + f)) << "face " << f;
-        EXPECT_EQ(p->GetTuple1(f), pressure[f]);
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+        const Label face = mesh.nInternalFaces() + kept[k];
+        const auto cell = static_cast<vtkIdType>(k);
+        EXPECT_EQ(patch->GetTuple1(cell), mesh.whichPatch(face)) << "face " << face;
+        EXPECT_EQ(p->GetTuple1(cell), pressure[kept[k]]);
         // The face keeps its points, in its order (outward normal).
-        const PolyMesh::Face& loop = mesh.faces()[mesh.nInternalFaces() + f];
-        vtkCell* face = read->GetCell(f);
-        ASSERT_EQ(face->GetNumberOfPoints(), static_cast<vtkIdType>(loop.size()));
+        const PolyMesh::Face& loop = mesh.faces()[face];
+        vtkCell* polygon = read->GetCell(cell);
+        ASSERT_EQ(polygon->GetNumberOfPoints(), static_cast<vtkIdType>(loop.size()));
         for (std::size_t i = 0; i < loop.size(); ++i) {
-            EXPECT_EQ(Vec3(face->GetPoints()->GetPoint(static_cast<vtkIdType>(i))),
+            EXPECT_EQ(Vec3(polygon->GetPoints()->GetPoint(static_cast<vtkIdType>(i))),
                       mesh.points()[loop[i]]);
         }
     }
-    // Only the points on the boundary are stored: all but the (4-1)(3-1)(2-1) inside.
-    EXPECT_EQ(read->GetNumberOfPoints(), mesh.nPoints() - 6);
+    // Only the points of the faces kept are stored: those on the four sides, 5 x 4 x 3
+    // points less the (5-2)(4-2)(3) away from them.
+    EXPECT_EQ(read->GetNumberOfPoints(), mesh.nPoints() - 3 * 2 * 3);
 }
 
 TEST(VtuWriter, FieldOfTheWrongSizeIsRefusedWithItsName)
