@@ -16,6 +16,11 @@
 # BENCH_PEER_RANKS=2 also runs interFoam on two MPI ranks (decomposePar, simple 2 x 1)
 # right after its serial run and prints its own speed-up: how much two cores of this
 # machine give the peer on the same case.
+# BENCH_ONE_THREAD_CPUS (default: none) pins the one-thread run of pair k to the k-th of
+# these CPUs in turn (e.g. "0 1"), and the report adds each CPU's one-thread times and the
+# speed-ups against the faster CPU's median: an unpinned one-thread run lands on whichever
+# CPU the scheduler picks, and on this machine one is at times 1.2-1.4x slower than the
+# other for the solver's memory-bound loops.
 # Before each pair of Keelson runs, keelson-cpu-speeds (BENCH_CPU_SPEEDS, default: the one
 # in the build that keelson-batch comes from, if built) times each CPU alone and prints how
 # much slower the slowest is, on a chain of arithmetic and on sweeps of lists that live in
@@ -29,6 +34,7 @@ work=${1:-$(mktemp -d "${TMPDIR:-/tmp}/keelson-dambreak-bench.XXXXXX")}
 factor=${BENCH_FACTOR:-4}
 end=${BENCH_END_TIME:-0.2}
 repeats=${BENCH_REPEATS:-1}
+read -r -a one_thread_cpus <<<"${BENCH_ONE_THREAD_CPUS:-}"
 peer_ranks=${BENCH_PEER_RANKS:-1}
 # The tutorial's write interval, written by both codes.
 write=0.05
@@ -61,9 +67,16 @@ for ((k = 1; k <= repeats; k++)); do
     fi
     for threads in 1 2; do
         name=keelson$threads-$k
-        timed "$name" "$work/keelson" env OMP_NUM_THREADS=$threads "$batch" run damBreak.json \
-            --threads "$threads" --results "$work/keelson/results$threads-$k"
-        keelson_runs+=(--keelson "Keelson,$threads,$work/keelson/results$threads-$k,$work/keelson/time.$name")
+        label=Keelson
+        pin=()
+        if [[ "$threads" == 1 && ${#one_thread_cpus[@]} -gt 0 ]]; then
+            cpu=${one_thread_cpus[$(((k - 1) % ${#one_thread_cpus[@]}))]}
+            label=Keelson@$cpu
+            pin=(taskset -c "$cpu")
+        fi
+        timed "$name" "$work/keelson" env OMP_NUM_THREADS=$threads "${pin[@]}" "$batch" \
+            run damBreak.json --threads "$threads" --results "$work/keelson/results$threads-$k"
+        keelson_runs+=(--keelson "$label,$threads,$work/keelson/results$threads-$k,$work/keelson/time.$name")
     done
 done
 

@@ -219,6 +219,30 @@ def report(args):
                   'run just before' % (r[0], r[1], speedup, single[0]))
     if len(speedups) > 1:
         print('median of the %d pairs: %.2fx' % (len(speedups), statistics.median(speedups)))
+    # One-thread runs pinned to CPUs (labels Keelson@<cpu>): a CPU of a virtual machine can
+    # be slower than another for minutes, and an unpinned run lands on either. Each CPU's
+    # median one-thread time, and every run on more threads against the fastest of them:
+    # the figure a one-thread run on the best CPU of the machine sets.
+    pinned = {}
+    for r in runs[1:]:
+        if r[1] == 1 and '@' in r[0]:
+            pinned.setdefault(r[0].split('@', 1)[1], []).append(r)
+    if pinned:
+        def steps_per_second(r):
+            return r[3] / r[2]['wall']
+        median_rate = {cpu: statistics.median([steps_per_second(r) for r in rs])
+                       for cpu, rs in pinned.items()}
+        for cpu, rs in sorted(pinned.items()):
+            print('1 thread pinned to CPU %s: %d runs, %s s' %
+                  (cpu, len(rs), ' / '.join('%.1f' % r[2]['wall'] for r in rs)))
+        best_cpu = max(median_rate, key=median_rate.get)
+        against_best = [steps_per_second(r) / median_rate[best_cpu]
+                        for r in runs[1:] if r[1] > 1]
+        if against_best:
+            print('runs on more threads against the median one-thread run on the faster CPU '
+                  '(CPU %s): %s, median %.2fx' %
+                  (best_cpu, ' / '.join('%.2fx' % x for x in against_best),
+                   statistics.median(against_best)))
 
 
 def peer_scaling(args):
