@@ -10,7 +10,7 @@
 // - sweeps of a = b + s c over three lists of 3.5 MB together, the size of the pressure
 //   matrix and its vectors on the 36,288-cell dam break: work that lives in the caches.
 //   On the project's virtual machine the two CPUs ran the chain equally fast while CPU 0
-//   took 1.3-1.4x as long as CPU 1 for these sweeps (and for a whole one-thread dam break
+//   took 1.3-1.5x as long as CPU 1 for such sweeps (and for a whole one-thread dam break
 //   run, 21-26 s against 18-20 s pinned; tests/benchmarks/README.md, session 13): the
 //   chain alone does not see a host core whose caches are shared.
 // It prints every round, then per CPU the best and the median over the rounds, and the
