@@ -12,7 +12,7 @@
 //   On the project's virtual machine the two CPUs ran the chain equally fast while CPU 0
 //   took 1.3-1.5x as long as CPU 1 for such sweeps (and for a whole one-thread dam break
 //   run, 21-26 s against 18-20 s pinned; tests/benchmarks/README.md, session 13): the
-//   chain alone does not see a host core whose caches are shared.
+//   chain alone does not see it.
 // It prints every round, then per CPU the best and the median over the rounds, and the
 // slowest CPU's median against the fastest's. For the sweeps also the most that all CPUs
 // together can do against the fastest alone, Σ_k t_fastest alone / t_k at once: a loop
