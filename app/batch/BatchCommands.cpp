@@ -192,6 +192,8 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
     run->simulation().addCallback("progress", Schedule::everyStep(),
                                   [&](const Simulation&, const StepReport& r) { progress.update(r); });
     const auto started = std::chrono::steady_clock::now();
+    const long long regionsBefore = ThreadBalance::ofThisThread().regions();
+    const double regionSecondsBefore = ThreadBalance::ofThisThread().regionSeconds();
     bool completed = false;
     try {
         completed = run->simulation().run(&stop);
@@ -232,10 +234,12 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
                       balance.idleSecondsAtSites(), balance.busySecondsAtSites());
         done << idle << ")";
     }
-    // The rest of the wall time is the main thread's work alone (solver/core/ThreadBalance.h).
+    // The stepping's parallel regions (solver/core/ParallelLoops.h): the rest of its wall
+    // time is the main thread's work alone and the writing of the fields.
     char regions[128];
     std::snprintf(regions, sizeof regions, "; %lld parallel regions, %.2f s in them",
-                  balance.regions(), balance.regionSeconds());
+                  balance.regions() - regionsBefore,
+                  balance.regionSeconds() - regionSecondsBefore);
     done << regions;
     logLine(done.str());
     // For finding the loops that scale badly (tests/benchmarks/README.md): each loop

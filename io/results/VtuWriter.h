@@ -1,9 +1,8 @@
 #pragma once
 // Writes a PolyMesh with cell fields to a VTK XML unstructured grid (.vtu), and its boundary
 // patches but the empty ones (MeshToVtk.h) with face fields to a VTK XML polydata file
-// (.vtp). Both are binary, appended and
-// zlib-compressed (vtkXMLUnstructuredGridWriter / vtkXMLPolyDataWriter), readable by
-// ParaView and by ResultsReader.
+// (.vtp). Both are binary, appended and zlib-compressed (vtkXMLUnstructuredGridWriter /
+// vtkXMLPolyDataWriter), readable by ParaView and by ResultsReader.
 //
 // Besides the fields, each file carries field data "TimeValue" (the time, which ParaView
 // shows) and "gravity" (3 components, m/s^2), which the figures use for elevation.

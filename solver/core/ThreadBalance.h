@@ -198,8 +198,9 @@ public:
     std::vector<SiteTimes> siteTimes() const;
 
     // The regions started from this balance's thread and the wall seconds from before
-    // each one's start to after its end (parallelRegion): the rest of a run's wall time
-    // is its thread's work alone, which no second thread shortens.
+    // each one's start to after its end (parallelRegion), since the thread began: what
+    // lies between them is that thread's work alone (and whatever starts threads of its
+    // own, such as the field writers), which no second thread of these loops shortens.
     void noteRegion(Scalar wallSeconds)
     {
         ++regions_;
