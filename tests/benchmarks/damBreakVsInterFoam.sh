@@ -19,7 +19,7 @@
 # BENCH_ONE_THREAD_CPUS (default: none) pins the one-thread run of pair k to the k-th of
 # these CPUs in turn (e.g. "0 1"), and the report adds each CPU's one-thread times and the
 # speed-ups against the faster CPU's median: an unpinned one-thread run lands on whichever
-# CPU the scheduler picks, and on this machine one is at times 1.2-1.4x slower than the
+# CPU the scheduler picks, and on this machine one is at times 1.1-1.4x slower than the
 # other for the solver's memory-bound loops.
 # Before each pair of Keelson runs, keelson-cpu-speeds (BENCH_CPU_SPEEDS, default: the one
 # in the build that keelson-batch comes from, if built) times each CPU alone and prints how

@@ -221,7 +221,7 @@ def report(args):
         print('median of the %d pairs: %.2fx' % (len(speedups), statistics.median(speedups)))
     # One-thread runs pinned to CPUs (labels Keelson@<cpu>): a CPU of a virtual machine can
     # be slower than another for minutes, and an unpinned run lands on either. Each CPU's
-    # median one-thread time, and every run on more threads against the fastest of them:
+    # one-thread times, and every run on more threads against the fastest CPU's median:
     # the figure a one-thread run on the best CPU of the machine sets.
     pinned = {}
     for r in runs[1:]:
