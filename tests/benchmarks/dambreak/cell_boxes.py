@@ -39,8 +39,11 @@ def read_cell_boxes(poly_mesh_dir):
         xyz = [points[i] for i in ids]
         lo = tuple(min(p[k] for p in xyz) for k in range(3))
         hi = tuple(max(p[k] for p in xyz) for k in range(3))
-        # A box has 8 points, each at a corner of its bounds (1e-9 of the cell size).
-        tol = 1e-9 * max(h - l for l, h in zip(lo, hi))
+        # A box has 8 points, each at a corner of its bounds, to a millionth of the cell's
+        # size: blockMesh writes points to 10 digits, and on the tutorial refined x8 one
+        # edge of a cell 7.5e-4 m wide ended at x = 0.3077496587 and 0.3077496588 m (a
+        # billionth of the size refused it). A cell that is not a box is off by far more.
+        tol = 1e-6 * max(h - l for l, h in zip(lo, hi))
         corner = all(all(abs(p[k] - lo[k]) <= tol or abs(p[k] - hi[k]) <= tol
                          for k in range(3)) for p in xyz)
         if len(ids) != 8 or not corner:
