@@ -54,15 +54,14 @@ void InletOutletCondition<T>::update(const PolyMesh&, const Patch& patch,
 }
 
 template <class T>
-void EmptyCondition<T>::update(const PolyMesh&, const Patch& patch, const std::vector<T>&,
+void EmptyCondition<T>::update(const PolyMesh&, const Patch&, const std::vector<T>&,
                                const BoundaryContext&, BoundaryCoefficients<T>& coeffs)
 {
-    // The face value mirrors the cell (for output); operators skip empty patches.
-    resize(patch, coeffs);
-    parallelFor(patch.size, [&](Label i) {
-        coeffs.internal[i] = oneValue<T>();
-        coeffs.boundary[i] = zeroValue<T>();
-    });
+    // No coefficients: the operators skip empty patches and the field's boundary values
+    // there mirror the cells (VolField). An empty patch is half the faces of a 2D mesh:
+    // a = 1, b = 0 on each took 5.8 MB of the 36,288-cell dam break's 92 MB heap.
+    coeffs.internal = {};
+    coeffs.boundary = {};
 }
 
 Tensor3 wedgeSideRotation(const Vec3& faceNormal)

@@ -87,6 +87,7 @@ public:
         emptyPatchSet_.at(patch) = 0;
     }
     BoundaryCondition<T>* condition(Label patch) const { return conditions_.at(patch).get(); }
+    // The boundary coefficients of a patch's faces (none on an empty patch).
     const BoundaryCoefficients<T>& coefficients(Label patch) const
     {
         return coefficients_.at(patch);
@@ -104,19 +105,22 @@ public:
                                        patches[p].name + "'");
             }
             auto& coeffs = coefficients_[p];
-            if (conditions_[p]->isEmpty()) {
+            const bool empty = conditions_[p]->isEmpty();
+            if (empty) {
                 if (emptyPatchSet_[p]) continue;
                 emptyPatchSet_[p] = 1;
             }
             conditions_[p]->update(*mesh_, patches[p], internal_, context, coeffs);
             // Over an empty patch (half the faces of a 2D mesh) this loop is long enough
-            // to share out.
+            // to share out. Its faces have no coefficients and mirror the cell.
             const Label start = patches[p].start;
             const Label nInternal = mesh_->nInternalFaces();
             parallelFor(patches[p].size, [&](Label i) {
                 const Label face = start + i;
                 boundaryValues_[face - nInternal] =
-                    multiply(coeffs.internal[i], internal_[owner[face]]) + coeffs.boundary[i];
+                    empty ? internal_[owner[face]]
+                          : multiply(coeffs.internal[i], internal_[owner[face]]) +
+                                coeffs.boundary[i];
             });
         }
     }

@@ -166,10 +166,13 @@ ScalarList explicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart
         for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
             const Patch& patch = mesh.patches()[pi];
             const auto& coeffs = alpha.coefficients(static_cast<Label>(pi));
+            // An empty patch has no coefficients: its faces mirror the cell.
+            const bool empty = patch.type == PatchType::Empty;
             parallelFor(patch.size, [&](Label i) {
                 const Label f = patch.start + i;
                 const Scalar alphaBoundaryStart =
-                    coeffs.internal[i] * alphaStart[own[f]] + coeffs.boundary[i];
+                    empty ? alphaStart[own[f]]
+                          : coeffs.internal[i] * alphaStart[own[f]] + coeffs.boundary[i];
                 lowFlux[f] = phi[f] * alphaBoundaryStart;
                 antidiffusive[f] = high[f] - lowFlux[f];
             });

@@ -57,12 +57,15 @@ TEST(VolField, AConditionSetAnewIsAppliedAtTheNextCorrection)
     field.correctBoundaryConditions();
     EXPECT_EQ(field.boundaryValue(empty.start), 5.0);
     EXPECT_EQ(field.coefficients(emptyPatch).boundary.front(), 5.0);
-    // Back to empty: its coefficients (a = 1, b = 0) replace the fixed value's once more.
+    // Back to empty: the fixed value's coefficients are dropped (an empty patch keeps none)
+    // and the faces mirror the cells once more.
     field.setCondition(emptyPatch, std::make_unique<EmptyCondition<Scalar>>());
     field.correctBoundaryConditions();
-    EXPECT_EQ(field.coefficients(emptyPatch).internal.front(), 1.0);
-    EXPECT_EQ(field.coefficients(emptyPatch).boundary.front(), 0.0);
-    EXPECT_EQ(field.boundaryValue(empty.start), field[mesh.owner()[empty.start]]);
+    EXPECT_TRUE(field.coefficients(emptyPatch).internal.empty());
+    EXPECT_TRUE(field.coefficients(emptyPatch).boundary.empty());
+    for (Label f = empty.start; f < empty.start + empty.size; ++f) {
+        EXPECT_EQ(field.boundaryValue(f), field[mesh.owner()[f]]) << "face " << f;
+    }
 }
 
 }  // namespace
