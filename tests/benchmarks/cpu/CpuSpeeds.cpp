@@ -131,8 +131,8 @@ int main(int argc, char** argv)
     for (int c = 0; c < CPU_SETSIZE; ++c) {
         if (CPU_ISSET(c, &allowed)) cpus.push_back(c);
     }
-    // About 0.3 s each on a 2 GHz core: the chain 4 cycles a step, a sweep of the lists
-    // (3 x 145,152 doubles, 3.5 MB) about 60 us.
+    // About 0.25-0.3 s each here: the chain 4 cycles a step, a sweep of the lists
+    // (3 x 145,152 doubles, 3.5 MB) about 50 us.
     const long steps = 150'000'000;
     const std::size_t listLength = 145'152;
     const int sweeps = 5000;
@@ -185,14 +185,14 @@ int main(int argc, char** argv)
                         *std::min_element(kind.alone[k].begin(), kind.alone[k].end()), m,
                         *std::min_element(kind.together[k].begin(), kind.together[k].end()), mt);
         }
-        double bound = 0;
-        for (double mt : medianTogether) bound += fastest / mt;
         char line[160];
         std::snprintf(line, sizeof line, "%s%s alone %.2fx, all at once %.2fx",
                       summary.empty() ? "" : "; ", kind.name, slowest / fastest,
                       slowestTogether / fastestTogether);
         summary += line;
         if (kind.name == std::string("lists")) {
+            double bound = 0;
+            for (double mt : medianTogether) bound += fastest / mt;
             std::snprintf(line, sizeof line,
                           "; all CPUs at most %.2fx the fastest alone on the lists", bound);
             summary += line;
