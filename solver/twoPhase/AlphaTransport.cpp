@@ -166,8 +166,9 @@ ScalarList explicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart
         for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
             const Patch& patch = mesh.patches()[pi];
             const auto& coeffs = alpha.coefficients(static_cast<Label>(pi));
-            // An empty patch has no coefficients: its faces mirror the cell.
-            const bool empty = patch.type == PatchType::Empty;
+            // An empty condition keeps no coefficients: its faces mirror the cell.
+            const BoundaryCondition<Scalar>* condition = alpha.condition(static_cast<Label>(pi));
+            const bool empty = condition != nullptr && condition->isEmpty();
             parallelFor(patch.size, [&](Label i) {
                 const Label f = patch.start + i;
                 const Scalar alphaBoundaryStart =
