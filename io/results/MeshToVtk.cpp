@@ -35,7 +35,7 @@ vtkSmartPointer<vtkPoints> toVtkPoints(const PolyMesh& mesh)
 
 std::optional<std::array<Label, 8>> hexahedronPoints(const PolyMesh& mesh, Label cell)
 {
-    const LabelList& faces = mesh.cellFaces()[cell];
+    const auto faces = mesh.cellFaces()[cell];
     if (faces.size() != 6) return std::nullopt;
     for (Label f : faces) {
         if (mesh.faces()[f].size() != 4) return std::nullopt;
@@ -94,7 +94,7 @@ vtkSmartPointer<vtkUnstructuredGrid> cellsToVtk(const PolyMesh& mesh)
         }
         // VTK_POLYHEDRON: the cell's distinct points, then each face as
         // (n, p_1 ... p_n) with its normal pointing out of the cell.
-        const LabelList& faces = mesh.cellFaces()[c];
+        const auto faces = mesh.cellFaces()[c];
         cellPoints.clear();
         faceStream.clear();
         for (Label f : faces) {

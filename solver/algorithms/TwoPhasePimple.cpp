@@ -28,8 +28,8 @@ Scalar faceNormalGradient(const PolyMesh& mesh, const ScalarList& cells, const S
 void snGrad(const PolyMesh& mesh, const ScalarList& cells, const ScalarList& boundary,
             ScalarList& g)
 {
-    g.resize(mesh.nFaces());
-    parallelForFaces(mesh.nInternalFaces(), mesh.nFaces(),
+    g.resize(mesh.nFacesWithValues());
+    parallelForFaces(mesh.nInternalFaces(), mesh.nFacesWithValues(),
                      [&](Label f) { g[f] = faceNormalGradient(mesh, cells, boundary, f); });
 }
 
@@ -55,16 +55,16 @@ TwoPhasePimple::TwoPhasePimple(const PolyMesh& mesh, TwoPhaseMixture mixture, Ve
 {
     updateGeometryTerms();
 
-    phi_.assign(mesh_.nFaces(), 0.0);
+    phi_.assign(mesh_.nFacesWithValues(), 0.0);
     updateVelocityBoundary();
     phi_ = faceFlux(U_);
     BoundaryContext alphaContext;
     alphaContext.faceFlux = &phi_;
     alpha_.correctBoundaryConditions(alphaContext);
     updateMixture();
-    rhoPhi_.resize(mesh_.nFaces());
+    rhoPhi_.resize(mesh_.nFacesWithValues());
     const ScalarList rhoFaces = interpolateCells(mesh_, rho_);
-    for (Label f = 0; f < mesh_.nFaces(); ++f) rhoPhi_[f] = rhoFaces[f] * phi_[f];
+    for (Label f = 0; f < mesh_.nFacesWithValues(); ++f) rhoPhi_[f] = rhoFaces[f] * phi_[f];
     updatePressureBoundary();
     p_.resize(mesh_.nCells());
     for (Label c = 0; c < mesh_.nCells(); ++c) p_[c] = pRgh_[c] + rho_[c] * gh_[c];
@@ -82,8 +82,8 @@ void TwoPhasePimple::updateGeometryTerms()
     gh_.resize(mesh_.nCells());
     parallelFor(mesh_.nCells(),
                 [&](Label c) { gh_[c] = gravity_.dot(mesh_.cellCentres()[c] - x0); });
-    ghf_.resize(mesh_.nFaces());
-    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(),
+    ghf_.resize(mesh_.nFacesWithValues());
+    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFacesWithValues(),
                      [&](Label f) { ghf_[f] = gravity_.dot(mesh_.faceCentres()[f] - x0); });
 }
 
@@ -124,7 +124,7 @@ void TwoPhasePimple::moveMesh(Scalar deltaT, int outerCorrector)
         volumesOldOld_ =
             stepsTaken_ > 0 && !volumesOld_.empty() ? volumesOld_ : mesh_.cellVolumes();
         volumesOld_ = mesh_.cellVolumes();
-        sweptThisStep_.assign(mesh_.nFaces(), 0.0);
+        sweptThisStep_.assign(mesh_.nFacesWithValues(), 0.0);
     }
     const VectorList areasBefore = mesh_.faceAreas();
     const ScalarList swept = meshMover_(deltaT, outerCorrector);
@@ -137,21 +137,21 @@ void TwoPhasePimple::moveMesh(Scalar deltaT, int outerCorrector)
     }
     // Moves within a step add up: each is exact for its increment, so their sum is the
     // volume swept from the start of the step to the latest position.
-    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(),
+    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFacesWithValues(),
                      [&](Label f) { sweptThisStep_[f] += swept[f]; });
     // Space conservation: Σ φ_mesh Δt over a cell's faces equals the change of its volume
     // as the time scheme differentiates it. α (always Euler) and the walls use the swept
     // volume over the step; the backward momentum derivative needs
     // c V − c0 V⁰ + c00 V⁰⁰ = c (V − V⁰) − c00 (V⁰ − V⁰⁰), so its convecting flux carries
     // the difference of the two mesh fluxes.
-    meshFlux_.resize(mesh_.nFaces());
-    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(),
+    meshFlux_.resize(mesh_.nFacesWithValues());
+    parallelForFaces(mesh_.nInternalFaces(), mesh_.nFacesWithValues(),
                      [&](Label f) { meshFlux_[f] = sweptThisStep_[f] / deltaT; });
     backwardMeshFluxCorrection_.clear();
     if (backward && sweptOld_.size() == sweptThisStep_.size()) {
         const auto coeffs = backwardCoefficients(deltaT, deltaTOld_);
-        backwardMeshFluxCorrection_.resize(mesh_.nFaces());
-        parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) {
+        backwardMeshFluxCorrection_.resize(mesh_.nFacesWithValues());
+        parallelForFaces(mesh_.nInternalFaces(), mesh_.nFacesWithValues(), [&](Label f) {
             backwardMeshFluxCorrection_[f] =
                 ((coeffs.c - 1.0) * sweptThisStep_[f] - coeffs.c00 * sweptOld_[f]) / deltaT;
         });
@@ -162,7 +162,7 @@ void TwoPhasePimple::moveMesh(Scalar deltaT, int outerCorrector)
     const auto& S = mesh_.faceAreas();
     auto turnWithFaces = [&](ScalarList& flux, const VectorList& cells) {
         const VectorList faces = interpolateCells(mesh_, cells);
-        parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) {
+        parallelForFaces(mesh_.nInternalFaces(), mesh_.nFacesWithValues(), [&](Label f) {
             const Vec3& uf = f < mesh_.nInternalFaces() ? faces[f] : U_.boundaryValue(f);
             flux[f] += uf.dot(S[f] - areasBefore[f]);
         });
@@ -200,10 +200,10 @@ void TwoPhasePimple::solveHydrostaticPressure()
 {
     const auto& magS = mesh_.faceAreaMagnitudes();
     const std::vector<char> emptyFace = emptyFaceMask(mesh_);
-    const ScalarList unit(mesh_.nFaces(), 1.0);
+    const ScalarList unit(mesh_.nFacesWithValues(), 1.0);
     const ScalarList snGradRho = densityGradientNormal();
-    ScalarList buoyancyFlux(mesh_.nFaces(), 0.0);
-    for (Label f = 0; f < mesh_.nFaces(); ++f) {
+    ScalarList buoyancyFlux(mesh_.nFacesWithValues(), 0.0);
+    for (Label f = 0; f < mesh_.nFacesWithValues(); ++f) {
         if (!emptyFace[f]) buoyancyFlux[f] = -ghf_[f] * snGradRho[f] * magS[f];
     }
     for (std::size_t pi = 0; pi < mesh_.patches().size(); ++pi) {
@@ -322,7 +322,7 @@ void TwoPhasePimple::updateMomentumSource()
 ScalarList TwoPhasePimple::surfaceTensionFlux() const
 {
     // CSF, reference eq. (5): f_σ = σκ∇α with κ = −∇·n̂, on faces σ κ_f snGrad(α).
-    ScalarList force(mesh_.nFaces(), 0.0);
+    ScalarList force(mesh_.nFacesWithValues(), 0.0);
     const Scalar sigma = mixture_.surfaceTension();
     if (sigma == 0) return force;
     const ScalarList nHatFlux = interfaceNormalFlux(alpha_);
@@ -332,7 +332,7 @@ ScalarList TwoPhasePimple::surfaceTensionFlux() const
     // interpolateCells and snGrad would give them.
     const auto& own = mesh_.owner();
     const Label nInternal = mesh_.nInternalFaces();
-    parallelForFaces(nInternal, mesh_.nFaces(), [&](Label f) {
+    parallelForFaces(nInternal, mesh_.nFacesWithValues(), [&](Label f) {
         const Scalar kappaFace = f < nInternal ? linearFaceValue(mesh_, kappa, f) : kappa[own[f]];
         force[f] = sigma * kappaFace *
                    faceNormalGradient(mesh_, alpha_.internal(), alpha_.boundaryValues(), f);
@@ -363,8 +363,8 @@ FvVectorMatrix& TwoPhasePimple::assembleMomentum(Scalar deltaT)
     } else {
         const ScalarList rhoFaces = interpolateCells(mesh_, rho_);
         const Label nInternal = mesh_.nInternalFaces();
-        ScalarList rhoPhiRelative(mesh_.nFaces());
-        parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) {
+        ScalarList rhoPhiRelative(mesh_.nFacesWithValues());
+        parallelForFaces(mesh_.nInternalFaces(), mesh_.nFacesWithValues(), [&](Label f) {
             const Scalar rhoFace = f < nInternal ? rhoFaces[f] : rhoBoundary_[f - nInternal];
             rhoPhiRelative[f] = rhoPhi_[f] - rhoFace * backwardMeshFluxCorrection_[f];
         });
@@ -375,19 +375,19 @@ FvVectorMatrix& TwoPhasePimple::assembleMomentum(Scalar deltaT)
     ScalarList muFaces = interpolateCells(mesh_, mu_);
     const ScalarList muBoundary = mixture_.dynamicViscosity(alpha_.boundaryValues());
     const Label nInternal = mesh_.nInternalFaces();
-    parallelFor(mesh_.nFaces() - nInternal,
+    parallelFor(mesh_.nFacesWithValues() - nInternal,
                 [&](Label b) { muFaces[nInternal + b] = muBoundary[b]; });
     addNegativeLaplacian(UEqn, muFaces, settings_.laplacianCorrected && nonOrthogonal_);
     // μ_f (∇U_f · S − ⅔ tr(∇U_f) S) on each face, ∇U_f formed where it is used rather than
     // kept in a list of face tensors (10 MB on the 36,288-cell dam break).
     const auto& S = mesh_.faceAreas();
     const auto& own = mesh_.owner();
-    VectorList faceStress(mesh_.nFaces());
+    VectorList faceStress(mesh_.nFacesWithValues());
     const auto setStress = [&](Label f, const Tensor3& g) {
         faceStress[f] = muFaces[f] * (g * S[f] - (2.0 / 3.0) * g.trace() * S[f]);
     };
     const std::vector<char> emptyFace = emptyFaceMask(mesh_);
-    parallelForFaces(nInternal, mesh_.nFaces(), [&](Label f) {
+    parallelForFaces(nInternal, mesh_.nFacesWithValues(), [&](Label f) {
         if (emptyFace[f]) return;
         setStress(f, f < nInternal ? linearFaceValue(mesh_, gradU, f) : gradU[own[f]]);
     });
@@ -437,7 +437,7 @@ void TwoPhasePimple::correctPressure(FvVectorMatrix& UEqn, Scalar deltaT, bool f
     const std::vector<char> emptyFace = emptyFaceMask(mesh_);
     const Vec3& dirs = mesh_.solutionDirections();
 
-    const Label nCells = mesh_.nCells(), nFaces = mesh_.nFaces();
+    const Label nCells = mesh_.nCells(), nFaces = mesh_.nFacesWithValues();
     ScalarList rAU = UEqn.A();
     parallelFor(nCells, [&](Label c) { rAU[c] = 1.0 / rAU[c]; });
     ScalarList& rAUf = pressureLists_.rAUf;
@@ -630,7 +630,7 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
         updateMixture();
         const Scalar rho1 = mixture_.fluid1().density;
         const Scalar rho2 = mixture_.fluid2().density;
-        parallelForFaces(mesh_.nInternalFaces(), mesh_.nFaces(), [&](Label f) {
+        parallelForFaces(mesh_.nInternalFaces(), mesh_.nFacesWithValues(), [&](Label f) {
             rhoPhi_[f] = alphaPhi[f] * (rho1 - rho2) + phiRelative[f] * rho2;
         });
         checkFinite("alpha transport");
@@ -652,8 +652,8 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
                 for (Label f = 0; f < mesh_.nInternalFaces(); ++f) snGradP[f] += k[f].dot(gradP[f]);
             }
             const std::vector<char> emptyFace = emptyFaceMask(mesh_);
-            ScalarList forceFlux(mesh_.nFaces(), 0.0);
-            for (Label f = 0; f < mesh_.nFaces(); ++f) {
+            ScalarList forceFlux(mesh_.nFacesWithValues(), 0.0);
+            for (Label f = 0; f < mesh_.nFacesWithValues(); ++f) {
                 if (emptyFace[f]) continue;
                 forceFlux[f] =
                     (stf[f] - ghf_[f] * snGradRho[f] - snGradP[f]) * mesh_.faceAreaMagnitudes()[f];

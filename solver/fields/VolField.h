@@ -1,13 +1,16 @@
 #pragma once
 // A cell-centred field with its boundary values: the internal values (one per cell),
 // one boundary condition per patch, and the boundary-face values and coefficients those
-// conditions produce (indexed by face − nInternalFaces).
+// conditions produce (indexed by face − nInternalFaces, for the faces up to
+// PolyMesh::nFacesWithValues()).
 //
-// Empty patches take no part in the discretisation: their values are the owners' at the
-// first correctBoundaryConditions() after the condition was set, and are not kept up to
-// date (a 2D mesh has half its faces there: not mirroring them at every correction made a
-// dam-break run on one thread 3 % and 13 % faster in two alternating comparisons).
-// boundaryValuesForOutput() fills them from the cells.
+// Empty patches take no part in the discretisation. Those that end the face list (the
+// front and back of most 2D meshes, half their faces) keep no values at all; one between
+// other patches keeps its owners' values from the first correctBoundaryConditions() after
+// the condition was set, not kept up to date (mirroring them at every correction cost a
+// dam-break run on one thread 3 % and 13 % in two alternating comparisons).
+// boundaryValuesForOutput() gives every boundary face a value, those of empty patches
+// from the cells.
 
 #include <stdexcept>
 #include <string>
@@ -26,7 +29,7 @@ public:
         : name_(std::move(name)),
           mesh_(&mesh),
           internal_(mesh.nCells(), initial),
-          boundaryValues_(mesh.nFaces() - mesh.nInternalFaces(), initial),
+          boundaryValues_(mesh.nBoundaryFacesWithValues(), initial),
           conditions_(mesh.patches().size()),
           coefficients_(mesh.patches().size()),
           emptyPatchSet_(mesh.patches().size(), 0)
@@ -57,19 +60,21 @@ public:
     T& operator[](Label cell) { return internal_[cell]; }
     const T& operator[](Label cell) const { return internal_[cell]; }
 
-    // Value on boundary face `face` (a global face index ≥ nInternalFaces).
+    // Value on boundary face `face` (a global face index from nInternalFaces to
+    // nFacesWithValues).
     const T& boundaryValue(Label face) const
     {
         return boundaryValues_[face - mesh_->nInternalFaces()];
     }
     const std::vector<T>& boundaryValues() const { return boundaryValues_; }
 
-    // The boundary values with those of empty patches set to their owners' present values,
-    // for writing and display.
+    // A value on every boundary face (nFaces − nInternalFaces), those of empty patches
+    // their owners' present values, for writing and display.
     std::vector<T> boundaryValuesForOutput() const
     {
-        std::vector<T> values = boundaryValues_;
         const Label nInternal = mesh_->nInternalFaces();
+        std::vector<T> values = boundaryValues_;
+        values.resize(static_cast<std::size_t>(mesh_->nFaces() - nInternal));
         for (std::size_t p = 0; p < conditions_.size(); ++p) {
             if (!conditions_[p] || !conditions_[p]->isEmpty()) continue;
             const Patch& patch = mesh_->patches()[p];
@@ -81,8 +86,16 @@ public:
         return values;
     }
 
+    // Throws std::invalid_argument for a condition other than empty on an empty patch that
+    // keeps no values (PolyMesh::holdsNoValues).
     void setCondition(Label patch, BoundaryConditionPtr<T> condition)
     {
+        const Patch& meshPatch = mesh_->patches().at(patch);
+        if (condition && !condition->isEmpty() && mesh_->holdsNoValues(meshPatch) &&
+            meshPatch.size > 0) {
+            throw std::invalid_argument("field '" + name_ + "': patch '" + meshPatch.name +
+                                        "' is empty and takes only the empty condition");
+        }
         conditions_.at(patch) = std::move(condition);
         emptyPatchSet_.at(patch) = 0;
     }
@@ -111,6 +124,7 @@ public:
                 emptyPatchSet_[p] = 1;
             }
             conditions_[p]->update(*mesh_, patches[p], internal_, context, coeffs);
+            if (mesh_->holdsNoValues(patches[p])) continue;
             // Over an empty patch (half the faces of a 2D mesh) this loop is long enough
             // to share out. Its faces have no coefficients and mirror the cell.
             const Label start = patches[p].start;

@@ -34,9 +34,9 @@ std::vector<T> interpolateCells(const PolyMesh& mesh, const std::vector<T>& cell
 template <class T>
 void interpolateCells(const PolyMesh& mesh, const std::vector<T>& cells, std::vector<T>& faces)
 {
-    faces.resize(mesh.nFaces());
+    faces.resize(mesh.nFacesWithValues());
     const auto& own = mesh.owner();
-    const Label nInternal = mesh.nInternalFaces(), nFaces = mesh.nFaces();
+    const Label nInternal = mesh.nInternalFaces(), nFaces = mesh.nFacesWithValues();
     parallelForFaces(nInternal, nFaces, [&](Label f) {
         faces[f] = f < nInternal ? linearFaceValue(mesh, cells, f) : cells[own[f]];
     });
@@ -60,9 +60,9 @@ template void interpolateCells(const PolyMesh&, const std::vector<Vec3>&, std::v
 
 ScalarList faceFlux(const PolyMesh& mesh, const VectorList& faceValues)
 {
-    ScalarList flux(mesh.nFaces());
+    ScalarList flux(mesh.nFacesWithValues());
     const auto& S = mesh.faceAreas();
-    const Label nFaces = mesh.nFaces();
+    const Label nFaces = mesh.nFacesWithValues();
     parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) { flux[f] = faceValues[f].dot(S[f]); });
     return flux;
 }

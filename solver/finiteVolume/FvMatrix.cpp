@@ -48,8 +48,8 @@ FvMatrix<T>::FvMatrix(VolField<T>& field)
       upper_(field.mesh().nInternalFaces(), 0.0),
       lower_(field.mesh().nInternalFaces(), 0.0),
       source_(field.mesh().nCells(), zeroValue<T>()),
-      internalCoeffs_(field.mesh().nFaces() - field.mesh().nInternalFaces(), zeroValue<T>()),
-      boundaryCoeffs_(field.mesh().nFaces() - field.mesh().nInternalFaces(), zeroValue<T>())
+      internalCoeffs_(field.mesh().nBoundaryFacesWithValues(), zeroValue<T>()),
+      boundaryCoeffs_(field.mesh().nBoundaryFacesWithValues(), zeroValue<T>())
 {
     // Zeroed by one thread: zeroing the 5 MB of a vector matrix on two threads took longer
     // than on one (278 us against 168 us a matrix, dam break, 36,288 cells).

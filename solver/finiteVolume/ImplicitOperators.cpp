@@ -267,7 +267,7 @@ void addNegativeLaplacian(FvMatrix<T>& m, const ScalarList& gammaFace,
             m.source()[own[f]] += correction[f];
             m.source()[nei[f]] -= correction[f];
         }
-        for (Label f = nInternal; f < mesh.nFaces(); ++f) m.source()[own[f]] += correction[f];
+        for (Label f = nInternal; f < mesh.nFacesWithValues(); ++f) m.source()[own[f]] += correction[f];
     }
 }
 
@@ -283,7 +283,7 @@ void laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
                    LaplacianCorrectionScheme correctionScheme, ScalarList& flux)
 {
     const PolyMesh& mesh = field.mesh();
-    flux.resize(mesh.nFaces());
+    flux.resize(mesh.nFacesWithValues());
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
     const auto& magS = mesh.faceAreaMagnitudes();
@@ -293,6 +293,7 @@ void laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
         flux[f] = gammaFace[f] * magS[f] * delta[f] * (x[nei[f]] - x[own[f]]);
     });
     for (const Patch& p : mesh.patches()) {
+        if (mesh.holdsNoValues(p)) continue;
         parallelFor(p.size, [&](Label i) {
             const Label f = p.start + i;
             flux[f] = p.type == PatchType::Empty
@@ -302,7 +303,7 @@ void laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
     }
     if (correctionScheme != LaplacianCorrectionScheme::Uncorrected) {
         const ScalarList correction = laplacianCorrectionFlux(field, gammaFace, correctionScheme);
-        parallelForFaces(mesh.nInternalFaces(), mesh.nFaces(), [&](Label f) { flux[f] += correction[f]; });
+        parallelForFaces(mesh.nInternalFaces(), mesh.nFacesWithValues(), [&](Label f) { flux[f] += correction[f]; });
     }
 }
 

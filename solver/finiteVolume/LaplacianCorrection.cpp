@@ -62,19 +62,22 @@ LaplacianCorrectionScheme laplacianCorrectionSchemeFromString(const std::string&
                                 "' (valid: uncorrected, cellGradient, corrected)");
 }
 
+Vec3 skewnessVector(const PolyMesh& mesh, Label f)
+{
+    const auto& C = mesh.cellCentres();
+    const Vec3& cP = C[mesh.owner()[f]];
+    const Vec3 d = C[mesh.neighbour()[f]] - cP;
+    const Vec3& S = mesh.faceAreas()[f];
+    const Scalar dS = d.dot(S);
+    if (!(std::abs(dS) > 0)) return Vec3::Zero();
+    const Vec3 intersection = cP + d * (S.dot(mesh.faceCentres()[f] - cP) / dS);
+    return mesh.faceCentres()[f] - intersection;
+}
+
 VectorList skewnessVectors(const PolyMesh& mesh)
 {
     VectorList s(mesh.nFaces(), Vec3::Zero());
-    const auto& C = mesh.cellCentres();
-    parallelFor(mesh.nInternalFaces(), [&](Label f) {
-        const Vec3& cP = C[mesh.owner()[f]];
-        const Vec3 d = C[mesh.neighbour()[f]] - cP;
-        const Vec3& S = mesh.faceAreas()[f];
-        const Scalar dS = d.dot(S);
-        if (!(std::abs(dS) > 0)) return;
-        const Vec3 intersection = cP + d * (S.dot(mesh.faceCentres()[f] - cP) / dS);
-        s[f] = mesh.faceCentres()[f] - intersection;
-    });
+    parallelFor(mesh.nInternalFaces(), [&](Label f) { s[f] = skewnessVector(mesh, f); });
     return s;
 }
 
@@ -89,27 +92,30 @@ std::vector<T> laplacianCorrectionFlux(const VolField<T>& field, const ScalarLis
     const auto& magS = mesh.faceAreaMagnitudes();
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
-    std::vector<T> flux(mesh.nFaces(), zeroOf(T{}));
+    std::vector<T> flux(mesh.nFacesWithValues(), zeroOf(T{}));
     if (scheme == LaplacianCorrectionScheme::Uncorrected) return flux;
     const bool pointTangential = scheme == LaplacianCorrectionScheme::SkewCorrected;
-    const VectorList skew =
-        pointTangential ? skewnessVectors(mesh) : VectorList(mesh.nFaces(), Vec3::Zero());
+    // The skewness vector of a face is formed where it is used (a list of them took 24
+    // bytes a face); the cell-gradient form does without it.
+    const auto skewness = [&](Label f) -> Vec3 {
+        return pointTangential ? skewnessVector(mesh, f) : Vec3::Zero();
+    };
 
-    std::vector<char> nonOrthogonal(mesh.nFaces(), 0);
-    std::vector<char> skewed(mesh.nFaces(), 0);
+    std::vector<char> nonOrthogonal(mesh.nFacesWithValues(), 0);
+    std::vector<char> skewed(mesh.nFacesWithValues(), 0);
     std::vector<char> pointMask(mesh.nPoints(), 0);
     bool anyNonOrthogonal = false;
     bool anyCorrection = false;
     for (Label f = 0; f < nInternal; ++f) {
         nonOrthogonal[f] = k[f].norm() > roundOff;
-        skewed[f] = delta[f] * skew[f].norm() > roundOff;
+        skewed[f] = delta[f] * skewness(f).norm() > roundOff;
         if (nonOrthogonal[f]) {
             for (Label p : mesh.faces()[f]) pointMask[p] = 1;
         }
         anyNonOrthogonal = anyNonOrthogonal || nonOrthogonal[f];
         anyCorrection = anyCorrection || nonOrthogonal[f] || skewed[f];
     }
-    std::vector<char> fixedBoundary(mesh.nFaces(), 0);
+    std::vector<char> fixedBoundary(mesh.nFacesWithValues(), 0);
     for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
         const Patch& patch = mesh.patches()[pi];
         const auto* condition = field.condition(static_cast<Label>(pi));
@@ -127,7 +133,7 @@ std::vector<T> laplacianCorrectionFlux(const VolField<T>& field, const ScalarLis
     parallelFor(nInternal, [&](Label f) {
         T correction = zeroOf(T{});
         if (skewed[f])
-            correction += delta[f] * project(skew[f], (grad[nei[f]] - grad[own[f]]).eval());
+            correction += delta[f] * project(skewness(f), (grad[nei[f]] - grad[own[f]]).eval());
         if (nonOrthogonal[f] && !pointTangential) {
             const Scalar w = mesh.weights()[f];
             correction += project(k[f], (w * grad[own[f]] + (1.0 - w) * grad[nei[f]]).eval());
@@ -144,7 +150,7 @@ std::vector<T> laplacianCorrectionFlux(const VolField<T>& field, const ScalarLis
         }
         flux[f] = gammaFace[f] * magS[f] * correction;
     });
-    for (Label f = nInternal; f < mesh.nFaces(); ++f) {
+    for (Label f = nInternal; f < mesh.nFacesWithValues(); ++f) {
         if (fixedBoundary[f]) flux[f] = gammaFace[f] * magS[f] * project(k[f], grad[own[f]]);
     }
     return flux;

@@ -38,8 +38,9 @@ enum class LaplacianCorrectionScheme {
 // "uncorrected", "cellGradient", "corrected"; throws std::invalid_argument otherwise.
 LaplacianCorrectionScheme laplacianCorrectionSchemeFromString(const std::string& name);
 
-// s_f = x_f − x_i on internal faces (zero on boundary faces and where C_P C_N is parallel
-// to the face).
+// s_f = x_f − x_i on internal face f (zero where C_P C_N is parallel to the face).
+Vec3 skewnessVector(const PolyMesh& mesh, Label f);
+// The same on every face (zero on boundary faces).
 VectorList skewnessVectors(const PolyMesh& mesh);
 
 // Explicit flux [Γ φ-units · m²/m] on every face (zero on faces that need none), to be

@@ -84,7 +84,7 @@ std::vector<T> interpolateToPoints(const VolField<T>& field, const std::vector<c
         const Vec3& x = mesh.points()[p];
         const Label* facesBegin = boundaryFaces.faces.data() + boundaryFaces.offsets[p];
         const Label* facesEnd = boundaryFaces.faces.data() + boundaryFaces.offsets[p + 1];
-        const LabelList& cells = pointCells[p];
+        const auto cells = pointCells[p];
         if (cells.empty()) return;
         // Offsets are scaled by the distance to the first cell so that the sums are O(1),
         // values taken relative to that cell's against cancellation.

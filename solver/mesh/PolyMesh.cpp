@@ -94,7 +94,14 @@ PolyMesh::PolyMesh(VectorList points, std::vector<Face> faces, LabelList owner, 
     for (Label c : owner_) nCells_ = std::max(nCells_, c + 1);
     for (Label c : neighbour_) nCells_ = std::max(nCells_, c + 1);
     checkTopology();
+    nFacesWithValues_ = nFaces();
+    for (auto p = patches_.rbegin(); p != patches_.rend(); ++p) {
+        if (p->size == 0) continue;
+        if (p->type != PatchType::Empty || p->start + p->size != nFacesWithValues_) break;
+        nFacesWithValues_ = p->start;
+    }
     buildCellFaceAddressing();
+    buildCellFaces();
     computeGeometry();
     computeSolutionDirections();
 }
@@ -180,7 +187,7 @@ void PolyMesh::computeGeometry()
         polygonGeometry(points_, faces_[f], faceCentres_[f], faceAreas_[f]);
         magFaceAreas_[f] = faceAreas_[f].norm();
     });
-    const std::vector<LabelList>& facesOfCell = cellFaces();
+    const LabelRows& facesOfCell = cellFaces_;
 
     // Cell centre estimate: mean of face centres; then pyramid decomposition about it.
     VectorList estimate(nCells_);
@@ -226,10 +233,12 @@ void PolyMesh::computeGeometry()
     // Kept: the two-phase step asks for it several times (continuity error, δ_N).
     totalVolume_ = std::accumulate(cellVolumes_.begin(), cellVolumes_.end(), 0.0);
 
-    weights_.resize(nF);
-    deltaCoeffs_.resize(nF);
-    correctionVectors_.resize(nF);
-    parallelForFaces(nInternalFaces(), nF, [&](Label f) {
+    // Weights on the internal faces only; the rest on the faces that hold values (the
+    // empty patches that end the face list take no part in the discretisation).
+    weights_.resize(nInternalFaces());
+    deltaCoeffs_.resize(nFacesWithValues_);
+    correctionVectors_.resize(nFacesWithValues_);
+    parallelForFaces(nInternalFaces(), nFacesWithValues_, [&](Label f) {
         const Scalar magS = magFaceAreas_[f];
         const Vec3 n = magS > 0 ? Vec3(faceAreas_[f] / magS) : Vec3::Zero();
         const Vec3& cP = cellCentres_[owner_[f]];
@@ -241,7 +250,6 @@ void PolyMesh::computeGeometry()
             weights_[f] = (dP + dN) != 0 ? dN / (dP + dN) : 0.5;
             d = cN - cP;
         } else {
-            weights_[f] = 1.0;
             d = faceCentres_[f] - cP;
         }
         // Over-relaxed decomposition: S = |S| (d / (d·n)) + |S| k. The floor on d·n
@@ -289,30 +297,44 @@ Label PolyMesh::whichPatch(Label face) const
     return -1;
 }
 
-const std::vector<LabelList>& PolyMesh::cellFaces() const
+void PolyMesh::buildCellFaces()
 {
-    if (cellFaces_.empty() && nCells_ > 0) {
-        cellFaces_.assign(nCells_, {});
-        for (Label f = 0; f < nFaces(); ++f) cellFaces_[owner_[f]].push_back(f);
-        for (Label f = 0; f < nInternalFaces(); ++f) cellFaces_[neighbour_[f]].push_back(f);
-    }
-    return cellFaces_;
+    LabelList& start = cellFaces_.start;
+    start.assign(static_cast<std::size_t>(nCells_) + 1, 0);
+    for (Label f = 0; f < nFaces(); ++f) ++start[owner_[f] + 1];
+    for (Label f = 0; f < nInternalFaces(); ++f) ++start[neighbour_[f] + 1];
+    for (Label c = 0; c < nCells_; ++c) start[c + 1] += start[c];
+    cellFaces_.entries.resize(start[nCells_]);
+    LabelList next(start.begin(), start.end() - 1);
+    for (Label f = 0; f < nFaces(); ++f) cellFaces_.entries[next[owner_[f]]++] = f;
+    for (Label f = 0; f < nInternalFaces(); ++f) cellFaces_.entries[next[neighbour_[f]]++] = f;
 }
 
-const std::vector<LabelList>& PolyMesh::pointCells() const
+const LabelRows& PolyMesh::pointCells() const
 {
     if (pointCells_.empty() && nPoints() > 0) {
-        pointCells_.assign(nPoints(), {});
-        const auto& cf = cellFaces();
-        for (Label c = 0; c < nCells_; ++c) {
-            for (Label f : cf[c]) {
-                for (Label p : faces_[f]) pointCells_[p].push_back(c);
+        // Two passes over the cells, each finding a cell's points once: the first counts
+        // the cells of each point, the second fills them in, ascending as the cells are.
+        LabelList cellPoints;
+        const auto forEachCellPoint = [&](auto&& visit) {
+            for (Label c = 0; c < nCells_; ++c) {
+                cellPoints.clear();
+                for (Label f : cellFaces_[c]) {
+                    cellPoints.insert(cellPoints.end(), faces_[f].begin(), faces_[f].end());
+                }
+                std::sort(cellPoints.begin(), cellPoints.end());
+                cellPoints.erase(std::unique(cellPoints.begin(), cellPoints.end()),
+                                 cellPoints.end());
+                for (Label p : cellPoints) visit(p, c);
             }
-        }
-        for (auto& cells : pointCells_) {
-            std::sort(cells.begin(), cells.end());
-            cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-        }
+        };
+        LabelList& start = pointCells_.start;
+        start.assign(static_cast<std::size_t>(nPoints()) + 1, 0);
+        forEachCellPoint([&](Label p, Label) { ++start[p + 1]; });
+        for (Label p = 0; p < nPoints(); ++p) start[p + 1] += start[p];
+        pointCells_.entries.resize(start[nPoints()]);
+        LabelList next(start.begin(), start.end() - 1);
+        forEachCellPoint([&](Label p, Label c) { pointCells_.entries[next[p]++] = c; });
     }
     return pointCells_;
 }

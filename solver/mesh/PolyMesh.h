@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "solver/core/Types.h"
+#include "solver/mesh/LabelRows.h"
 
 namespace keelson {
 
@@ -59,6 +60,15 @@ public:
     Label nPoints() const { return static_cast<Label>(points_.size()); }
     Label nFaces() const { return static_cast<Label>(faces_.size()); }
     Label nInternalFaces() const { return static_cast<Label>(neighbour_.size()); }
+    // The faces that lists of face values hold: the internal faces and the boundary faces
+    // before the empty patches that end the face list (on a 2D mesh from blockMesh, its
+    // defaultFaces, half of all faces). Empty patches take no part in the discretisation,
+    // so face fluxes, boundary values and matrix coefficients keep nothing for them; an
+    // empty patch between others keeps its values (mirrored cells, zero fluxes).
+    Label nFacesWithValues() const { return nFacesWithValues_; }
+    Label nBoundaryFacesWithValues() const { return nFacesWithValues_ - nInternalFaces(); }
+    // True when the patch's faces are beyond nFacesWithValues() (lists hold none of them).
+    bool holdsNoValues(const Patch& patch) const { return patch.start >= nFacesWithValues_; }
     Label nCells() const { return nCells_; }
     const VectorList& points() const { return points_; }
     const std::vector<Face>& faces() const { return faces_; }
@@ -70,10 +80,11 @@ public:
     // Index of the patch that holds boundary face `face`.
     Label whichPatch(Label face) const;
 
-    // Faces of each cell (lazily built).
-    const std::vector<LabelList>& cellFaces() const;
-    // Cells around each point (lazily built).
-    const std::vector<LabelList>& pointCells() const;
+    // Faces of each cell, those it owns then those it neighbours, each ascending (built
+    // with the topology).
+    const LabelRows& cellFaces() const { return cellFaces_; }
+    // Cells around each point, ascending (lazily built).
+    const LabelRows& pointCells() const;
     // Faces of each cell for gathers (built with the topology, so safe to share between
     // threads).
     const CellFaceAddressing& cellFaceAddressing() const { return cellFaceAddressing_; }
@@ -84,10 +95,12 @@ public:
     const ScalarList& faceAreaMagnitudes() const { return magFaceAreas_; }
     const VectorList& cellCentres() const { return cellCentres_; }
     const ScalarList& cellVolumes() const { return cellVolumes_; }
-    // Linear interpolation weight of the owner for internal faces (w; 1-w for neighbour).
+    // Linear interpolation weight of the owner on each internal face (w; 1-w for the
+    // neighbour).
     const ScalarList& weights() const { return weights_; }
     // 1 / (d · n) for internal faces, d = C_N - C_P (orthogonal part of the Laplacian);
-    // for boundary faces 1 / (d · n) with d from the owner centre to the face centre.
+    // for boundary faces 1 / (d · n) with d from the owner centre to the face centre. On
+    // the faces up to nFacesWithValues(), as are the correction vectors.
     const ScalarList& deltaCoeffs() const { return deltaCoeffs_; }
     // Non-orthogonal correction vectors k = n - d / (d · n) per face (zero on an
     // orthogonal mesh), used by the over-relaxed Laplacian correction.
@@ -108,6 +121,7 @@ public:
 private:
     void checkTopology() const;
     void buildCellFaceAddressing();
+    void buildCellFaces();
     void computeGeometry();
     void computeSolutionDirections();
 
@@ -117,6 +131,7 @@ private:
     LabelList neighbour_;
     std::vector<Patch> patches_;
     Label nCells_ = 0;
+    Label nFacesWithValues_ = 0;
 
     VectorList faceCentres_;
     VectorList faceAreas_;
@@ -131,8 +146,8 @@ private:
     Vec3 solutionDirections_ = Vec3::Ones();
 
     CellFaceAddressing cellFaceAddressing_;
-    mutable std::vector<LabelList> cellFaces_;
-    mutable std::vector<LabelList> pointCells_;
+    LabelRows cellFaces_;
+    mutable LabelRows pointCells_;
 };
 
 // Area vector and centre of a polygon (triangle fan about the point average; the

@@ -86,7 +86,7 @@ MeshMotionQuality assessMotionQuality(const PolyMesh& mesh, const VectorList& po
     });
     // Each cell gathers over its faces in the order of cellFaces() (those it owns, then
     // those it neighbours), on all threads, with the same result for any number of them.
-    const std::vector<LabelList>& facesOfCell = mesh.cellFaces();
+    const LabelRows& facesOfCell = mesh.cellFaces();
     VectorList cellCentres(nCells);
     parallelFor(nCells, [&](Label c) {
         Vec3 sum = Vec3::Zero();

@@ -28,7 +28,7 @@ ScalarList interfaceNormalFlux(const VolScalarField& alpha, const VectorList& gr
     // δ_N keeps n̂ finite where α is uniform; scaled with the mean cell size as is usual.
     const Scalar meanVolume = mesh.totalVolume() / mesh.nCells();
     const Scalar deltaN = 1e-8 / std::cbrt(meanVolume);
-    ScalarList nHatFlux(mesh.nFaces());
+    ScalarList nHatFlux(mesh.nFacesWithValues());
     const auto setFlux = [&](Label f, const Vec3& faceGradient) {
         nHatFlux[f] = faceGradient.dot(S[f]) / (faceGradient.norm() + deltaN);
     };
@@ -42,6 +42,7 @@ ScalarList interfaceNormalFlux(const VolScalarField& alpha, const VectorList& gr
     // interFoam's (a/dx = 40).
     const auto& deltaCoeffs = mesh.deltaCoeffs();
     for (const Patch& patch : mesh.patches()) {
+        if (mesh.holdsNoValues(patch)) continue;
         const bool empty = patch.type == PatchType::Empty;
         parallelFor(patch.size, [&](Label i) {
             const Label f = patch.start + i;
@@ -84,8 +85,8 @@ ScalarList implicitUpwindPredictor(VolScalarField& alpha, const ScalarList& alph
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
     const auto& a = alpha.internal();
-    ScalarList flux(mesh.nFaces(), 0.0);
-    const Label nInternal = mesh.nInternalFaces(), nFaces = mesh.nFaces();
+    ScalarList flux(mesh.nFacesWithValues(), 0.0);
+    const Label nInternal = mesh.nInternalFaces(), nFaces = mesh.nFacesWithValues();
     parallelForFaces(nInternal, nFaces, [&](Label f) {
         flux[f] = f < nInternal ? phi[f] * (phi[f] >= 0 ? a[own[f]] : a[nei[f]])
                                 : phi[f] * alpha.boundaryValue(f);
@@ -101,7 +102,7 @@ ScalarList highOrderFlux(const VolScalarField& alpha, const ScalarList& phi,
 {
     const PolyMesh& mesh = alpha.mesh();
     const Label nInternal = mesh.nInternalFaces();
-    const Label nFaces = mesh.nFaces();
+    const Label nFaces = mesh.nFacesWithValues();
     const auto& magS = mesh.faceAreaMagnitudes();
     const VectorList grad = gradient(alpha);
     const ScalarList nHatFlux = interfaceNormalFlux(alpha, grad);
@@ -148,7 +149,7 @@ ScalarList explicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart
 {
     const PolyMesh& mesh = alpha.mesh();
     const Label nInternal = mesh.nInternalFaces();
-    const Label nFaces = mesh.nFaces();
+    const Label nFaces = mesh.nFacesWithValues();
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
 
@@ -165,6 +166,7 @@ ScalarList explicitMulesStep(VolScalarField& alpha, const ScalarList& alphaStart
         });
         for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
             const Patch& patch = mesh.patches()[pi];
+            if (mesh.holdsNoValues(patch)) continue;
             const auto& coeffs = alpha.coefficients(static_cast<Label>(pi));
             // An empty condition keeps no coefficients: its faces mirror the cell.
             const BoundaryCondition<Scalar>* condition = alpha.condition(static_cast<Label>(pi));
@@ -205,7 +207,7 @@ ScalarList semiImplicitMulesStep(VolScalarField& alpha, const ScalarList& alphaS
                                  const ScalarList* oldVolumes, LinearSolverWorkspace* workspace)
 {
     const PolyMesh& mesh = alpha.mesh();
-    const Label nFaces = mesh.nFaces();
+    const Label nFaces = mesh.nFacesWithValues();
     ScalarList alphaFlux =
         implicitUpwindPredictor(alpha, alphaStart, phi, dt, settings, oldVolumes, workspace);
     const ScalarList noFlux(nFaces, 0.0);
@@ -253,7 +255,7 @@ ScalarList advanceAlpha(VolScalarField& alpha, const ScalarList& alphaOld, const
             "(with semiImplicit MULES for large Courant numbers)");
     }
     const Scalar dt = deltaT / nSub;
-    ScalarList total(alpha.mesh().nFaces(), 0.0);
+    ScalarList total(alpha.mesh().nFacesWithValues(), 0.0);
     ScalarList start = alphaOld;
     for (int s = 0; s < nSub; ++s) {
         const ScalarList flux = mulesStep(alpha, start, phi, dt, settings, nullptr, workspace);

@@ -38,7 +38,7 @@ ScalarList mulesLimiter(const PolyMesh& mesh, const ScalarList& psiOld, const Sc
                         int iterations, const ScalarList* oldVolumes)
 {
     const Label nC = mesh.nCells();
-    const Label nFaces = mesh.nFaces();
+    const Label nFaces = mesh.nFacesWithValues();
     const Label nInternal = mesh.nInternalFaces();
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();

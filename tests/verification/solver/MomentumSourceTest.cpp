@@ -86,7 +86,9 @@ TEST(MomentumSource, ForceOfABandIsTakenByThePressureJump)
         return -f * std::clamp(bandEnd - x, 0.0, bandEnd - bandStart);
     };
     double fluxDeviation = 0, pressureDeviation = 0, velocityDeviation = 0;
-    for (Label face = 0; face < mesh.nFaces(); ++face) {
+    // The flux holds the faces up to the empty front and back, which have none.
+    ASSERT_EQ(static_cast<Label>(model.phi().size()), mesh.nFacesWithValues());
+    for (Label face = 0; face < mesh.nFacesWithValues(); ++face) {
         fluxDeviation = std::max(fluxDeviation,
                                  std::abs(model.phi()[face] - u0.dot(mesh.faceAreas()[face])));
     }
