@@ -603,13 +603,16 @@ StepDiagnostics TwoPhasePimple::advance(Scalar deltaT)
     StepDiagnostics diagnostics;
     // Shift time levels.
     // The old level becomes the old-old one by a swap; the copies are shared out among
-    // the threads (one thread copying 4 MB a step was a visible serial part).
-    if (stepsTaken_ > 0) {
-        std::swap(rhoOldOld_, rhoOld_);
-        std::swap(UOldOld_, UOld_);
-    } else {
-        assignInParallel(rhoOldOld_, rho_);
-        assignInParallel(UOldOld_, U_.internal());
+    // the threads (one thread copying 4 MB a step was a visible serial part). Only the
+    // backward scheme reads the old-old level: Euler keeps none (32 bytes a cell).
+    if (settings_.ddtScheme == "backward") {
+        if (stepsTaken_ > 0) {
+            std::swap(rhoOldOld_, rhoOld_);
+            std::swap(UOldOld_, UOld_);
+        } else {
+            assignInParallel(rhoOldOld_, rho_);
+            assignInParallel(UOldOld_, U_.internal());
+        }
     }
     assignInParallel(alphaOld_, alpha_.internal());
     assignInParallel(rhoOld_, rho_);
