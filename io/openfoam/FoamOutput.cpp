@@ -121,10 +121,11 @@ void appendVectorList(std::string& out, const VectorList& list, FoamFormat forma
     out += ")\n";
 }
 
-void appendFaceList(std::string& out, const std::vector<PolyMesh::Face>& faces)
+void appendFaceList(std::string& out, const LabelRows& faces)
 {
-    beginList(out, faces.size(), FoamFormat::Ascii);
-    for (const PolyMesh::Face& face : faces) {
+    beginList(out, static_cast<std::size_t>(faces.size()), FoamFormat::Ascii);
+    for (Label f = 0; f < faces.size(); ++f) {
+        const PolyMesh::FaceRef face = faces[f];
         appendLabel(out, static_cast<Label>(face.size()));
         out += '(';
         for (std::size_t i = 0; i < face.size(); ++i) {
@@ -136,18 +137,12 @@ void appendFaceList(std::string& out, const std::vector<PolyMesh::Face>& faces)
     out += ")\n";
 }
 
-void appendFaceCompactList(std::string& out, const std::vector<PolyMesh::Face>& faces,
-                           FoamFormat format)
+void appendFaceCompactList(std::string& out, const LabelRows& faces, FoamFormat format)
 {
-    LabelList offsets(faces.size() + 1, 0);
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-        offsets[f + 1] = offsets[f] + static_cast<Label>(faces[f].size());
-    }
-    LabelList labels;
-    labels.reserve(static_cast<std::size_t>(offsets.back()));
-    for (const PolyMesh::Face& face : faces) labels.insert(labels.end(), face.begin(), face.end());
-    appendLabelList(out, offsets, format);
-    appendLabelList(out, labels, format);
+    // OpenFOAM's compact face list is the offsets and the point labels: the rows as kept.
+    const LabelList noOffsets{0};
+    appendLabelList(out, faces.start.empty() ? noOffsets : faces.start, format);
+    appendLabelList(out, faces.entries, format);
 }
 
 }  // namespace keelson::openfoam

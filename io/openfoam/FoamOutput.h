@@ -31,9 +31,9 @@ void appendScalar(std::string& out, Scalar value);
 void appendLabel(std::string& out, Label value);
 
 // ASCII faceList: N ( k(a b c ...) ... ), as OpenFOAM writes faces in ASCII.
-void appendFaceList(std::string& out, const std::vector<PolyMesh::Face>& faces);
+void appendFaceList(std::string& out, const LabelRows& faces);
 // faceCompactList: N+1 offsets, then the flat point labels (OpenFOAM's binary faces).
-void appendFaceCompactList(std::string& out, const std::vector<PolyMesh::Face>& faces,
+void appendFaceCompactList(std::string& out, const LabelRows& faces,
                            FoamFormat format);
 
 }  // namespace keelson::openfoam

@@ -44,7 +44,7 @@ std::optional<std::array<Label, 8>> hexahedronPoints(const PolyMesh& mesh, Label
     // face backwards to get the inward normal VTK wants for points 0-3.
     const Label baseFace = faces[0];
     std::array<Label, 4> base{};
-    const PolyMesh::Face& baseLoop = mesh.faces()[baseFace];
+    const PolyMesh::FaceRef baseLoop = mesh.faces()[baseFace];
     const bool owned = mesh.owner()[baseFace] == cell;
     for (int i = 0; i < 4; ++i) base[i] = owned ? baseLoop[3 - i] : baseLoop[i];
 
@@ -59,7 +59,7 @@ std::optional<std::array<Label, 8>> hexahedronPoints(const PolyMesh& mesh, Label
         Label above = -1;
         for (Label f : faces) {
             if (f == baseFace) continue;
-            const PolyMesh::Face& loop = mesh.faces()[f];
+            const PolyMesh::FaceRef loop = mesh.faces()[f];
             for (int k = 0; k < 4; ++k) {
                 if (loop[k] != base[i]) continue;
                 for (Label candidate : {loop[(k + 1) % 4], loop[(k + 3) % 4]}) {
@@ -98,7 +98,7 @@ vtkSmartPointer<vtkUnstructuredGrid> cellsToVtk(const PolyMesh& mesh)
         cellPoints.clear();
         faceStream.clear();
         for (Label f : faces) {
-            const PolyMesh::Face& loop = mesh.faces()[f];
+            const PolyMesh::FaceRef loop = mesh.faces()[f];
             faceStream.push_back(static_cast<vtkIdType>(loop.size()));
             if (mesh.owner()[f] == c) {
                 faceStream.insert(faceStream.end(), loop.begin(), loop.end());
@@ -140,7 +140,7 @@ vtkSmartPointer<vtkPolyData> boundaryToVtk(const PolyMesh& mesh)
         types->InsertNextValue(toString(patch.type));
         if (patch.type == PatchType::Empty) continue;
         for (Label f = patch.start; f < patch.start + patch.size; ++f) {
-            const PolyMesh::Face& loop = mesh.faces()[f];
+            const PolyMesh::FaceRef loop = mesh.faces()[f];
             ids.clear();
             for (Label point : loop) {
                 vtkIdType& local = localPoint[static_cast<std::size_t>(point)];

@@ -100,7 +100,8 @@ PolyMesh revolveToWedge(const PolyMesh& meridian, const WedgeSettings& s)
     // An axis point of the upper layer merges into its partner of the lower layer: the
     // other end of its edge across the thickness.
     LabelList partner(nPoints, -1);
-    for (const PolyMesh::Face& face : meridian.faces()) {
+    for (Label f = 0; f < meridian.nFaces(); ++f) {
+        const PolyMesh::FaceRef face = meridian.faces()[f];
         for (std::size_t k = 0; k < face.size(); ++k) {
             const Label a = face[k], b = face[(k + 1) % face.size()];
             if (onAxis[a] && onAxis[b] && upperLayer[a] != upperLayer[b]) {
@@ -129,7 +130,7 @@ PolyMesh revolveToWedge(const PolyMesh& meridian, const WedgeSettings& s)
 
     // Faces with the merged points, consecutive repeats removed; fewer than 3 left means
     // the face lay on the axis.
-    const auto mapFace = [&](const PolyMesh::Face& face) {
+    const auto mapFace = [&](PolyMesh::FaceRef face) {
         PolyMesh::Face mapped;
         for (Label p : face) {
             const Label q = newLabel[p];

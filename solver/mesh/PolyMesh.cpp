@@ -40,7 +40,7 @@ std::optional<PatchType> patchTypeFromString(const std::string& name)
     return std::nullopt;
 }
 
-void polygonGeometry(const VectorList& points, const PolyMesh::Face& face, Vec3& centre,
+void polygonGeometry(const VectorList& points, PolyMesh::FaceRef face, Vec3& centre,
                      Vec3& areaVector)
 {
     const std::size_t n = face.size();
@@ -82,7 +82,14 @@ void polygonGeometry(const VectorList& points, const PolyMesh::Face& face, Vec3&
     areaVector = sumArea;
 }
 
-PolyMesh::PolyMesh(VectorList points, std::vector<Face> faces, LabelList owner, LabelList neighbour,
+PolyMesh::PolyMesh(VectorList points, const std::vector<Face>& faces, LabelList owner,
+                   LabelList neighbour, std::vector<Patch> patches)
+    : PolyMesh(std::move(points), LabelRows::fromLists(faces), std::move(owner),
+               std::move(neighbour), std::move(patches))
+{
+}
+
+PolyMesh::PolyMesh(VectorList points, LabelRows faces, LabelList owner, LabelList neighbour,
                    std::vector<Patch> patches)
     : points_(std::move(points)),
       faces_(std::move(faces)),
@@ -134,14 +141,21 @@ void PolyMesh::buildCellFaceAddressing()
 void PolyMesh::checkTopology() const
 {
     auto fail = [](const std::string& what) { throw std::invalid_argument("mesh: " + what); };
-    if (owner_.size() != faces_.size()) {
+    const LabelList& start = faces_.start;
+    if (!start.empty() && (start.front() != 0 || start.back() != static_cast<Label>(faces_.entries.size()))) {
+        fail("the face rows do not cover their point list");
+    }
+    for (std::size_t f = 1; f < start.size(); ++f) {
+        if (start[f] < start[f - 1]) fail("face " + std::to_string(f - 1) + " ends before it starts");
+    }
+    const auto nF = static_cast<std::size_t>(faces_.size());
+    if (owner_.size() != nF) {
         std::ostringstream s;
-        s << "owner has " << owner_.size() << " entries but there are " << faces_.size()
-          << " faces";
+        s << "owner has " << owner_.size() << " entries but there are " << nF << " faces";
         fail(s.str());
     }
-    if (neighbour_.size() > faces_.size()) fail("more neighbours than faces");
-    for (std::size_t f = 0; f < faces_.size(); ++f) {
+    if (neighbour_.size() > nF) fail("more neighbours than faces");
+    for (Label f = 0; f < faces_.size(); ++f) {
         if (faces_[f].size() < 3) {
             fail("face " + std::to_string(f) + " has fewer than 3 points");
         }
@@ -201,7 +215,7 @@ void PolyMesh::computeGeometry()
     // The pyramid volume is summed over the same triangles that movePoints() sweeps, so
     // that swept volumes match volume changes exactly on warped faces too.
     auto pyramidVolume = [&](Label f, const Vec3& apex) {
-        const Face& face = faces_[f];
+        const FaceRef face = faces_[f];
         const std::size_t n = face.size();
         if (n == 3) return faceAreas_[f].dot(faceCentres_[f] - apex) / 3.0;
         Vec3 mid = Vec3::Zero();
@@ -380,7 +394,7 @@ ScalarList PolyMesh::movePoints(const VectorList& newPoints)
     // cell's faces add up to its change of volume (space conservation to round-off).
     ScalarList swept(faces_.size(), 0.0);
     parallelForFaces(nInternalFaces(), nFaces(), [&](Label f) {
-        const Face& face = faces_[f];
+        const FaceRef face = faces_[f];
         const std::size_t n = face.size();
         Vec3 oldCentre = Vec3::Zero();
         Vec3 newCentre = Vec3::Zero();

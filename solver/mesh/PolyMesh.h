@@ -8,6 +8,7 @@
 // weights, delta coefficients) is computed on construction and after movePoints().
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -47,18 +48,24 @@ struct Patch {
 
 class PolyMesh {
 public:
+    // A face's point loop as meshes are built; the mesh keeps its faces as compressed
+    // rows (faces()), each read as a FaceRef.
     using Face = std::vector<Label>;
+    using FaceRef = std::span<const Label>;
 
     PolyMesh() = default;
     // Takes ownership of the topology and computes the geometry. The topology is
     // checked for consistency (sizes, index ranges, patch ranges); an inconsistent
     // input throws std::invalid_argument with the reason.
-    PolyMesh(VectorList points, std::vector<Face> faces, LabelList owner, LabelList neighbour,
+    PolyMesh(VectorList points, const std::vector<Face>& faces, LabelList owner,
+             LabelList neighbour, std::vector<Patch> patches);
+    // The same from faces as compressed rows (another mesh's faces(), say).
+    PolyMesh(VectorList points, LabelRows faces, LabelList owner, LabelList neighbour,
              std::vector<Patch> patches);
 
     // Topology
     Label nPoints() const { return static_cast<Label>(points_.size()); }
-    Label nFaces() const { return static_cast<Label>(faces_.size()); }
+    Label nFaces() const { return faces_.size(); }
     Label nInternalFaces() const { return static_cast<Label>(neighbour_.size()); }
     // The faces that lists of face values hold: the internal faces and the boundary faces
     // before the empty patches that end the face list (on a 2D mesh from blockMesh, its
@@ -71,7 +78,9 @@ public:
     bool holdsNoValues(const Patch& patch) const { return patch.start >= nFacesWithValues_; }
     Label nCells() const { return nCells_; }
     const VectorList& points() const { return points_; }
-    const std::vector<Face>& faces() const { return faces_; }
+    const LabelRows& faces() const { return faces_; }
+    // The faces as one list each, for building another mesh from this one.
+    std::vector<Face> faceLists() const { return faces_.toLists(); }
     const LabelList& owner() const { return owner_; }
     const LabelList& neighbour() const { return neighbour_; }
     const std::vector<Patch>& patches() const { return patches_; }
@@ -126,7 +135,7 @@ private:
     void computeSolutionDirections();
 
     VectorList points_;
-    std::vector<Face> faces_;
+    LabelRows faces_;
     LabelList owner_;
     LabelList neighbour_;
     std::vector<Patch> patches_;
@@ -152,7 +161,7 @@ private:
 
 // Area vector and centre of a polygon (triangle fan about the point average; the
 // centre is the area-weighted centroid of the triangles).
-void polygonGeometry(const VectorList& points, const PolyMesh::Face& face, Vec3& centre,
+void polygonGeometry(const VectorList& points, PolyMesh::FaceRef face, Vec3& centre,
                      Vec3& areaVector);
 
 }  // namespace keelson

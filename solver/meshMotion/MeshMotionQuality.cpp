@@ -108,7 +108,7 @@ MeshMotionQuality assessMotionQuality(const PolyMesh& mesh, const VectorList& po
                 volume += v;
                 smallest = std::min(smallest, v);
             };
-            const PolyMesh::Face& face = faces[f];
+            const PolyMesh::FaceRef face = faces[f];
             const std::size_t n = face.size();
             if (n == 3) {
                 addTet(points[face[0]], points[face[1]], points[face[2]]);

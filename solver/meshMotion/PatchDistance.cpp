@@ -73,7 +73,7 @@ PatchDistance::PatchDistance(const PolyMesh& mesh, const LabelList& patches)
         }
         const Patch& patch = mesh.patches()[patchIndex];
         for (Label f = patch.start; f < patch.start + patch.size; ++f) {
-            const PolyMesh::Face& face = mesh.faces()[f];
+            const PolyMesh::FaceRef face = mesh.faces()[f];
             if (face.size() == 3) {
                 triangles_.push_back({points[face[0]], points[face[1]], points[face[2]]});
                 continue;

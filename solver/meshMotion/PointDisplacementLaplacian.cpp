@@ -32,7 +32,8 @@ LabelList thicknessGroups(const PolyMesh& mesh)
     };
     const Vec3 emptyDirection = Vec3::Ones() - mesh.solutionDirections();
     const VectorList& x = mesh.points();
-    for (const PolyMesh::Face& face : mesh.faces()) {
+    for (Label f = 0; f < mesh.nFaces(); ++f) {
+        const PolyMesh::FaceRef face = mesh.faces()[f];
         for (std::size_t i = 0; i < face.size(); ++i) {
             const Label a = face[i];
             const Label b = face[(i + 1) % face.size()];
@@ -144,7 +145,7 @@ PointDisplacementLaplacian::PointDisplacementLaplacian(const PolyMesh& reference
     for (Label c = 0; c < mesh.nCells(); ++c) {
         edges.clear();
         for (Label f : cellFaces[c]) {
-            const PolyMesh::Face& face = mesh.faces()[f];
+            const PolyMesh::FaceRef face = mesh.faces()[f];
             for (std::size_t i = 0; i < face.size(); ++i) {
                 const Label a = face[i], b = face[(i + 1) % face.size()];
                 edges.emplace_back(std::min(a, b), std::max(a, b));

@@ -217,7 +217,7 @@ TEST(PolyMeshReader, HonoursArchLabelAndScalarSizes)
     EXPECT_EQ(mesh.nInternalFaces(), 0);
     ASSERT_EQ(mesh.nPoints(), 4);
     EXPECT_EQ(mesh.points()[3], Vec3(0, 0, 1));
-    EXPECT_EQ(mesh.faces()[3], (PolyMesh::Face{1, 2, 3}));
+    EXPECT_EQ(mesh.faceLists()[3], (PolyMesh::Face{1, 2, 3}));
     // Volume of the unit corner tetrahedron, 1/6, to round-off.
     EXPECT_NEAR(mesh.totalVolume(), 1.0 / 6.0, 1e-15);
 

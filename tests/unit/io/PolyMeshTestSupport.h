@@ -1,5 +1,6 @@
 #pragma once
 // Helpers for the polyMesh reader and writer tests: mesh comparison and a scratch folder.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -26,7 +27,7 @@ inline void expectSameMesh(const PolyMesh& a, const PolyMesh& b, Scalar pointTol
     EXPECT_LE(maxDistance, pointTolerance);
     Label firstDifferentFace = -1;
     for (Label f = 0; f < a.nFaces() && firstDifferentFace < 0; ++f) {
-        if (a.faces()[f] != b.faces()[f]) firstDifferentFace = f;
+        if (!std::ranges::equal(a.faces()[f], b.faces()[f])) firstDifferentFace = f;
     }
     EXPECT_EQ(firstDifferentFace, -1) << "first face that differs";
     EXPECT_EQ(a.owner(), b.owner());

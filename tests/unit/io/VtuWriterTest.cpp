@@ -194,7 +194,7 @@ TEST(VtuWriter, BoundaryFacesKeepTheirPatchesAndValuesButEmptyPatchesAreLeftOut)
         EXPECT_EQ(patch->GetTuple1(cell), mesh.whichPatch(face)) << "face " << face;
         EXPECT_EQ(p->GetTuple1(cell), pressure[kept[k]]);
         // The face keeps its points, in its order (outward normal).
-        const PolyMesh::Face& loop = mesh.faces()[face];
+        const PolyMesh::FaceRef loop = mesh.faces()[face];
         vtkCell* polygon = read->GetCell(cell);
         ASSERT_EQ(polygon->GetNumberOfPoints(), static_cast<vtkIdType>(loop.size()));
         for (std::size_t i = 0; i < loop.size(); ++i) {

@@ -28,7 +28,7 @@ PolyMesh boxMesh(Label n)
 // The same topology with face `f` reversed (its area vector flipped).
 PolyMesh withFlippedFace(const PolyMesh& mesh, Label f)
 {
-    std::vector<PolyMesh::Face> faces = mesh.faces();
+    std::vector<PolyMesh::Face> faces = mesh.faceLists();
     std::reverse(faces[f].begin(), faces[f].end());
     return PolyMesh(mesh.points(), faces, mesh.owner(), mesh.neighbour(), mesh.patches());
 }
@@ -216,7 +216,7 @@ TEST(MeshCheck, FacesOutOfUpperTriangularOrderAreAnError)
     // Swapping the first two internal faces (with their owners and neighbours) keeps a
     // consistent mesh but breaks the OpenFOAM ordering that PolyMesh promises.
     const PolyMesh good = boxMesh(2);
-    std::vector<PolyMesh::Face> faces = good.faces();
+    std::vector<PolyMesh::Face> faces = good.faceLists();
     LabelList owner = good.owner();
     LabelList neighbour = good.neighbour();
     ASSERT_NE(neighbour[0], neighbour[1]);

@@ -29,12 +29,12 @@ PolyMesh emptyPatchFirst(const PolyMesh& mesh)
 {
     const Patch sides = mesh.patches()[mesh.findPatch("sides")];
     const Patch empty = mesh.patches()[mesh.findPatch("frontAndBack")];
-    std::vector<PolyMesh::Face> faces(mesh.faces().begin(),
-                                      mesh.faces().begin() + mesh.nInternalFaces());
+    const std::vector<PolyMesh::Face> all = mesh.faceLists();
+    std::vector<PolyMesh::Face> faces(all.begin(), all.begin() + mesh.nInternalFaces());
     LabelList owner(mesh.owner().begin(), mesh.owner().begin() + mesh.nInternalFaces());
     for (const Patch* p : {&empty, &sides}) {
         for (Label f = p->start; f < p->start + p->size; ++f) {
-            faces.push_back(mesh.faces()[f]);
+            faces.push_back(all[f]);
             owner.push_back(mesh.owner()[f]);
         }
     }
