@@ -336,35 +336,38 @@ VectorList FoamInput::readVectorList()
     return list;
 }
 
-PolyMesh::Face FoamInput::readFace()
+void FoamInput::readFace(LabelRows& faces)
 {
     Label n = 0;
-    if (!readListStart(n)) return {};
-    PolyMesh::Face face(static_cast<std::size_t>(n));
-    if (header_.format == FoamFormat::Binary) {
-        const std::size_t size = static_cast<std::size_t>(header_.labelBytes);
-        const char* p = readRaw(size * face.size());
-        for (std::size_t i = 0; i < face.size(); ++i) face[i] = decodeLabel(p + i * size);
-    } else {
-        for (Label i = 0; i < n; ++i) {
-            if (nextIs(')')) {
-                fail("the face ends after " + std::to_string(i) + " of its " + std::to_string(n) +
-                     " points");
+    LabelList& labels = faces.entries;
+    if (readListStart(n)) {
+        const std::size_t first = labels.size();
+        labels.resize(first + static_cast<std::size_t>(n));
+        if (header_.format == FoamFormat::Binary) {
+            const std::size_t size = static_cast<std::size_t>(header_.labelBytes);
+            const char* p = readRaw(size * static_cast<std::size_t>(n));
+            for (Label i = 0; i < n; ++i) labels[first + i] = decodeLabel(p + i * size);
+        } else {
+            for (Label i = 0; i < n; ++i) {
+                if (nextIs(')')) {
+                    fail("the face ends after " + std::to_string(i) + " of its " +
+                         std::to_string(n) + " points");
+                }
+                labels[first + i] = readLabel();
             }
-            face[i] = readLabel();
         }
+        if (!nextIs(')')) fail("the face has more than its " + std::to_string(n) + " points");
+        expect(')');
     }
-    if (!nextIs(')')) fail("the face has more than its " + std::to_string(n) + " points");
-    expect(')');
-    return face;
+    faces.start.push_back(static_cast<Label>(labels.size()));
 }
 
-std::vector<PolyMesh::Face> FoamInput::readFaces()
+LabelRows FoamInput::readFaces()
 {
-    std::vector<PolyMesh::Face> faces;
+    LabelRows faces;
     if (header_.className == "faceCompactList") {
-        const LabelList offsets = readLabelList();
-        const LabelList labels = readLabelList();
+        LabelList offsets = readLabelList();
+        LabelList labels = readLabelList();
         if (offsets.empty()) {
             if (!labels.empty()) fail("a faceCompactList without offsets has point labels");
             return faces;
@@ -374,13 +377,14 @@ std::vector<PolyMesh::Face> FoamInput::readFaces()
                  " to " + std::to_string(offsets.back()) + " but there are " +
                  std::to_string(labels.size()) + " point labels");
         }
-        faces.resize(offsets.size() - 1);
         for (std::size_t f = 0; f + 1 < offsets.size(); ++f) {
             if (offsets[f + 1] < offsets[f]) {
                 fail("the faceCompactList offsets decrease at face " + std::to_string(f));
             }
-            faces[f].assign(labels.begin() + offsets[f], labels.begin() + offsets[f + 1]);
         }
+        // The compact list is the mesh's own form of its faces.
+        faces.start = std::move(offsets);
+        faces.entries = std::move(labels);
         return faces;
     }
     if (header_.className != "faceList") {
@@ -388,13 +392,14 @@ std::vector<PolyMesh::Face> FoamInput::readFaces()
     }
     Label n = 0;
     if (!readListStart(n)) return faces;
-    faces.resize(static_cast<std::size_t>(n));
+    faces.start.reserve(static_cast<std::size_t>(n) + 1);
+    faces.start.push_back(0);
     for (Label f = 0; f < n; ++f) {
         if (nextIs(')')) {
             fail("the list ends after " + std::to_string(f) + " of its " + std::to_string(n) +
                  " faces");
         }
-        faces[f] = readFace();
+        readFace(faces);
     }
     if (!nextIs(')')) fail("the list has more than its " + std::to_string(n) + " faces");
     expect(')');

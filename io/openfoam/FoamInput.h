@@ -43,8 +43,9 @@ public:
     LabelList readLabelList();
     VectorList readVectorList();
     // Faces as the header's class says: faceList (N(k(a b c ...) ...)) or
-    // faceCompactList (a list of N+1 offsets, then the flat list of point labels).
-    std::vector<PolyMesh::Face> readFaces();
+    // faceCompactList (a list of N+1 offsets, then the flat list of point labels), as
+    // the mesh keeps them (compressed rows).
+    LabelRows readFaces();
 
     // ASCII tokens.
     bool atEnd();                     // only whitespace and comments remain
@@ -65,7 +66,7 @@ private:
     const char* readRaw(std::size_t bytes);
     Label decodeLabel(const char* p) const;
     Scalar decodeScalar(const char* p) const;
-    PolyMesh::Face readFace();
+    void readFace(LabelRows& faces);  // appends one face
     std::string describeNext() const;
 
     std::string fileName_;

@@ -89,7 +89,7 @@ PolyMesh readPolyMesh(const std::filesystem::path& dir)
     expectEnd(pointsIn);
 
     FoamInput facesIn = openFoamFile(dir / "faces");
-    std::vector<PolyMesh::Face> faces = facesIn.readFaces();
+    LabelRows faces = facesIn.readFaces();
     expectEnd(facesIn);
 
     FoamInput ownerIn = openFoamFile(dir / "owner");
@@ -102,7 +102,7 @@ PolyMesh readPolyMesh(const std::filesystem::path& dir)
 
     std::vector<Patch> patches = readBoundary(dir / "boundary");
 
-    if (owner.size() != faces.size()) {
+    if (static_cast<Label>(owner.size()) != faces.size()) {
         throw std::runtime_error(ownerIn.fileName() + ": " + std::to_string(owner.size()) +
                                  " owners for the " + std::to_string(faces.size()) +
                                  " faces of " + facesIn.fileName());
