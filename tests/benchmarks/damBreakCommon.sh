@@ -37,13 +37,16 @@ source_foam() {
     command -v interFoam >/dev/null || die "interFoam not found after sourcing $FOAM_BASHRC"
 }
 
-# make_foam_case DIR FACTOR END_TIME WRITE_INTERVAL
+# make_foam_case DIR FACTOR END_TIME WRITE_INTERVAL [DEPTH_CELLS]
 # The tutorial with every in-plane block count times FACTOR, meshed by blockMesh and
 # initialised by setFields, to run for END_TIME seconds. Its per-step sampleSets (two
 # VTK files a step) are left out: Keelson's equivalent monitors cost next to nothing,
 # and writing files every step would charge interFoam for I/O rather than for solving.
+# DEPTH_CELLS > 1 (default 1) makes the case 3D: that many cells through the tank's depth
+# (0.0146 m), and the front and back (defaultFaces) become walls (noSlip, fixedFluxPressure,
+# zeroGradient alpha) instead of empty.
 make_foam_case() {
-    local dir=$1 factor=$2 end=$3 write=$4
+    local dir=$1 factor=$2 end=$3 write=$4 depth=${5:-1}
     rm -rf "$dir"
     mkdir -p "$(dirname "$dir")"
     cp -r "$DAMBREAK_TUTORIAL" "$dir"
@@ -53,6 +56,20 @@ make_foam_case() {
     sed -i '/^#sinclude.*sampling/d' "$dir/system/controlDict"
     if [[ "$factor" != 1 ]]; then
         python3 "$DAMBREAK_TOOL" refine-blocks "$dir/system/blockMeshDict" "$factor" >&2
+    fi
+    if [[ "$depth" != 1 ]]; then
+        python3 "$DAMBREAK_TOOL" deepen-blocks "$dir/system/blockMeshDict" "$depth" >&2
+        foamDictionary -entry defaultPatch -set "{ name defaultFaces; type wall; }" \
+            "$dir/system/blockMeshDict" >/dev/null
+        foamDictionary -entry boundaryField.defaultFaces -set "{ type noSlip; }" \
+            "$dir/0/U" >/dev/null
+        foamDictionary -entry boundaryField.defaultFaces \
+            -set "{ type fixedFluxPressure; value uniform 0; }" "$dir/0/p_rgh" >/dev/null
+        local alpha
+        for alpha in "$dir/0/alpha.water" "$dir/0/alpha.water.orig"; do
+            foamDictionary -entry boundaryField.defaultFaces -set "{ type zeroGradient; }" \
+                "$alpha" >/dev/null
+        done
     fi
     foamDictionary -entry endTime -set "$end" "$dir/system/controlDict" >/dev/null
     foamDictionary -entry writeInterval -set "$write" "$dir/system/controlDict" >/dev/null

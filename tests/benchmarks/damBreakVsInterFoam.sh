@@ -11,6 +11,9 @@
 #
 # WORKDIR keeps the cases, logs and results (default: a new temporary folder).
 # BENCH_FACTOR (default 4) and BENCH_END_TIME (default 0.2) change the size and length;
+# BENCH_DEPTH_CELLS=N (default 1) makes the case 3D, N cells deep with walls for the front
+# and back (the front and gauges are then measured as the 2D measures would, over the
+# cells the measuring lines cross at any depth);
 # BENCH_REPEATS (default 1) runs Keelson on 1 and 2 threads that many times, alternating,
 # and prints the median of the 2-thread speed-ups over the 1-thread run just before each.
 # BENCH_PEER_RANKS=2 also runs interFoam on two MPI ranks (decomposePar, simple 2 x 1)
@@ -32,6 +35,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/damBreakCommon.sh"
 
 work=${1:-$(mktemp -d "${TMPDIR:-/tmp}/keelson-dambreak-bench.XXXXXX")}
 factor=${BENCH_FACTOR:-4}
+depth=${BENCH_DEPTH_CELLS:-1}
 end=${BENCH_END_TIME:-0.2}
 repeats=${BENCH_REPEATS:-1}
 read -r -a one_thread_cpus <<<"${BENCH_ONE_THREAD_CPUS:-}"
@@ -46,7 +50,7 @@ work=$(cd "$work" && pwd)
 
 install_peer
 source_foam
-make_foam_case "$work/interFoam" "$factor" "$end" "$write"
+make_foam_case "$work/interFoam" "$factor" "$end" "$write" "$depth"
 
 mkdir -p "$work/keelson"
 python3 "$DAMBREAK_TOOL" keelson-case "$work/interFoam" "$work/keelson/damBreak.json" >&2

@@ -2,6 +2,7 @@
 """Helpers of the damBreak comparison between Keelson and interFoam (tests/benchmarks):
 
   refine-blocks DICT FACTOR     multiply the in-plane cell counts of every block
+  deepen-blocks DICT CELLS      make every block CELLS cells deep (a 3D case)
   keelson-case CASE OUT.json    a Keelson case with the settings of the OpenFOAM CASE
   compare CASE RESULTS          front and gauges of both at every common write time
   report ...                    the benchmark table (see --help)
@@ -36,21 +37,40 @@ FRONT = ('surgeFront', 0.005)
 CASE_NAME = 'damBreakInterFoamMesh'
 
 
-def refine_blocks(args):
-    with open(args.dict) as f:
+def _rewrite_block_counts(path, counts):
+    """Replaces the cell counts (nx ny nz) of every hex block of the blockMeshDict at
+    `path` by counts(path, nx, ny, nz); returns how many blocks there were."""
+    with open(path) as f:
         text = f.read()
 
-    def refine(match):
-        nx, ny, nz = (int(n) for n in match.group(2).split())
-        # The third count is the one cell through the depth of the 2D case: unchanged.
-        return '%s(%d %d %d)' % (match.group(1), nx * args.factor, ny * args.factor, nz)
+    def rewrite(match):
+        nx, ny, nz = counts(path, *(int(n) for n in match.group(2).split()))
+        return '%s(%d %d %d)' % (match.group(1), nx, ny, nz)
 
-    refined, count = re.subn(r'(hex\s*\([^)]*\)\s*)\((\s*\d+\s+\d+\s+\d+\s*)\)', refine, text)
+    rewritten, count = re.subn(r'(hex\s*\([^)]*\)\s*)\((\s*\d+\s+\d+\s+\d+\s*)\)', rewrite,
+                               text)
     if count == 0:
-        sys.exit('%s: no "hex (...) (nx ny nz)" block found' % args.dict)
-    with open(args.dict, 'w') as f:
-        f.write(refined)
+        sys.exit('%s: no "hex (...) (nx ny nz)" block found' % path)
+    with open(path, 'w') as f:
+        f.write(rewritten)
+    return count
+
+
+def refine_blocks(args):
+    # The third count is the one cell through the depth of the 2D case: unchanged.
+    count = _rewrite_block_counts(
+        args.dict, lambda path, nx, ny, nz: (nx * args.factor, ny * args.factor, nz))
     print('%s: %d blocks refined x%d in-plane' % (args.dict, count, args.factor))
+
+
+def deepen_blocks(args):
+    def deepen(path, nx, ny, nz):
+        if nz != 1:
+            sys.exit('%s: a block is %d cells deep already' % (path, nz))
+        return nx, ny, args.cells
+
+    count = _rewrite_block_counts(args.dict, deepen)
+    print('%s: %d blocks %d cells deep' % (args.dict, count, args.cells))
 
 
 def write_keelson_case(args):
@@ -264,6 +284,10 @@ def main():
     p.add_argument('dict')
     p.add_argument('factor', type=int)
     p.set_defaults(run=refine_blocks)
+    p = sub.add_parser('deepen-blocks')
+    p.add_argument('dict')
+    p.add_argument('cells', type=int)
+    p.set_defaults(run=deepen_blocks)
     p = sub.add_parser('keelson-case')
     p.add_argument('case')
     p.add_argument('out')

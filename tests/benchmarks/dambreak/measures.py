@@ -6,15 +6,31 @@ not the post-processing's.
 Each measure also returns the width, along its line, of the cell where the measured
 value lies: the comparison tolerance is counted in those cell widths."""
 
-X, Y = 0, 1
+X, Y, Z = 0, 1, 2
+
+
+def _mid_depth(boxes):
+    """The depth of the measuring lines: the centre of the cell layer nearest to halfway
+    through the mesh (the lower of two as near), so that it lies inside one layer and not
+    on the faces between two. The one-cell-deep 2D case has one layer; a 3D case
+    (BENCH_DEPTH_CELLS) as many as it is cells deep."""
+    lowest = min(boxes.lower[c][Z] for c in range(len(boxes)))
+    highest = max(boxes.upper[c][Z] for c in range(len(boxes)))
+    middle = 0.5 * (lowest + highest)
+    tolerance = 1e-6 * (highest - lowest)
+    centres = sorted({boxes.centre(c)[Z] for c in range(len(boxes))})
+    nearest = min(abs(z - middle) for z in centres)
+    return next(z for z in centres if abs(z - middle) <= nearest + tolerance)
 
 
 def _cells_crossing(boxes, axis, coordinate):
-    """Cells whose [lower, upper) range along `axis` holds `coordinate`, ordered along the
-    other in-plane axis."""
+    """Cells whose [lower, upper) range along `axis` holds `coordinate` and whose depth
+    range holds the mid-depth plane, ordered along the other in-plane axis."""
     along = Y if axis == X else X
+    z = _mid_depth(boxes)
     cells = [c for c in range(len(boxes))
-             if boxes.lower[c][axis] <= coordinate < boxes.upper[c][axis]]
+             if boxes.lower[c][axis] <= coordinate < boxes.upper[c][axis]
+             and boxes.lower[c][Z] <= z < boxes.upper[c][Z]]
     if not cells:
         raise ValueError('no cell at %s = %g m' % ('xy'[axis], coordinate))
     return sorted(cells, key=lambda c: boxes.lower[c][along])
