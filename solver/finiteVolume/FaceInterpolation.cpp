@@ -63,7 +63,8 @@ ScalarList faceFlux(const PolyMesh& mesh, const VectorList& faceValues)
     ScalarList flux(mesh.nFacesWithValues());
     const auto& S = mesh.faceAreas();
     const Label nFaces = mesh.nFacesWithValues();
-    parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) { flux[f] = faceValues[f].dot(S[f]); });
+    parallelForFaces(mesh.nInternalFaces(), nFaces,
+                     [&](Label f) { flux[f] = faceValues[f].dot(S[f]); });
     return flux;
 }
 

@@ -267,7 +267,9 @@ void addNegativeLaplacian(FvMatrix<T>& m, const ScalarList& gammaFace,
             m.source()[own[f]] += correction[f];
             m.source()[nei[f]] -= correction[f];
         }
-        for (Label f = nInternal; f < mesh.nFacesWithValues(); ++f) m.source()[own[f]] += correction[f];
+        for (Label f = nInternal; f < mesh.nFacesWithValues(); ++f) {
+            m.source()[own[f]] += correction[f];
+        }
     }
 }
 
@@ -303,7 +305,8 @@ void laplacianFlux(const VolScalarField& field, const ScalarList& gammaFace,
     }
     if (correctionScheme != LaplacianCorrectionScheme::Uncorrected) {
         const ScalarList correction = laplacianCorrectionFlux(field, gammaFace, correctionScheme);
-        parallelForFaces(mesh.nInternalFaces(), mesh.nFacesWithValues(), [&](Label f) { flux[f] += correction[f]; });
+        parallelForFaces(mesh.nInternalFaces(), mesh.nFacesWithValues(),
+                         [&](Label f) { flux[f] += correction[f]; });
     }
 }
 

@@ -142,11 +142,14 @@ void PolyMesh::checkTopology() const
 {
     auto fail = [](const std::string& what) { throw std::invalid_argument("mesh: " + what); };
     const LabelList& start = faces_.start;
-    if (!start.empty() && (start.front() != 0 || start.back() != static_cast<Label>(faces_.entries.size()))) {
+    if (!start.empty() &&
+        (start.front() != 0 || start.back() != static_cast<Label>(faces_.entries.size()))) {
         fail("the face rows do not cover their point list");
     }
     for (std::size_t f = 1; f < start.size(); ++f) {
-        if (start[f] < start[f - 1]) fail("face " + std::to_string(f - 1) + " ends before it starts");
+        if (start[f] < start[f - 1]) {
+            fail("face " + std::to_string(f - 1) + " ends before it starts");
+        }
     }
     const auto nF = static_cast<std::size_t>(faces_.size());
     if (owner_.size() != nF) {
