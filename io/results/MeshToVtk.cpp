@@ -126,8 +126,11 @@ vtkSmartPointer<vtkPolyData> boundaryToVtk(const PolyMesh& mesh)
     vtkNew<vtkCellArray> polygons;
     vtkNew<vtkIntArray> patchIndex;
     patchIndex->SetName("patch");
-    const LabelList kept = boundaryFacesToVtk(mesh);
-    patchIndex->SetNumberOfValues(static_cast<vtkIdType>(kept.size()));
+    vtkIdType nKept = 0;
+    for (const Patch& patch : mesh.patches()) {
+        if (patch.type != PatchType::Empty) nKept += patch.size;
+    }
+    patchIndex->SetNumberOfValues(nKept);
     vtkIdType written = 0;
     vtkNew<vtkStringArray> names;
     names->SetName("patchNames");

@@ -103,12 +103,14 @@ std::vector<T> laplacianCorrectionFlux(const VolField<T>& field, const ScalarLis
 
     std::vector<char> nonOrthogonal(mesh.nFacesWithValues(), 0);
     std::vector<char> skewed(mesh.nFacesWithValues(), 0);
+    // The skewness vectors on all threads; the loop below, which marks points, on one.
+    parallelFor(nInternal,
+                [&](Label f) { skewed[f] = delta[f] * skewness(f).norm() > roundOff; });
     std::vector<char> pointMask(mesh.nPoints(), 0);
     bool anyNonOrthogonal = false;
     bool anyCorrection = false;
     for (Label f = 0; f < nInternal; ++f) {
         nonOrthogonal[f] = k[f].norm() > roundOff;
-        skewed[f] = delta[f] * skewness(f).norm() > roundOff;
         if (nonOrthogonal[f]) {
             for (Label p : mesh.faces()[f]) pointMask[p] = 1;
         }
