@@ -41,7 +41,7 @@ std::optional<PatchType> patchTypeFromString(const std::string& name)
 }
 
 void polygonGeometry(const VectorList& points, PolyMesh::FaceRef face, Vec3& centre,
-                     Vec3& areaVector)
+                     Vec3& areaVector, Scalar* warp)
 {
     const std::size_t n = face.size();
     if (n == 3) {
@@ -50,36 +50,55 @@ void polygonGeometry(const VectorList& points, PolyMesh::FaceRef face, Vec3& cen
         const Vec3& c = points[face[2]];
         centre = (a + b + c) / 3.0;
         areaVector = 0.5 * (b - a).cross(c - a);
+        if (warp) *warp = 0;
         return;
     }
     Vec3 estimate = Vec3::Zero();
     for (Label p : face) estimate += points[p];
     estimate /= static_cast<Scalar>(n);
 
-    Vec3 sumArea = Vec3::Zero();
-    Vec3 sumWeightedCentre = Vec3::Zero();
-    Scalar sumWeight = 0;
-    // First pass gives the face normal; second weights the triangle centroids by their
-    // area projected on it, so a warped face gets a centre on its mean plane. Each pass
-    // works out the triangles' areas itself: keeping them in a list cost an allocation per
-    // face, which was slower than the few products again.
+    // The triangles (a, b, estimate): area vectors A_i, centroids c_i, taken relative to
+    // the estimate (distances of the face's size, wherever the face lies). The first pass
+    // gives the face normal; the second weights the centroids by the areas projected on
+    // it, so that a warped face gets a centre on its mean plane. The areas of a face of up
+    // to kKeptTriangles points are kept on the stack for the second pass (a list on the
+    // heap cost an allocation per face); larger faces work them out again. The next point
+    // without `% n`, an integer division a triangle.
+    constexpr std::size_t kKeptTriangles = 8;
+    Vec3 kept[kKeptTriangles];
+    const bool keep = n <= kKeptTriangles;
+    const auto next = [n](std::size_t i) { return i + 1 < n ? i + 1 : 0; };
     const auto triangleArea = [&](std::size_t i) {
         const Vec3& a = points[face[i]];
-        const Vec3& b = points[face[(i + 1) % n]];
+        const Vec3& b = points[face[next(i)]];
         return Vec3(0.5 * (b - a).cross(estimate - a));
     };
-    for (std::size_t i = 0; i < n; ++i) sumArea += triangleArea(i);
+    const auto relativeCentroid = [&](std::size_t i) {
+        return Vec3((points[face[i]] + points[face[next(i)]] - 2.0 * estimate) / 3.0);
+    };
+    Vec3 sumArea = Vec3::Zero();
+    Scalar sumMoment = 0;  // Σ (c_i − estimate)·A_i
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 area = triangleArea(i);
+        if (keep) kept[i] = area;
+        sumArea += area;
+        sumMoment += relativeCentroid(i).dot(area);
+    }
     const Scalar magSum = sumArea.norm();
     const Vec3 normal = magSum > 0 ? Vec3(sumArea / magSum) : Vec3::Zero();
+    Vec3 sumWeightedCentroid = Vec3::Zero();
+    Scalar sumWeight = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        const Vec3& a = points[face[i]];
-        const Vec3& b = points[face[(i + 1) % n]];
-        const Scalar w = magSum > 0 ? triangleArea(i).dot(normal) : 1.0;
-        sumWeightedCentre += w * (a + b + estimate) / 3.0;
+        const Scalar w = magSum > 0 ? (keep ? kept[i] : triangleArea(i)).dot(normal) : 1.0;
+        sumWeightedCentroid += w * relativeCentroid(i);
         sumWeight += w;
     }
-    centre = std::abs(sumWeight) > 0 ? Vec3(sumWeightedCentre / sumWeight) : estimate;
+    const Vec3 offset =
+        std::abs(sumWeight) > 0 ? Vec3(sumWeightedCentroid / sumWeight) : Vec3::Zero();
+    centre = estimate + offset;
     areaVector = sumArea;
+    // Σ (c_i − centre)·A_i = Σ (c_i − estimate)·A_i − (centre − estimate)·Σ A_i.
+    if (warp) *warp = sumMoment - offset.dot(sumArea);
 }
 
 PolyMesh::PolyMesh(VectorList points, const std::vector<Face>& faces, LabelList owner,
@@ -200,8 +219,9 @@ void PolyMesh::computeGeometry()
     faceCentres_.resize(nF);
     faceAreas_.resize(nF);
     magFaceAreas_.resize(nF);
+    ScalarList warps(nF);
     parallelForFaces(nInternalFaces(), nF, [&](Label f) {
-        polygonGeometry(points_, faces_[f], faceCentres_[f], faceAreas_[f]);
+        polygonGeometry(points_, faces_[f], faceCentres_[f], faceAreas_[f], &warps[f]);
         magFaceAreas_[f] = faceAreas_[f].norm();
     });
     const LabelRows& facesOfCell = cellFaces_;
@@ -215,22 +235,14 @@ void PolyMesh::computeGeometry()
         estimate[c] = n > 0 ? Vec3(sum / n) : sum;
     });
 
-    // The pyramid volume is summed over the same triangles that movePoints() sweeps, so
-    // that swept volumes match volume changes exactly on warped faces too.
+    // The pyramid of a face from an apex is the sum of the tetrahedra of its triangles
+    // (those that movePoints() sweeps, so that swept volumes match volume changes on
+    // warped faces too): 3 V = Σ_i (c_i − apex)·A_i = w_f + (C_f − apex)·A_f, with the
+    // triangles' centroids c_i and area vectors A_i, the face centre C_f, area vector A_f
+    // = Σ_i A_i and w_f = Σ_i (c_i − C_f)·A_i (zero on a plane face) from polygonGeometry,
+    // so a cell needs no triangle of its own.
     auto pyramidVolume = [&](Label f, const Vec3& apex) {
-        const FaceRef face = faces_[f];
-        const std::size_t n = face.size();
-        if (n == 3) return faceAreas_[f].dot(faceCentres_[f] - apex) / 3.0;
-        Vec3 mid = Vec3::Zero();
-        for (Label p : face) mid += points_[p];
-        mid /= static_cast<Scalar>(n);
-        Scalar v = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            const Vec3& a = points_[face[i]];
-            const Vec3& b = points_[face[(i + 1) % n]];
-            v += ((a + b + mid) / 3.0 - apex).dot(0.5 * (b - a).cross(mid - a));
-        }
-        return v / 3.0;
+        return (warps[f] + faceAreas_[f].dot(faceCentres_[f] - apex)) / 3.0;
     };
     cellVolumes_.resize(nCells_);
     cellCentres_.resize(nCells_);
@@ -360,27 +372,20 @@ namespace {
 
 // (1/3)∫ x·n dA over the bilinear patch from edge (p0, p1) at the old time to (q0, q1)
 // at the new time, with n = (p1 − p0) × (motion): outward from the volume a face swept
-// along its area vector when the edge runs the face's way round. The integrand has degree 2 in each
-// parameter, so 2×2 Gauss points integrate it exactly.
+// along its area vector when the edge runs the face's way round. With x(s, t) the patch,
+// ∫∫ x·(x_s × x_t) ds dt over the unit square is, integrated symbolically,
+// [p0·(p1 × (q0 + q1)) − (p0 + p1)·(q0 × q1)] / 4 (two cross products where the 2×2
+// Gauss points that are exact for it took four evaluations of x, x_s and x_t).
 Scalar bilinearPatchFlux(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1)
 {
-    static const Scalar g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
-    Scalar sum = 0;
-    for (Scalar s : g) {
-        for (Scalar t : g) {
-            const Vec3 x = (1 - t) * ((1 - s) * p0 + s * p1) + t * ((1 - s) * q0 + s * q1);
-            const Vec3 xs = (1 - t) * (p1 - p0) + t * (q1 - q0);
-            const Vec3 xt = ((1 - s) * q0 + s * q1) - ((1 - s) * p0 + s * p1);
-            sum += 0.25 * x.dot(xs.cross(xt));
-        }
-    }
-    return sum / 3.0;
+    return (p0.dot(p1.cross(q0 + q1)) - (p0 + p1).dot(q0.cross(q1))) / 12.0;
 }
 
-// (1/3)∫ x·n dA over a planar triangle with normal from the right-hand rule.
-Scalar triangleFlux(const Vec3& a, const Vec3& b, const Vec3& c)
+// (1/3)∫ x·n dA over a planar triangle with normal from the right-hand rule: the volume
+// of the tetrahedron it spans with the origin, a·(b × c) / 6.
+Scalar tetrahedronFromOrigin(const Vec3& a, const Vec3& b, const Vec3& c)
 {
-    return ((a + b + c) / 3.0).dot(0.5 * (b - a).cross(c - a)) / 3.0;
+    return a.dot(b.cross(c)) / 6.0;
 }
 
 }  // namespace
@@ -395,35 +400,37 @@ ScalarList PolyMesh::movePoints(const VectorList& newPoints)
     // the face at the old time (reversed) and the bilinear surfaces its edges sweep,
     // triangulated exactly as the cell volumes are, so that the swept volumes of a
     // cell's faces add up to its change of volume (space conservation to round-off).
+    // The flux of x/3 through that closed surface is its volume wherever the origin lies;
+    // it is put at the face's old point average, so that the products are of distances
+    // of the order of the face's size however far the mesh lies from the origin, and the
+    // old face's triangles, which all touch that point, add nothing.
     ScalarList swept(faces_.size(), 0.0);
     parallelForFaces(nInternalFaces(), nFaces(), [&](Label f) {
         const FaceRef face = faces_[f];
         const std::size_t n = face.size();
-        Vec3 oldCentre = Vec3::Zero();
-        Vec3 newCentre = Vec3::Zero();
-        if (n > 3) {
-            for (Label p : face) {
-                oldCentre += points_[p];
-                newCentre += newPoints[p];
-            }
-            oldCentre /= static_cast<Scalar>(n);
-            newCentre /= static_cast<Scalar>(n);
-        }
+        Vec3 origin = Vec3::Zero();
+        for (Label p : face) origin += points_[p];
+        origin /= static_cast<Scalar>(n);
+        const auto oldPoint = [&](std::size_t i) { return Vec3(points_[face[i]] - origin); };
+        const auto newPoint = [&](std::size_t i) { return Vec3(newPoints[face[i]] - origin); };
         Scalar v = 0;
         if (n == 3) {
-            const Vec3 &a0 = points_[face[0]], &b0 = points_[face[1]], &c0 = points_[face[2]];
-            const Vec3 &a1 = newPoints[face[0]], &b1 = newPoints[face[1]], &c1 = newPoints[face[2]];
-            v += triangleFlux(a1, b1, c1) - triangleFlux(a0, b0, c0);
-            v += bilinearPatchFlux(a0, b0, a1, b1) + bilinearPatchFlux(b0, c0, b1, c1) +
-                 bilinearPatchFlux(c0, a0, c1, a1);
+            v += tetrahedronFromOrigin(newPoint(0), newPoint(1), newPoint(2)) -
+                 tetrahedronFromOrigin(oldPoint(0), oldPoint(1), oldPoint(2));
+            for (std::size_t i = 0; i < 3; ++i) {
+                const std::size_t j = i + 1 < 3 ? i + 1 : 0;
+                v += bilinearPatchFlux(oldPoint(i), oldPoint(j), newPoint(i), newPoint(j));
+            }
         } else {
+            Vec3 newCentre = Vec3::Zero();
+            for (Label p : face) newCentre += newPoints[p];
+            newCentre = newCentre / static_cast<Scalar>(n) - origin;
+            Vec3 a0 = oldPoint(n - 1), a1 = newPoint(n - 1);
             for (std::size_t i = 0; i < n; ++i) {
-                const Vec3& a0 = points_[face[i]];
-                const Vec3& b0 = points_[face[(i + 1) % n]];
-                const Vec3& a1 = newPoints[face[i]];
-                const Vec3& b1 = newPoints[face[(i + 1) % n]];
-                v += triangleFlux(a1, b1, newCentre) - triangleFlux(a0, b0, oldCentre);
-                v += bilinearPatchFlux(a0, b0, a1, b1);
+                const Vec3 b0 = oldPoint(i), b1 = newPoint(i);
+                v += tetrahedronFromOrigin(a1, b1, newCentre) + bilinearPatchFlux(a0, b0, a1, b1);
+                a0 = b0;
+                a1 = b1;
             }
         }
         swept[f] = v;

@@ -160,8 +160,10 @@ private:
 };
 
 // Area vector and centre of a polygon (triangle fan about the point average; the
-// centre is the area-weighted centroid of the triangles).
+// centre is the area-weighted centroid of the triangles). With `warp`, also
+// Σ_i (c_i − centre)·A_i over the triangles' centroids c_i and area vectors A_i: zero on a
+// plane face, it completes the pyramid volume of the face from an apex (PolyMesh.cpp).
 void polygonGeometry(const VectorList& points, PolyMesh::FaceRef face, Vec3& centre,
-                     Vec3& areaVector);
+                     Vec3& areaVector, Scalar* warp = nullptr);
 
 }  // namespace keelson
