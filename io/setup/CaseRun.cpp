@@ -227,6 +227,17 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
     };
     name_ = doc.value("name", caseFile.stem().string());
 
+    // The case format already describes the k-omega SST model (its coefficients, wall
+    // treatment, k and omega conditions), but the solver has no turbulence model yet: a
+    // case that asks for one is refused rather than run as laminar flow without a word.
+    const std::string turbulence = doc.value("/turbulence/model"_json_pointer, "laminar");
+    if (turbulence != "laminar") {
+        setupError(caseFile, "/turbulence/model",
+                   "the '" + turbulence +
+                       "' turbulence model is not in this version's solver, which computes "
+                       "laminar flow only; set it to 'laminar' to run the case without one");
+    }
+
     // Threads: the results are the same for any count (solver/core/ParallelLoops.h).
     const int threads = options_.threads > 0 ? options_.threads
                                              : doc.value("/solver/threads"_json_pointer, 0);
