@@ -13,6 +13,7 @@
 
 #include "app/batch/FigureProcess.h"
 #include "io/case/CaseFile.h"
+#include "io/results/CaseFigureSpec.h"
 #include "io/results/ResultsLayout.h"
 #include "io/setup/CaseRun.h"
 #include "solver/core/ThreadBalance.h"
@@ -32,52 +33,6 @@ std::string takeValue(const std::vector<std::string>& args, std::size_t& i)
 {
     if (i + 1 >= args.size()) throw UsageError("option " + args[i] + " needs a value");
     return args[++i];
-}
-
-// The monitors column a case figure's series name refers to: the name itself, or the
-// column whose name after its group prefix ("gauge:", "front:", "probe:") is the name.
-std::string seriesColumn(const std::string& name, const fs::path& monitorsFile)
-{
-    std::ifstream in(monitorsFile);
-    std::string header;
-    while (std::getline(in, header) && !header.empty() && header[0] == '#') {
-    }
-    std::stringstream columns(header);
-    std::string column;
-    while (std::getline(columns, column, ',')) {
-        const std::string bare = column.substr(0, column.find(" ["));
-        if (bare == name) return name;
-        const auto colon = bare.find(':');
-        if (colon != std::string::npos && bare.substr(colon + 1) == name) return bare;
-    }
-    return name;  // the renderer names the columns there are
-}
-
-// The case file's figure entry in the text form of FigureSpec.
-std::string figureSpecText(const nlohmann::json& figure, double time, const fs::path& monitorsFile)
-{
-    const std::string kind = figure.value("kind", "slice");
-    std::ostringstream s;
-    if (kind == "freeSurface") s << "kind=surface";
-    else if (kind == "timeSeries") s << "kind=monitors";
-    else s << "kind=" << kind;
-    if (figure.contains("field") && (kind == "slice" || kind == "freeSurface")) {
-        s << ",field=" << figure["field"].get<std::string>();
-    }
-    if (figure.contains("camera")) s << ",camera=" << figure["camera"].get<std::string>();
-    if (figure.contains("size")) {
-        s << ",size=" << figure["size"][0].get<int>() << "x" << figure["size"][1].get<int>();
-    }
-    if (figure.contains("series")) {
-        s << ",columns=";
-        bool first = true;
-        for (const auto& c : figure["series"]) {
-            s << (first ? "" : ";") << seriesColumn(c.get<std::string>(), monitorsFile);
-            first = false;
-        }
-    }
-    if (kind == "slice" || kind == "freeSurface") s << ",time=" << time;
-    return s.str();
 }
 
 class Progress {
@@ -157,34 +112,53 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
             std::to_string(run->simulation().controls().endTime) + " s, results in " +
             run->resultsDirectory().string());
 
-    // Figures declared in the case, drawn as the run reaches their times.
+    // Figures declared in the case: 3D views as the run reaches their times, plots at the
+    // end and, with "every", also during the run (each time over the same file).
+    const nlohmann::json caseFigures = doc.value("figures", nlohmann::json::array());
+    if (figures) {
+        // A comparison's reference data is read only when the figure is drawn, at the end:
+        // a missing file is reported now, before the run.
+        for (std::size_t i = 0; i < caseFigures.size(); ++i) {
+            if (caseFigures[i].value("kind", "") != "comparison") continue;
+            const fs::path reference = results::comparisonReferenceFile(caseFigures[i], caseFile);
+            if (!fs::is_regular_file(reference)) {
+                std::fprintf(stderr,
+                             "keelson-batch: %s: /figures/%zu/reference/file: no such file %s\n",
+                             caseFile.filename().string().c_str(), i, reference.string().c_str());
+                return kExitSetup;
+            }
+        }
+    }
     int figureFailures = 0;
     std::vector<fs::path> figureFiles;
-    auto drawFigure = [&](const nlohmann::json& figure, double time, bool timeSeries) {
+    auto drawFigure = [&](const nlohmann::json& figure, double time) {
         const std::string name = figure.value("name", "figure");
-        const fs::path out = results::figuresDirectory(run->resultsDirectory()) /
-                             (timeSeries ? name + ".png"
-                                         : name + "_t" + std::to_string(time).substr(0, 6) + ".png");
+        const bool fieldView = results::isFieldView(figure);
+        const fs::path out =
+            results::figuresDirectory(run->resultsDirectory()) /
+            (fieldView ? name + "_t" + std::to_string(time).substr(0, 6) + ".png" : name + ".png");
         try {
             fs::create_directories(out.parent_path());
-            const std::string spec = figureSpecText(figure, time, run->monitorsFile());
-            figureFiles.push_back(
-                batch::drawFigure(run->resultsDirectory(), spec, FigureTarget::file(out)));
+            const std::string spec =
+                results::caseFigureSpecText(figure, time, run->monitorsFile(), caseFile);
+            const fs::path drawn =
+                batch::drawFigure(run->resultsDirectory(), spec, FigureTarget::file(out));
+            if (std::find(figureFiles.begin(), figureFiles.end(), drawn) == figureFiles.end()) {
+                figureFiles.push_back(drawn);
+            }
         } catch (const std::exception& e) {
             ++figureFailures;
             logLine("figure '" + name + "' failed: " + e.what());
         }
     };
-    const nlohmann::json caseFigures = doc.value("figures", nlohmann::json::array());
     if (figures) {
         for (const auto& figure : caseFigures) {
-            const std::string kind = figure.value("kind", "slice");
-            if (kind != "slice" && kind != "freeSurface") continue;  // plots: at the end
             const double every = figure.value("every", 0.0);
             if (every <= 0) continue;
-            run->simulation().addCallback(
-                "figure", Schedule::everySeconds(every),
-                [&, figure](const Simulation& s, const StepReport&) { drawFigure(figure, s.time(), false); });
+            run->simulation().addCallback("figure", Schedule::everySeconds(every),
+                                          [&, figure](const Simulation& s, const StepReport&) {
+                                              drawFigure(figure, s.time());
+                                          });
         }
     }
 
@@ -211,10 +185,7 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
     }
     if (figures) {
         for (const auto& figure : caseFigures) {
-            const std::string kind = figure.value("kind", "slice");
-            // Plots of the monitors (comparisons are drawn by `render` with their data).
-            const bool plot = kind != "slice" && kind != "freeSurface" && kind != "comparison";
-            if (plot) drawFigure(figure, run->simulation().time(), true);
+            if (!results::isFieldView(figure)) drawFigure(figure, run->simulation().time());
         }
     }
     std::ostringstream done;

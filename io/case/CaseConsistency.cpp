@@ -160,6 +160,13 @@ void checkFigures(const Json& figures, const NameRegistry& monitorNames, bool wa
                 }
             }
         }
+        if (figure.value("kind", "") == "comparison" && figure.contains("series") &&
+            figure["series"].size() > 1) {
+            addProblem(problems, child(pointer, "series"),
+                       "a comparison draws one series against its reference data; it names " +
+                           std::to_string(figure["series"].size()) +
+                           " (a timeSeries figure draws several)");
+        }
         if (figure.contains("colourRange") &&
             figure["colourRange"][0].get<double>() >= figure["colourRange"][1].get<double>()) {
             addProblem(problems, child(pointer, "colourRange"),

@@ -67,6 +67,15 @@ Vec3 parseVector(const std::string& item, const std::string& text)
                 parseDouble(item, parts[2]));
 }
 
+std::pair<double, double> parseRange(const std::string& item, const std::string& text)
+{
+    const std::vector<std::string> parts = split(text, ';');
+    if (parts.size() != 2) fail(item, "expected the lowest and highest value separated by ';'");
+    const double low = parseDouble(item, parts[0]), high = parseDouble(item, parts[1]);
+    if (!(low < high)) fail(item, "the lowest value must lie below the highest");
+    return {low, high};
+}
+
 bool parseSwitch(const std::string& item, const std::string& text)
 {
     if (text == "on" || text == "true" || text == "yes" || text == "1") return true;
@@ -155,6 +164,13 @@ FigureSpec parseFigureSpec(const std::string& text)
             else
                 spec.sliceNormal = parseVector(item, value);
             if (!(spec.sliceNormal->norm() > 0)) fail(item, "the normal is zero");
+        } else if (key == "range") {
+            spec.colourRange = parseRange(item, value);
+        } else if (key == "iso") {
+            spec.isoValue = parseDouble(item, value);
+            if (!(spec.isoValue > 0 && spec.isoValue < 1)) {
+                fail(item, "the free surface's volume fraction must lie between 0 and 1");
+            }
         } else if (key == "columns") {
             spec.columns.clear();
             for (const std::string& column : split(value, ';')) {

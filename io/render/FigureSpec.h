@@ -14,6 +14,10 @@
 //   size      WIDTHxHEIGHT in pixels, default 1600x1000
 //   origin    slice origin x;y;z in m, default the domain's centre
 //   normal    slice normal: x | y | z | nx;ny;nz; default the 2D thickness or transverse axis
+//   range     colour range low;high in the unit of the colours (a slice's field, a surface's
+//             elevation in m); default the field's own range (alpha: 0;1) or the drawn values'
+//   iso       surface: the volume fraction of the drawn free surface, between 0 and 1
+//             (default 0.5)
 //   columns   monitors: monitor names to plot (names or full headers), e.g. deltaT;Courant
 //   title     replaces the default title
 //   comparison figures (an x-y plot of a computed curve against reference points):
@@ -27,6 +31,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/render/SceneCamera.h"
@@ -66,6 +71,8 @@ struct FigureSpec {
     int height = 1000;
     std::optional<Vec3> sliceOrigin;
     std::optional<Vec3> sliceNormal;
+    std::optional<std::pair<double, double>> colourRange;
+    double isoValue = 0.5;
     std::vector<std::string> columns;
     std::string title;
     ComparisonSpec comparison;

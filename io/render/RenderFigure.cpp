@@ -54,6 +54,8 @@ std::unique_ptr<Scene> drawScene(vtkRenderer* renderer, const std::filesystem::p
     options.vectors = spec.vectors;
     options.sliceOrigin = spec.sliceOrigin;
     options.sliceNormal = spec.sliceNormal;
+    options.colourRange = spec.colourRange;
+    options.isoValue = spec.isoValue;
     options.title = spec.title.empty()
                         ? reader.caseName() + " \u2014 t = " + formatTime(reader.time(index)) + " s"
                         : spec.title;

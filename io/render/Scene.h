@@ -62,6 +62,10 @@ struct SceneOptions {
     std::optional<Vec3> sliceOrigin;  // default: the centre of the domain
     std::optional<Vec3> sliceNormal;  // default: a 2D mesh's thickness direction, else transverse
     std::optional<Vec3> gravity;      // default: the results' "gravity", else (0, 0, -9.81)
+    // The colour map's range (a slice's field, the free surface's elevation [m]); default
+    // the field's own (alpha: [0, 1]) or the drawn values' range.
+    std::optional<std::pair<double, double>> colourRange;
+    double isoValue = 0.5;  // the volume fraction of the free surface
     std::string title;
     std::vector<DiskOutline> disks;
     ShipDrawing ship;

@@ -77,7 +77,9 @@ void Planner::slice(const Vec3& origin, const Vec3& normal, const FieldAppearanc
     look.colourArray = arrayName;
     look.cellColours = true;
     look.magnitude = field.magnitude;
-    look.range = field.fixedRange ? *field.fixedRange : valueRange(values, field.magnitude);
+    look.range = options.colourRange ? *options.colourRange
+                 : field.fixedRange  ? *field.fixedRange
+                                     : valueRange(values, field.magnitude);
     look.ambient = 1.0;  // a slice shows values, not shading
     look.diffuse = 0.0;
     plan.layers.push_back({plan.slice, look});
@@ -103,7 +105,7 @@ void Planner::slice(const Vec3& origin, const Vec3& normal, const FieldAppearanc
 void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
                           const Vec3& origin, const Vec3& normal)
 {
-    plan.freeSurface = layers::isoSurface(pointAlpha, alphaName, 0.5, plan.frame.up);
+    plan.freeSurface = layers::isoSurface(pointAlpha, alphaName, options.isoValue, plan.frame.up);
     auto range = valueRange(plan.freeSurface->GetPointData()->GetArray("elevation"), false);
     if (plan.freeSurface->GetNumberOfPoints() == 0) {
         // No interface in the domain: colour the (empty) layer over the domain's height.
@@ -111,6 +113,7 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
         range = {plan.frame.up.dot(Vec3(b[0], b[2], b[4])), plan.frame.up.dot(Vec3(b[1], b[3], b[5]))};
         if (range.first > range.second) std::swap(range.first, range.second);
     }
+    if (options.colourRange) range = *options.colourRange;
     LayerLook look;
     look.colourArray = "elevation";
     look.range = range;
@@ -130,7 +133,7 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
         traceLook.lineWidth = lineWidth(4, plan.imageHeight);
         traceLook.lighting = false;
         plan.layers.push_back({layers::isoLines(layers::planeCut(pointAlpha, origin, normal),
-                                                alphaName, 0.5, plan.frame.up),
+                                                alphaName, options.isoValue, plan.frame.up),
                                traceLook});
     }
     colourBar(elevationLabel(), range);

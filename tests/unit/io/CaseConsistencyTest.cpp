@@ -164,6 +164,19 @@ TEST(CaseConsistency, FiguresPlotMonitorsThatExist)
                         "'downstreamGage'; did you mean 'downstreamGauge'?"}));
 }
 
+TEST(CaseConsistency, AComparisonDrawsOneSeries)
+{
+    Json document = damBreak();
+    document["figures"][1]["kind"] = "comparison";
+    document["figures"][1]["reference"] = {
+        {"file", "gauges.csv"}, {"xColumn", "t"}, {"yColumn", "h"}};
+    EXPECT_EQ(messages(document),
+              (Messages{"c.json: /figures/1/series: a comparison draws one series against its "
+                        "reference data; it names 2 (a timeSeries figure draws several)"}));
+    document["figures"][1]["series"].erase(1);
+    EXPECT_EQ(messages(document), Messages{});
+}
+
 TEST(CaseConsistency, TurbulenceFieldsNeedATurbulenceModel)
 {
     Json document = damBreak();

@@ -1,4 +1,6 @@
 // Parsing of figure specifications (io/render/FigureSpec.h).
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "io/render/FigureSpec.h"
@@ -43,6 +45,21 @@ TEST(RenderFigureSpec, ReadsEveryKey)
     EXPECT_EQ(spec.title, "Dam break");
     EXPECT_EQ(parseFigureSpec("kind=slice,field=|U|").field, "U");
     EXPECT_EQ(defaultFigureName(spec), "slice_p_rgh_t0.35");
+}
+
+TEST(RenderFigureSpec, ReadsAColourRangeAndAnIsoValue)
+{
+    const FigureSpec spec = parseFigureSpec("kind=surface,range=-0.1;0.25,iso=0.3");
+    EXPECT_EQ(spec.colourRange, std::make_pair(-0.1, 0.25));
+    EXPECT_EQ(spec.isoValue, 0.3);
+    EXPECT_EQ(parseFigureSpec("kind=surface").isoValue, 0.5);
+    EXPECT_FALSE(parseFigureSpec("kind=slice").colourRange.has_value());
+    EXPECT_EQ(errorOf("range=1;0"),
+              "figure 'range=1;0': the lowest value must lie below the highest");
+    EXPECT_EQ(errorOf("range=1"),
+              "figure 'range=1': expected the lowest and highest value separated by ';'");
+    EXPECT_EQ(errorOf("iso=1"),
+              "figure 'iso=1': the free surface's volume fraction must lie between 0 and 1");
 }
 
 TEST(RenderFigureSpec, ComparisonNeedsItsColumnsAndDefaultsTheReferenceOnes)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
@@ -136,6 +137,42 @@ TEST(RenderScene, SliceCarriesTheCellValuesAndItsColourRange)
     // drawn on it.
     vtkSmartPointer<vtkPolyData> interface = layers::isoLines(slice, "alpha", 0.5, Vec3::UnitY());
     EXPECT_GT(interface->GetNumberOfCells(), 20);
+}
+
+// A case figure's colourRange and isoValue (FigureSpec's range= and iso=) reach the scene:
+// the slice's colours span the given range, and the free surface lies on the given volume
+// fraction: across the smeared interface alpha falls upwards, so its 0.1 contour lies
+// above its 0.9 one.
+TEST(RenderScene, AGivenColourRangeAndIsoValueAreDrawn)
+{
+    const Result r = damBreak();
+    vtkNew<vtkRenderer> renderer;
+    Scene slice(renderer);
+    slice.setData(r.cells, r.boundary);
+    SceneOptions options;
+    options.freeSurface = false;
+    options.sliceField = "U";
+    options.colourRange = std::make_pair(-0.5, 2.0);
+    slice.setOptions(options);
+    slice.build();
+    EXPECT_EQ(slice.colourRange(), std::make_pair(-0.5, 2.0));
+
+    auto meanHeight = [&](double iso) {
+        vtkNew<vtkRenderer> surfaceRenderer;
+        Scene scene(surfaceRenderer);
+        scene.setData(r.cells, r.boundary);
+        SceneOptions surfaceOptions;
+        surfaceOptions.isoValue = iso;
+        surfaceOptions.colourRange = std::make_pair(0.0, 0.3);
+        scene.setOptions(surfaceOptions);
+        scene.build();
+        EXPECT_EQ(scene.colourRange(), std::make_pair(0.0, 0.3));
+        vtkPolyData* surface = scene.freeSurface();
+        double sum = 0;
+        for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i) sum += surface->GetPoint(i)[1];
+        return surface->GetNumberOfPoints() > 0 ? sum / surface->GetNumberOfPoints() : 0.0;
+    };
+    EXPECT_GT(meanHeight(0.1), meanHeight(0.9));
 }
 
 TEST(RenderScene, AFieldTheResultsLackIsNamedWithThoseTheyHave)
