@@ -180,6 +180,32 @@ void checkFigures(const Json& figures, const NameRegistry& monitorNames, bool wa
     }
 }
 
+// A 3D view is drawn from the written fields, and every one of them draws the interface
+// from alpha; a slice also needs the field it shows.
+void checkFiguresHaveTheirFields(const Json& figures, const Json& writtenFields,
+                                 std::vector<CaseProblem>& problems)
+{
+    const auto written = [&](const std::string& name) {
+        return std::find(writtenFields.begin(), writtenFields.end(), name) != writtenFields.end();
+    };
+    for (std::size_t i = 0; i < figures.size(); ++i) {
+        const std::string kind = figures[i].value("kind", "");
+        if (kind != "slice" && kind != "freeSurface") continue;
+        const std::string pointer = child("/figures", i);
+        if (!written("alpha")) {
+            addProblem(problems, pointer,
+                       "a " + kind +
+                           " figure draws the interface from the field 'alpha', which "
+                           "/output/fields does not write");
+        }
+        const std::string field = figures[i].value("field", "alpha");
+        if (kind == "slice" && field != "alpha" && !written(field)) {
+            addProblem(problems, child(pointer, "field"),
+                       "the slice shows '" + field + "', which /output/fields does not write");
+        }
+    }
+}
+
 void checkMotion(const Json& motion, const std::optional<std::vector<MeshPatch>>& patches,
                  std::vector<CaseProblem>& problems)
 {
@@ -281,6 +307,7 @@ std::vector<CaseProblem> findInconsistencies(const Json& document)
     checkMonitors(document.at("monitors"), turbulent, monitorNames, problems);
     checkFigures(document.at("figures"), monitorNames,
                  document.at("monitors").at("waterVolume").get<bool>(), turbulent, problems);
+    checkFiguresHaveTheirFields(document.at("figures"), fields, problems);
 
     if (document.contains("geometry")) {
         NameRegistry surfaceNames(problems);

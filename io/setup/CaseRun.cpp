@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -383,6 +384,7 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
                             : options_.resultsDirectory;
     std::filesystem::create_directories(resultsDirectory_);
     saveCase(doc, resultsDirectory_ / (name_ + ".json"));
+    outputFields_ = output.value("fields", std::vector<std::string>{"U", "p", "p_rgh", "alpha"});
 
     std::vector<ProbeMonitor> probes;
     std::vector<LineMonitor> lines;
@@ -458,17 +460,29 @@ void CaseRun::writeFields()
 {
     if (!fields_) return;
     const TwoPhasePimple& m = *model_;
-    results::FieldSet cells;
-    cells.scalars = {{"alpha", &m.alpha().internal()}, {"p_rgh", &m.pRgh().internal()},
-                     {"p", &m.p()}};
-    cells.vectors = {{"U", &m.U().internal()}};
+    const auto wanted = [this](const char* name) {
+        return std::find(outputFields_.begin(), outputFields_.end(), name) != outputFields_.end();
+    };
     // Empty patches' values are filled from their cells for the file (VolField.h).
-    const ScalarList alphaBoundary = m.alpha().boundaryValuesForOutput();
-    const ScalarList pRghBoundary = m.pRgh().boundaryValuesForOutput();
-    const VectorList uBoundary = m.U().boundaryValuesForOutput();
-    results::FieldSet boundary;
-    boundary.scalars = {{"alpha", &alphaBoundary}, {"p_rgh", &pRghBoundary}};
-    boundary.vectors = {{"U", &uBoundary}};
+    ScalarList alphaBoundary, pRghBoundary;
+    VectorList uBoundary;
+    results::FieldSet cells, boundary;
+    if (wanted("alpha")) {
+        alphaBoundary = m.alpha().boundaryValuesForOutput();
+        cells.scalars.push_back({"alpha", &m.alpha().internal()});
+        boundary.scalars.push_back({"alpha", &alphaBoundary});
+    }
+    if (wanted("p_rgh")) {
+        pRghBoundary = m.pRgh().boundaryValuesForOutput();
+        cells.scalars.push_back({"p_rgh", &m.pRgh().internal()});
+        boundary.scalars.push_back({"p_rgh", &pRghBoundary});
+    }
+    if (wanted("p")) cells.scalars.push_back({"p", &m.p()});
+    if (wanted("U")) {
+        uBoundary = m.U().boundaryValuesForOutput();
+        cells.vectors.push_back({"U", &m.U().internal()});
+        boundary.vectors.push_back({"U", &uBoundary});
+    }
     fields_->write(simulation_->time(), *mesh_, cells, boundary);
 }
 

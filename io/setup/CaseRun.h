@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -80,6 +81,7 @@ private:
     std::filesystem::path resultsDirectory_;
     std::unique_ptr<MonitorWriter> monitors_;
     std::unique_ptr<results::ResultsWriter> fields_;
+    std::vector<std::string> outputFields_;  // /output/fields: what writeFields() writes
     CaseRunOptions options_;
 };
 

@@ -177,6 +177,25 @@ TEST(CaseConsistency, AComparisonDrawsOneSeries)
     EXPECT_EQ(messages(document), Messages{});
 }
 
+TEST(CaseConsistency, ThreeDimensionalViewsNeedTheirFieldsWritten)
+{
+    Json document = damBreak();  // a slice of alpha
+    document["output"]["fields"] = {"U", "p"};
+    document["figures"].push_back({{"name", "speed"},
+                                   {"kind", "slice"},
+                                   {"field", "p_rgh"},
+                                   {"slice", {{"origin", {0, 0, 0}}, {"normal", {0, 0, 1}}}}});
+    EXPECT_EQ(messages(document),
+              (Messages{"c.json: /figures/0: a slice figure draws the interface from the field "
+                        "'alpha', which /output/fields does not write",
+                        "c.json: /figures/3: a slice figure draws the interface from the field "
+                        "'alpha', which /output/fields does not write",
+                        "c.json: /figures/3/field: the slice shows 'p_rgh', which /output/fields "
+                        "does not write"}));
+    document["output"]["fields"] = {"alpha", "p_rgh"};
+    EXPECT_EQ(messages(document), Messages{});
+}
+
 TEST(CaseConsistency, TurbulenceFieldsNeedATurbulenceModel)
 {
     Json document = damBreak();

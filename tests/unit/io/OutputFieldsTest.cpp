@@ -1,0 +1,44 @@
+// The case file's /output/fields (io/setup/CaseRun.cpp): a run writes the fields it names
+// and no others, in the cells and on the boundary.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <vtkCellData.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+#include <nlohmann/json.hpp>
+
+#include "io/case/CaseFile.h"
+#include "io/results/ResultsReader.h"
+#include "io/setup/CaseRun.h"
+
+using namespace keelson;
+namespace fs = std::filesystem;
+
+TEST(OutputFields, ARunWritesTheFieldsTheCaseNamesAndNoOthers)
+{
+    const fs::path caseFile =
+        fs::path(KEELSON_SOURCE_DIR) / "resources" / "cases" / "damBreak" / "damBreak.json";
+    nlohmann::json document = loadCase(caseFile);
+    document["output"]["fields"] = {"U", "alpha"};
+    const fs::path dir = fs::path(KEELSON_BINARY_DIR) / "tests" / "scratch" / "OutputFieldsTest";
+    fs::remove_all(dir);
+    CaseRunOptions options;
+    options.resultsDirectory = dir;
+    {
+        CaseRun run(document, caseFile, options);
+        run.writeFields();
+    }
+    const results::ResultsReader reader(dir);
+    const auto cells = reader.readCells(reader.latestTimeIndex());
+    const auto boundary = reader.readBoundary(reader.latestTimeIndex());
+    for (const char* name : {"U", "alpha"}) {
+        EXPECT_NE(cells->GetCellData()->GetArray(name), nullptr) << name;
+        EXPECT_NE(boundary->GetCellData()->GetArray(name), nullptr) << name;
+    }
+    for (const char* name : {"p", "p_rgh"}) {
+        EXPECT_EQ(cells->GetCellData()->GetArray(name), nullptr) << name;
+        EXPECT_EQ(boundary->GetCellData()->GetArray(name), nullptr) << name;
+    }
+}
