@@ -424,9 +424,9 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
             return values;
         };
     }
-    monitors_ = std::make_unique<MonitorWriter>(results::monitorsFile(resultsDirectory_),
-                                                std::move(probes), std::move(lines), residuals,
-                                                std::move(extraColumns));
+    monitors_ = std::make_unique<MonitorWriter>(
+        results::monitorsFile(resultsDirectory_), std::move(probes), std::move(lines), residuals,
+        monitors.value("waterVolume", true), std::move(extraColumns));
     simulation_->addCallback("monitors", Schedule::everyStep(),
                              [this](const Simulation&, const StepReport& r) {
                                  monitors_->write(*model_, r);

@@ -42,12 +42,14 @@ std::string unitOf(const std::string& field)
 }  // namespace
 
 MonitorWriter::MonitorWriter(const std::filesystem::path& file, std::vector<ProbeMonitor> probes,
-                             std::vector<LineMonitor> lines, std::vector<std::string> residualFields,
+                             std::vector<LineMonitor> lines,
+                             std::vector<std::string> residualFields, bool waterVolume,
                              ExtraColumns extraColumns)
     : file_(file),
       probes_(std::move(probes)),
       lines_(std::move(lines)),
       residualFields_(std::move(residualFields)),
+      waterVolume_(waterVolume),
       extraColumns_(std::move(extraColumns))
 {
     std::filesystem::create_directories(file_.parent_path());
@@ -55,8 +57,8 @@ MonitorWriter::MonitorWriter(const std::filesystem::path& file, std::vector<Prob
     if (!out_) throw std::runtime_error(file_.string() + ": cannot be written");
     out_ << "time [s],deltaT [s],Courant [-],interfaceCourant [-]";
     for (const std::string& f : residualFields_) out_ << ",residual:" << f << " [-]";
-    out_ << ",pressureIterations [-],continuityError [-],alphaMin [-],alphaMax [-],"
-            "waterVolume [m^3]";
+    out_ << ",pressureIterations [-],continuityError [-],alphaMin [-],alphaMax [-]";
+    if (waterVolume_) out_ << ",waterVolume [m^3]";
     for (const ProbeMonitor& p : probes_) {
         out_ << ",probe:" << p.name << "." << p.field << " [" << unitOf(p.field) << "]";
     }
@@ -115,8 +117,8 @@ void MonitorWriter::write(const TwoPhasePimple& model, const StepReport& report)
         if (s.field == "p_rgh") pressureIterations += s.iterations;
     }
     out_ << ',' << pressureIterations << ',' << report.diagnostics.continuityError << ','
-         << report.diagnostics.alphaMin << ',' << report.diagnostics.alphaMax << ','
-         << report.waterVolume;
+         << report.diagnostics.alphaMin << ',' << report.diagnostics.alphaMax;
+    if (waterVolume_) out_ << ',' << report.waterVolume;
     for (const ProbeMonitor& p : probes_) {
         Scalar v = 0;
         if (p.field == "p") v = model.p()[p.cell];

@@ -37,9 +37,11 @@ public:
     // same order on every call; asked once for the header and once per row.
     using ExtraColumns = std::function<std::vector<std::pair<std::string, Scalar>>()>;
 
+    // `waterVolume`: whether the water volume has a column (the case's
+    // /monitors/waterVolume; a single-phase case has no use for it).
     MonitorWriter(const std::filesystem::path& file, std::vector<ProbeMonitor> probes,
                   std::vector<LineMonitor> lines, std::vector<std::string> residualFields,
-                  ExtraColumns extraColumns = {});
+                  bool waterVolume = true, ExtraColumns extraColumns = {});
 
     void write(const TwoPhasePimple& model, const StepReport& report);
     const std::filesystem::path& file() const { return file_; }
@@ -52,6 +54,7 @@ private:
     std::vector<ProbeMonitor> probes_;
     std::vector<LineMonitor> lines_;
     std::vector<std::string> residualFields_;
+    bool waterVolume_ = true;
     ExtraColumns extraColumns_;
 };
 
