@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -205,7 +206,7 @@ void moveMeshToStartPose(PolyMesh& mesh, const MeshMotion& motion, const RigidBo
         setupError(caseFile, key,
                    std::string("the mesh cannot follow the body to its start pose: ") + e.what());
     }
-    mesh.movePoints(moved.points);
+    mesh.movePoints(moved.points, std::move(moved.faces));
     const EulerAngles angles = body.state().eulerAngles();
     const Scalar degree = std::acos(-1.0) / 180.0;
     std::ostringstream line;

@@ -1,6 +1,7 @@
 #include "solver/coupling/RigidBodyCoupling.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "solver/forces/BoundaryPressure.h"
 #include "solver/forces/PatchSelection.h"
@@ -92,9 +93,9 @@ ScalarList RigidBodyCoupling::moveBody(Scalar deltaT, int outerCorrector)
     // The latest estimate of the load at the end of the step (see the header).
     const RigidBodyLoad load = outerCorrector == 0 ? lastTotal_ : totalLoad();
     body_.update(load, deltaT);
-    const MeshMotionResult moved = motion_.pointsFor(bodyPoseOf(body_));
+    MeshMotionResult moved = motion_.pointsFor(bodyPoseOf(body_));
     meshQuality_ = moved.quality;
-    ScalarList swept = mesh_.movePoints(moved.points);
+    ScalarList swept = mesh_.movePoints(moved.points, std::move(moved.faces));
     setWallVelocities();
     outerCorrectors_ = outerCorrector + 1;
     return swept;

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 // cross() is declared by Eigen/Core but defined in Eigen/Geometry.
 #include <Eigen/Geometry>
@@ -209,21 +210,37 @@ void PolyMesh::checkTopology() const
     }
 }
 
-void PolyMesh::computeGeometry()
+FaceGeometry PolyMesh::faceGeometry(const VectorList& points) const
+{
+    const Label nF = nFaces();
+    FaceGeometry g;
+    g.centres.resize(nF);
+    g.areas.resize(nF);
+    g.warps.resize(nF);
+    parallelForFaces(nInternalFaces(), nF, [&](Label f) {
+        polygonGeometry(points, faces_[f], g.centres[f], g.areas[f], &g.warps[f]);
+    });
+    return g;
+}
+
+void PolyMesh::computeGeometry(FaceGeometry faces)
 {
     // Every loop runs on all threads (the geometry is recomputed each step on moving
     // meshes). Each cell sums over its faces in the order of cellFaces(): the faces it
     // owns, then those it neighbours, each ascending, as a serial scatter over the faces
     // would, so the values are the same for any number of threads.
     const Label nF = nFaces();
-    faceCentres_.resize(nF);
-    faceAreas_.resize(nF);
+    const auto given = static_cast<std::size_t>(nF);
+    if (faces.centres.size() != given || faces.areas.size() != given ||
+        faces.warps.size() != given) {
+        faces = faceGeometry(points_);
+    }
+    faceCentres_ = std::move(faces.centres);
+    faceAreas_ = std::move(faces.areas);
+    const ScalarList warps = std::move(faces.warps);
     magFaceAreas_.resize(nF);
-    ScalarList warps(nF);
-    parallelForFaces(nInternalFaces(), nF, [&](Label f) {
-        polygonGeometry(points_, faces_[f], faceCentres_[f], faceAreas_[f], &warps[f]);
-        magFaceAreas_[f] = faceAreas_[f].norm();
-    });
+    parallelForFaces(nInternalFaces(), nF,
+                     [&](Label f) { magFaceAreas_[f] = faceAreas_[f].norm(); });
     const LabelRows& facesOfCell = cellFaces_;
 
     // Cell centre estimate: mean of face centres; then pyramid decomposition about it.
@@ -390,7 +407,7 @@ Scalar tetrahedronFromOrigin(const Vec3& a, const Vec3& b, const Vec3& c)
 
 }  // namespace
 
-ScalarList PolyMesh::movePoints(const VectorList& newPoints)
+ScalarList PolyMesh::movePoints(const VectorList& newPoints, FaceGeometry newFaces)
 {
     if (newPoints.size() != points_.size()) {
         throw std::invalid_argument("mesh: movePoints got " + std::to_string(newPoints.size()) +
@@ -436,7 +453,7 @@ ScalarList PolyMesh::movePoints(const VectorList& newPoints)
         swept[f] = v;
     });
     points_ = newPoints;
-    computeGeometry();
+    computeGeometry(std::move(newFaces));
     return swept;
 }
 

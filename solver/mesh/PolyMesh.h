@@ -34,6 +34,15 @@ std::optional<PatchType> patchTypeFromString(const std::string& name);
 // over the faces (internal, then patch by patch) reaches a cell, so a sum gathered cell by
 // cell over these entries adds its terms in the order of the face loop that scatters them:
 // the same result to the last bit, and cells can be gathered in parallel.
+// The centres, area vectors and warps (polygonGeometry) of every face of a mesh for some
+// positions of its points: what a mesh motion's quality check works out for the points it
+// proposes, handed on to movePoints() so that the mesh need not work it out again.
+struct FaceGeometry {
+    VectorList centres;
+    VectorList areas;
+    ScalarList warps;
+};
+
 struct CellFaceAddressing {
     LabelList start;    // nCells + 1 offsets
     LabelList entries;  // f (owner side) or ~f (neighbour side)
@@ -122,7 +131,11 @@ public:
     // Moves the points and recomputes the geometry. Returns the volume swept by each
     // face on the way (positive along the old area vector), from which mesh fluxes
     // that satisfy space conservation are formed (flux = swept volume / Δt).
-    ScalarList movePoints(const VectorList& newPoints);
+    // `newFaces`, when it holds every face, is faceGeometry(newPoints), taken over as it is.
+    ScalarList movePoints(const VectorList& newPoints, FaceGeometry newFaces = {});
+
+    // The faces' geometry with the points at `points` (on all threads).
+    FaceGeometry faceGeometry(const VectorList& points) const;
 
     // Total volume of the mesh [m³].
     Scalar totalVolume() const { return totalVolume_; }
@@ -131,7 +144,8 @@ private:
     void checkTopology() const;
     void buildCellFaceAddressing();
     void buildCellFaces();
-    void computeGeometry();
+    // From the faces' geometry when it is given (faceGeometry(points_)), else worked out.
+    void computeGeometry(FaceGeometry faces = {});
     void computeSolutionDirections();
 
     VectorList points_;

@@ -233,8 +233,8 @@ MeshMotionResult MeshMotion::pointsFor(const BodyPose& pose) const
         if (emptyAxis_ >= 0) d[p][emptyAxis_] = 0;
         result.points[p] = referencePoints_[p] + d[p];
     });
-    result.quality =
-        assessMotionQuality(mesh_, result.points, referenceVolumes_, referenceCentres_);
+    result.quality = assessMotionQuality(mesh_, result.points, referenceVolumes_, referenceCentres_,
+                                         &result.faces);
     requireAcceptableQuality(result.quality, settings_.minVolumeRatio, describePose(pose));
     return result;
 }

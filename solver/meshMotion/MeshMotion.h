@@ -45,6 +45,7 @@ class PointDisplacementLaplacian;
 struct MeshMotionResult {
     VectorList points;  // new point positions [m]
     MeshMotionQuality quality;
+    FaceGeometry faces;         // the mesh's faces at `points`, for PolyMesh::movePoints
     int solverIterations = 0;   // Laplacian mode: conjugate-gradient iterations
     Scalar solverResidual = 0;  // and the relative residual reached
 };

@@ -69,7 +69,8 @@ MeshMotionQualityError::MeshMotionQualityError(const std::string& message, Label
 
 MeshMotionQuality assessMotionQuality(const PolyMesh& mesh, const VectorList& points,
                                       const ScalarList& referenceVolumes,
-                                      const VectorList& referenceCentres)
+                                      const VectorList& referenceCentres,
+                                      FaceGeometry* faceGeometry)
 {
     const Label nFaces = mesh.nFaces();
     const Label nCells = mesh.nCells();
@@ -77,9 +78,12 @@ MeshMotionQuality assessMotionQuality(const PolyMesh& mesh, const VectorList& po
     const auto& owner = mesh.owner();
     const auto& neighbour = mesh.neighbour();
 
-    VectorList faceCentres(nFaces), faceAreas(nFaces), facePointAverages(nFaces);
+    // The faces as the mesh will have them if the points are taken (kept for movePoints).
+    FaceGeometry geometry = mesh.faceGeometry(points);
+    const VectorList& faceCentres = geometry.centres;
+    const VectorList& faceAreas = geometry.areas;
+    VectorList facePointAverages(nFaces);
     parallelForFaces(mesh.nInternalFaces(), nFaces, [&](Label f) {
-        polygonGeometry(points, faces[f], faceCentres[f], faceAreas[f]);
         Vec3 average = Vec3::Zero();
         for (Label p : faces[f]) average += points[p];
         facePointAverages[f] = average / static_cast<Scalar>(faces[f].size());
@@ -115,7 +119,7 @@ MeshMotionQuality assessMotionQuality(const PolyMesh& mesh, const VectorList& po
                 continue;
             }
             for (std::size_t i = 0; i < n; ++i) {
-                addTet(points[face[i]], points[face[(i + 1) % n]], facePointAverages[f]);
+                addTet(points[face[i]], points[face[i + 1 < n ? i + 1 : 0]], facePointAverages[f]);
             }
         }
         volumes[c] = volume;
@@ -148,6 +152,7 @@ MeshMotionQuality assessMotionQuality(const PolyMesh& mesh, const VectorList& po
         quality.maxNonOrthogonality =
             std::acos(std::clamp(1 + negativeDeficit, -1.0, 1.0)) * 180 / std::numbers::pi;
     }
+    if (faceGeometry) *faceGeometry = std::move(geometry);
     return quality;
 }
 

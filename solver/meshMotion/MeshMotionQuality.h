@@ -60,10 +60,12 @@ private:
 
 // The quality of `mesh` (its topology) with its points replaced by `points`, measured
 // against the cell volumes `referenceVolumes`. Cells are located by their centres in the
-// reference mesh, `referenceCentres` (a folding cell's own centre says little).
+// reference mesh, `referenceCentres` (a folding cell's own centre says little). With
+// `faceGeometry`, also mesh.faceGeometry(points), which it works out on the way.
 MeshMotionQuality assessMotionQuality(const PolyMesh& mesh, const VectorList& points,
                                       const ScalarList& referenceVolumes,
-                                      const VectorList& referenceCentres);
+                                      const VectorList& referenceCentres,
+                                      FaceGeometry* faceGeometry = nullptr);
 
 // Throws MeshMotionQualityError for the worst cell if a tetrahedron is not positive or the
 // volume ratio is below minVolumeRatio; `what` opens the message (e.g. the body's pose).
