@@ -51,6 +51,12 @@ void GOMP_parallel(void (*fn)(void*), void* data, unsigned threads, unsigned fla
 
 __attribute__((destructor)) static void writeRegionTimes(void)
 {
+    /* A process that started no region writes nothing: the preload is also loaded into
+     * whatever runs the program (/usr/bin/time, a shell), which exits after it and would
+     * otherwise replace its list with an empty one. */
+    int any = 0;
+    for (size_t slot = 0; slot < kSlots && !any; ++slot) any = regionFunction[slot] != 0;
+    if (!any) return;
     const char* name = getenv("KEELSON_REGION_TIMES");
     FILE* out = fopen(name ? name : "region-times.txt", "w");
     if (!out) {
