@@ -58,7 +58,8 @@ std::vector<G> gaussLinearGradient(const VolField<T>& field)
 // Least-squares gradient: minimises Σ_N w (φ_N − φ_P − d·∇φ)², w = 1/|d|², over the
 // face neighbours and boundary face centres.
 template <class T, class G>
-std::vector<G> leastSquaresGradient(const VolField<T>& field)
+std::vector<G> leastSquaresGradient(const VolField<T>& field,
+                                    const std::vector<char>* cells = nullptr)
 {
     const PolyMesh& mesh = field.mesh();
     using Rhs = Eigen::Matrix<Scalar, 3, std::is_same_v<T, Scalar> ? 1 : 3>;
@@ -78,6 +79,7 @@ std::vector<G> leastSquaresGradient(const VolField<T>& field)
     // Each cell gathers its faces in ascending order (internal faces, then the boundary
     // faces patch by patch, empty patches left out), the order of a serial face loop.
     return forEachCell<G>(mesh, [&](Label c) {
+        if (cells && !(*cells)[c]) return G(G::Zero());
         Tensor3 M = Tensor3::Zero();
         Rhs rhs = Rhs::Zero();
         const auto addFace = [&](Label f) {
@@ -121,6 +123,17 @@ std::vector<Tensor3> gradient(const VolVectorField& field, GradientScheme scheme
 {
     if (scheme == GradientScheme::LeastSquares) return leastSquaresGradient<Vec3, Tensor3>(field);
     return gaussLinearGradient<Vec3, Tensor3>(field);
+}
+
+VectorList leastSquaresGradientOfCells(const VolScalarField& field, const std::vector<char>& cells)
+{
+    return leastSquaresGradient<Scalar, Vec3>(field, &cells);
+}
+
+std::vector<Tensor3> leastSquaresGradientOfCells(const VolVectorField& field,
+                                                 const std::vector<char>& cells)
+{
+    return leastSquaresGradient<Vec3, Tensor3>(field, &cells);
 }
 
 }  // namespace keelson

@@ -107,6 +107,11 @@ std::vector<T> laplacianCorrectionFlux(const VolField<T>& field, const ScalarLis
     parallelFor(nInternal,
                 [&](Label f) { skewed[f] = delta[f] * skewness(f).norm() > roundOff; });
     std::vector<char> pointMask(mesh.nPoints(), 0);
+    // The cells whose gradient a correction uses: both cells of a skewed face and of a
+    // non-orthogonal face corrected by the cell gradient (or whose k has a normal part,
+    // below), the cell of a fixed-value boundary face. On a mesh that is orthogonal but for
+    // round-off here and there, those are few.
+    std::vector<char> needsGradient(mesh.nCells(), 0);
     bool anyNonOrthogonal = false;
     bool anyCorrection = false;
     for (Label f = 0; f < nInternal; ++f) {
@@ -116,6 +121,15 @@ std::vector<T> laplacianCorrectionFlux(const VolField<T>& field, const ScalarLis
         }
         anyNonOrthogonal = anyNonOrthogonal || nonOrthogonal[f];
         anyCorrection = anyCorrection || nonOrthogonal[f] || skewed[f];
+        // As the correction below tells it (the same expression, the same round-off).
+        const auto hasNormalPart = [&] {
+            const Vec3 n = mesh.faceAreas()[f] / magS[f];
+            return std::abs(k[f].dot(n)) > roundOff;
+        };
+        const bool normalPart = nonOrthogonal[f] && pointTangential && hasNormalPart();
+        if (skewed[f] || (nonOrthogonal[f] && !pointTangential) || normalPart) {
+            needsGradient[own[f]] = needsGradient[nei[f]] = 1;
+        }
     }
     std::vector<char> fixedBoundary(mesh.nFacesWithValues(), 0);
     for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
@@ -125,11 +139,12 @@ std::vector<T> laplacianCorrectionFlux(const VolField<T>& field, const ScalarLis
         for (Label f = patch.start; f < patch.start + patch.size; ++f) {
             fixedBoundary[f] = k[f].norm() > roundOff;
             anyCorrection = anyCorrection || fixedBoundary[f];
+            if (fixedBoundary[f]) needsGradient[own[f]] = 1;
         }
     }
 
     if (!anyCorrection) return flux;
-    const auto grad = gradient(field, GradientScheme::LeastSquares);
+    const auto grad = leastSquaresGradientOfCells(field, needsGradient);
     std::vector<T> pointValues;
     if (anyNonOrthogonal && pointTangential) pointValues = interpolateToPoints(field, &pointMask);
     parallelFor(nInternal, [&](Label f) {

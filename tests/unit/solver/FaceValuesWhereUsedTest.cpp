@@ -96,6 +96,27 @@ TEST(FaceValuesWhereUsed, GaussGradientIsThatOfTheLinearFaceValues)
     for (Label c = 0; c < mesh.nCells(); ++c) EXPECT_EQ(gradient[c], expected[c]) << "cell " << c;
 }
 
+// The least-squares gradient of some cells (what the Laplacian correction asks for on a
+// nearly orthogonal mesh) is, in those cells, the gradient of all cells to the bit.
+TEST(FaceValuesWhereUsed, LeastSquaresGradientOfSomeCellsIsThatOfAllInThem)
+{
+    const PolyMesh mesh = test::unitSquareMesh(12, 0.3);
+    const VolScalarField phi = waveField(mesh);
+    const VolVectorField U = swirlField(mesh);
+    std::vector<char> some(mesh.nCells(), 0);
+    for (Label c = 0; c < mesh.nCells(); c += 7) some[c] = 1;
+    const VectorList all = keelson::gradient(phi, GradientScheme::LeastSquares);
+    const VectorList part = leastSquaresGradientOfCells(phi, some);
+    const std::vector<Tensor3> allU = keelson::gradient(U, GradientScheme::LeastSquares);
+    const std::vector<Tensor3> partU = leastSquaresGradientOfCells(U, some);
+    ASSERT_EQ(part.size(), all.size());
+    ASSERT_EQ(partU.size(), allU.size());
+    for (Label c = 0; c < mesh.nCells(); ++c) {
+        EXPECT_EQ(part[c], some[c] ? all[c] : Vec3::Zero()) << "cell " << c;
+        EXPECT_EQ(partU[c], some[c] ? allU[c] : Tensor3::Zero()) << "cell " << c;
+    }
+}
+
 TEST(FaceValuesWhereUsed, LinearFaceValueIsInterpolateCells)
 {
     const PolyMesh mesh = test::unitSquareMesh(12, 0.3);
