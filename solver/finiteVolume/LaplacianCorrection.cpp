@@ -103,33 +103,35 @@ std::vector<T> laplacianCorrectionFlux(const VolField<T>& field, const ScalarLis
 
     std::vector<char> nonOrthogonal(mesh.nFacesWithValues(), 0);
     std::vector<char> skewed(mesh.nFacesWithValues(), 0);
-    // The skewness vectors on all threads; the loop below, which marks points, on one.
-    parallelFor(nInternal,
-                [&](Label f) { skewed[f] = delta[f] * skewness(f).norm() > roundOff; });
+    // Whether the correction of an internal face uses the cells' gradient: a skewed face,
+    // a non-orthogonal one corrected by the cell gradient, or one whose k has a normal part
+    // (the same expression as the correction below, so the same round-off).
+    std::vector<char> usesCellGradient(nInternal, 0);
+    // The faces' flags on all threads; the loop below, which marks points and cells, on one.
+    parallelFor(nInternal, [&](Label f) {
+        skewed[f] = delta[f] * skewness(f).norm() > roundOff;
+        nonOrthogonal[f] = k[f].norm() > roundOff;
+        const auto hasNormalPart = [&] {
+            const Vec3 n = mesh.faceAreas()[f] / magS[f];
+            return std::abs(k[f].dot(n)) > roundOff;
+        };
+        usesCellGradient[f] =
+            skewed[f] || (nonOrthogonal[f] && (!pointTangential || hasNormalPart()));
+    });
     std::vector<char> pointMask(mesh.nPoints(), 0);
-    // The cells whose gradient a correction uses: both cells of a skewed face and of a
-    // non-orthogonal face corrected by the cell gradient (or whose k has a normal part,
-    // below), the cell of a fixed-value boundary face. On a mesh that is orthogonal but for
+    // The cells whose gradient a correction uses: both cells of a face that uses it, the
+    // cell of a fixed-value boundary face (below). On a mesh that is orthogonal but for
     // round-off here and there, those are few.
     std::vector<char> needsGradient(mesh.nCells(), 0);
     bool anyNonOrthogonal = false;
     bool anyCorrection = false;
     for (Label f = 0; f < nInternal; ++f) {
-        nonOrthogonal[f] = k[f].norm() > roundOff;
         if (nonOrthogonal[f]) {
             for (Label p : mesh.faces()[f]) pointMask[p] = 1;
         }
         anyNonOrthogonal = anyNonOrthogonal || nonOrthogonal[f];
         anyCorrection = anyCorrection || nonOrthogonal[f] || skewed[f];
-        // As the correction below tells it (the same expression, the same round-off).
-        const auto hasNormalPart = [&] {
-            const Vec3 n = mesh.faceAreas()[f] / magS[f];
-            return std::abs(k[f].dot(n)) > roundOff;
-        };
-        const bool normalPart = nonOrthogonal[f] && pointTangential && hasNormalPart();
-        if (skewed[f] || (nonOrthogonal[f] && !pointTangential) || normalPart) {
-            needsGradient[own[f]] = needsGradient[nei[f]] = 1;
-        }
+        if (usesCellGradient[f]) needsGradient[own[f]] = needsGradient[nei[f]] = 1;
     }
     std::vector<char> fixedBoundary(mesh.nFacesWithValues(), 0);
     for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
