@@ -7,7 +7,7 @@ namespace keelson {
 ScalarList boundaryStaticPressure(const PolyMesh& mesh, std::span<const Scalar> pRghBoundary,
                                   std::span<const Scalar> densityBoundary, const Vec3& gravity)
 {
-    const Label nBoundary = nBoundaryFaces(mesh);
+    const Label nBoundary = mesh.nBoundaryFacesWithValues();
     checkListSize(pRghBoundary.size(), nBoundary, "boundaryStaticPressure", "the boundary p_rgh",
                   "boundary face");
     checkListSize(densityBoundary.size(), nBoundary, "boundaryStaticPressure",

@@ -10,8 +10,8 @@ void checkPressureInput(const PolyMesh& mesh, std::span<const Label> patches,
                         std::span<const Scalar> boundaryPressure, const std::string& what)
 {
     checkPatchIndices(mesh, patches, what);
-    checkListSize(boundaryPressure.size(), nBoundaryFaces(mesh), what, "the boundary pressure",
-                  "boundary face");
+    checkListSize(boundaryPressure.size(), mesh.nBoundaryFacesWithValues(), what,
+                  "the boundary pressure", "boundary face");
 }
 
 void checkViscousInput(const PolyMesh& mesh, std::span<const Label> patches,
@@ -20,11 +20,11 @@ void checkViscousInput(const PolyMesh& mesh, std::span<const Label> patches,
                        const std::string& what)
 {
     checkPatchIndices(mesh, patches, what);
-    checkListSize(boundaryViscosity.size(), nBoundaryFaces(mesh), what, "the boundary viscosity",
-                  "boundary face");
+    checkListSize(boundaryViscosity.size(), mesh.nBoundaryFacesWithValues(), what,
+                  "the boundary viscosity", "boundary face");
     checkListSize(cellVelocity.size(), mesh.nCells(), what, "the cell velocity", "cell");
-    checkListSize(boundaryVelocity.size(), nBoundaryFaces(mesh), what, "the boundary velocity",
-                  "boundary face");
+    checkListSize(boundaryVelocity.size(), mesh.nBoundaryFacesWithValues(), what,
+                  "the boundary velocity", "boundary face");
 }
 
 // Σ (p_f − p_ref) S_f over one patch; inputs already checked.

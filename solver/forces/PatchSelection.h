@@ -27,11 +27,4 @@ void checkPatchIndices(const PolyMesh& mesh, std::span<const Label> patches,
 void checkListSize(std::size_t size, Label expected, const std::string& what,
                    const std::string& list, const std::string& perWhat);
 
-// The length of a list of boundary-face values (VolField::boundaryValues()): the boundary
-// faces before the empty patches that end the face list.
-inline Label nBoundaryFaces(const PolyMesh& mesh)
-{
-    return mesh.nBoundaryFacesWithValues();
-}
-
 }  // namespace keelson

@@ -21,7 +21,7 @@ Scalar wettedArea(const PolyMesh& mesh, std::span<const Label> patches,
                   std::span<const Scalar> boundaryAlpha)
 {
     checkPatchIndices(mesh, patches, "wettedArea");
-    checkListSize(boundaryAlpha.size(), nBoundaryFaces(mesh), "wettedArea",
+    checkListSize(boundaryAlpha.size(), mesh.nBoundaryFacesWithValues(), "wettedArea",
                   "the boundary volume fraction", "boundary face");
     Scalar area = 0;
     for (Label p : patches) {

@@ -28,12 +28,6 @@ enum class PatchType {
 const char* toString(PatchType type);
 std::optional<PatchType> patchTypeFromString(const std::string& name);
 
-// The faces of every cell in compressed rows (cell c's entries are start[c] ... start[c+1]),
-// ascending, without the faces of empty patches. An entry is f where the cell owns face f
-// and ~f (= -f - 1) where it is the face's neighbour. Ascending is the order in which a loop
-// over the faces (internal, then patch by patch) reaches a cell, so a sum gathered cell by
-// cell over these entries adds its terms in the order of the face loop that scatters them:
-// the same result to the last bit, and cells can be gathered in parallel.
 // The centres, area vectors and warps (polygonGeometry) of every face of a mesh for some
 // positions of its points: what a mesh motion's quality check works out for the points it
 // proposes, handed on to movePoints() so that the mesh need not work it out again.
@@ -43,6 +37,12 @@ struct FaceGeometry {
     ScalarList warps;
 };
 
+// The faces of every cell in compressed rows (cell c's entries are start[c] ... start[c+1]),
+// ascending, without the faces of empty patches. An entry is f where the cell owns face f
+// and ~f (= -f - 1) where it is the face's neighbour. Ascending is the order in which a loop
+// over the faces (internal, then patch by patch) reaches a cell, so a sum gathered cell by
+// cell over these entries adds its terms in the order of the face loop that scatters them:
+// the same result to the last bit, and cells can be gathered in parallel.
 struct CellFaceAddressing {
     LabelList start;    // nCells + 1 offsets
     LabelList entries;  // f (owner side) or ~f (neighbour side)

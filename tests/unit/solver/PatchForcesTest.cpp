@@ -95,7 +95,7 @@ TEST(PatchForces, LinearShearFlowGivesViscousForceMuGammaDotPerArea)
     Tensor3 grad = Tensor3::Zero();
     grad(0, 1) = c.shearRate;  // U = (γ̇ y, 0, 0)
     const SampledVelocity u = sampleVelocity(mesh, grad);
-    const ScalarList mu(nBoundaryFaces(mesh), c.mu);
+    const ScalarList mu(mesh.nBoundaryFacesWithValues(), c.mu);
     const LabelList walls = findPatches(mesh, {"wallA", "wallB"});
     ForceSettings s;
     s.referencePoint = {0.3, 0.5, -0.2};
@@ -123,7 +123,7 @@ TEST(PatchForces, TangentialFormDropsTheNormalPartOfTheWallGradient)
     grad(0, 1) = c.shearRate;
     grad(1, 1) = c2;
     const SampledVelocity u = sampleVelocity(mesh, grad);
-    const ScalarList mu(nBoundaryFaces(mesh), c.mu);
+    const ScalarList mu(mesh.nBoundaryFacesWithValues(), c.mu);
     const LabelList walls = findPatches(mesh, {"wallA", "wallB"});
     ForceSettings s;
     const Vec3 tangential = viscousLoad(mesh, walls, mu, u.cells, u.boundary, s).force;
@@ -156,7 +156,7 @@ TEST(PatchForces, RigidRotationWithTheBodyGivesNoViscousLoad)
     for (Vec3& v : u.cells) v -= spin * centre;
     for (Vec3& v : u.boundary) v -= spin * centre;
     const Scalar mu = 2e-3;
-    const ScalarList muB(nBoundaryFaces(mesh), mu);
+    const ScalarList muB(mesh.nBoundaryFacesWithValues(), mu);
     const LabelList walls{0};
 
     ForceSettings s;
@@ -181,7 +181,7 @@ TEST(PatchForces, ConstantPressureOnAClosedSetIsZeroAndOnAnOpenPatchIsGauge)
 {
     const PolyMesh mesh = channelMesh();
     const Scalar p0 = 101325;
-    const ScalarList p(nBoundaryFaces(mesh), p0);
+    const ScalarList p(mesh.nBoundaryFacesWithValues(), p0);
     const LabelList all = findPatches(mesh, {"wallA", "wallB", "sides"});
     const Vec3 ref(1, 2, 3);
     const RigidBodyLoad closed = pressureLoad(mesh, all, p, ref);
@@ -208,8 +208,8 @@ TEST(PatchForces, PerPatchBreakdownSumsToTheTotal)
     Tensor3 grad = Tensor3::Zero();
     grad(0, 1) = c.shearRate;
     const SampledVelocity u = sampleVelocity(mesh, grad);
-    const ScalarList mu(nBoundaryFaces(mesh), c.mu);
-    ScalarList p(nBoundaryFaces(mesh));
+    const ScalarList mu(mesh.nBoundaryFacesWithValues(), c.mu);
+    ScalarList p(mesh.nBoundaryFacesWithValues());
     for (std::size_t b = 0; b < p.size(); ++b) {
         p[b] = 2000 - 9810 * mesh.faceCentres()[mesh.nInternalFaces() + b].x();
     }
@@ -249,7 +249,7 @@ TEST(WettedArea, WaterFractionTimesFaceArea)
     const PolyMesh mesh = channelMesh();
     const LabelList walls = findPatches(mesh, {"wallA", "wallB"});
     EXPECT_NEAR(patchArea(mesh, walls), 1.0, roundOffBound(nFaces(mesh, walls), 1.0));
-    ScalarList alpha(nBoundaryFaces(mesh), 0.25);
+    ScalarList alpha(mesh.nBoundaryFacesWithValues(), 0.25);
     EXPECT_NEAR(wettedArea(mesh, walls, alpha), 0.25, roundOffBound(nFaces(mesh, walls), 1.0));
     // Water only on wallA (x < 1): its area, 1 × 0.4.
     for (std::size_t b = 0; b < alpha.size(); ++b) {
@@ -261,7 +261,7 @@ TEST(WettedArea, WaterFractionTimesFaceArea)
 TEST(BoundaryStaticPressure, AddsTheHydrostaticPartFromTheFaceCentres)
 {
     const PolyMesh mesh = channelMesh();
-    const Label n = nBoundaryFaces(mesh);
+    const Label n = mesh.nBoundaryFacesWithValues();
     const Vec3 g(0, -9.81, 0);
     ScalarList pRgh(n), rho(n);
     for (Label b = 0; b < n; ++b) {
@@ -296,7 +296,7 @@ TEST(PatchForces, BadPatchesAndListSizesAreRejectedWithTheirNamesAndSizes)
         },
         ThrowsMessage<std::invalid_argument>(HasSubstr("'wallA' is listed twice")));
 
-    const Label n = nBoundaryFaces(mesh);
+    const Label n = mesh.nBoundaryFacesWithValues();
     const ScalarList p(n, 0.0), mu(n, 1e-3);
     const VectorList uCells(mesh.nCells(), Vec3::Zero()), uB(n, Vec3::Zero());
     const LabelList walls{0};

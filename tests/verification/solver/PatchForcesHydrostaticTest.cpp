@@ -128,7 +128,7 @@ TEST(PatchForcesHydrostatic, PressureForceIsTheBuoyancyAndActsAtTheCentroid)
     const LabelList body = findPatches(mesh, {"body"});
     const Scalar rho = 998.2, g = 9.81, z0 = 0.3;
     // p = ρ g (z0 − z) from the solver's p_rgh formulation: p_rgh = ρ g z0 uniform.
-    const Label nB = nBoundaryFaces(mesh);
+    const Label nB = mesh.nBoundaryFacesWithValues();
     const ScalarList p = boundaryStaticPressure(mesh, ScalarList(nB, rho * g * z0),
                                                 ScalarList(nB, rho), Vec3(0, 0, -g));
     const Vec3 ref(0.4, 2.2, -0.1);
@@ -152,7 +152,7 @@ TEST(PatchForcesHydrostatic, ConstantPressureOnTheClosedBodyGivesNoLoad)
 {
     const PolyMesh mesh = cavityMesh();
     const LabelList body = findPatches(mesh, {"body"});
-    const ScalarList p(nBoundaryFaces(mesh), 101325.0);
+    const ScalarList p(mesh.nBoundaryFacesWithValues(), 101325.0);
     const Vec3 ref(-3, 1, 2);
     const RigidBodyLoad load = pressureLoad(mesh, body, p, ref);
     const TermScales scale = termScales(mesh, body[0], p, ref);
@@ -192,7 +192,7 @@ TEST(PatchForcesHydrostatic, RotatedMeshGivesTheRotatedLoad)
             uB.push_back(rot * velocity(x));
         }
     };
-    const ScalarList mu(nBoundaryFaces(mesh), 1.1e-3);
+    const ScalarList mu(mesh.nBoundaryFacesWithValues(), 1.1e-3);
     struct Result {
         PatchForces forces;
         TermScales pressure, viscous;  // Σ|terms| of each part
@@ -261,7 +261,7 @@ TEST(PatchForcesHydrostatic, BodyRotatingWithRigidlyRotatingFluidFeelsNoViscousL
         uB.push_back(omega.cross(mesh.faceCentres()[f] - centre));
     }
     const Scalar mu = 1e-3;
-    const ScalarList muB(nBoundaryFaces(mesh), mu);
+    const ScalarList muB(mesh.nBoundaryFacesWithValues(), mu);
     ForceSettings s;
     s.referencePoint = centre;
     s.bodyAngularVelocity = omega;
@@ -285,7 +285,7 @@ TEST(PatchForcesHydrostatic, WettedAreaBelowAWaterLineOnACellPlane)
     const LabelList body = findPatches(mesh, {"body"});
     const ScalarList zPlanes = gradedEdgeParameters(cells[2][1], gradings[2][1]);
     const Scalar zWater = bodyLow.z() + zPlanes[2] * (bodyHigh.z() - bodyLow.z());
-    ScalarList alpha(nBoundaryFaces(mesh));
+    ScalarList alpha(mesh.nBoundaryFacesWithValues());
     for (std::size_t b = 0; b < alpha.size(); ++b) {
         alpha[b] = mesh.faceCentres()[mesh.nInternalFaces() + b].z() < zWater ? 1.0 : 0.0;
     }
