@@ -5,7 +5,8 @@ if(KEELSON_BUILD_IO)
   # OpenGL libraries (issue 3: peak memory); its figures are drawn by keelson-figures, which
   # it runs from its own folder (batch/FigureProcess.h).
   add_executable(keelson-batch batch/main.cpp batch/BatchCommands.cpp batch/FigureProcess.cpp
-                              batch/HydrostaticsCommand.cpp batch/DomainCommand.cpp)
+                              batch/HydrostaticsCommand.cpp batch/DomainCommand.cpp
+                              batch/ExportCommand.cpp batch/CommandOptions.cpp)
   target_link_libraries(keelson-batch PRIVATE keelson_io keelson_warnings)
   # Off-screen rendering: GLX stand-ins exported, libOSMesa first (DESIGN.md).
   add_executable(keelson-figures figures/main.cpp)

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/batch/CommandOptions.h"
 #include "app/batch/FigureProcess.h"
 #include "io/case/CaseFile.h"
 #include "io/results/CaseFigureSpec.h"
@@ -28,12 +29,6 @@ constexpr int kExitSetup = 12;
 constexpr int kExitDiverged = 13;
 constexpr int kExitFigure = 14;
 constexpr int kExitInterrupted = 130;
-
-std::string takeValue(const std::vector<std::string>& args, std::size_t& i)
-{
-    if (i + 1 >= args.size()) throw UsageError("option " + args[i] + " needs a value");
-    return args[++i];
-}
 
 class Progress {
 public:
@@ -65,9 +60,12 @@ int runCommand(const std::vector<std::string>& args, const std::atomic<bool>& st
     double endTime = -1;
     for (std::size_t i = 0; i < args.size(); ++i) {
         if (args[i] == "--figures") figures = true;
-        else if (args[i] == "--threads") threads = std::stoi(takeValue(args, i));
+        else if (args[i] == "--threads") threads = parseCount("--threads", takeValue(args, i));
         else if (args[i] == "--results") resultsDir = takeValue(args, i);
-        else if (args[i] == "--end-time") endTime = std::stod(takeValue(args, i));
+        else if (args[i] == "--end-time") {
+            endTime = parseNumber("--end-time", takeValue(args, i));
+            if (!(endTime > 0)) throw UsageError("--end-time needs a time above 0 s");
+        }
         else if (!args[i].empty() && args[i][0] == '-') throw UsageError("unknown option " + args[i]);
         else if (caseFile.empty()) caseFile = args[i];
         else throw UsageError("more than one case file given");

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/batch/BatchCommands.h"
+#include "app/batch/CommandOptions.h"
 #include "io/case/CaseFile.h"
 #include "io/ship/HullFromCase.h"
 #include "io/ship/HydrostaticsTable.h"
@@ -49,27 +50,6 @@ struct Options {
     std::optional<Scalar> trim, heel;  // deg
     std::optional<Scalar> mass, lcg, kg;
 };
-
-std::string takeValue(const std::vector<std::string>& args, std::size_t& i)
-{
-    if (i + 1 >= args.size()) throw UsageError("option " + args[i] + " needs a value");
-    return args[++i];
-}
-
-Scalar parseNumber(const std::string& option, const std::string& text)
-{
-    std::size_t used = 0;
-    Scalar value = 0.0;
-    try {
-        value = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || !std::isfinite(value)) {
-        throw UsageError(option + " '" + text + "' is not a number");
-    }
-    return value;
-}
 
 Options parseOptions(const std::vector<std::string>& args)
 {

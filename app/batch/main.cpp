@@ -12,6 +12,7 @@
 #include "app/ProcessMemory.h"
 #include "app/batch/BatchCommands.h"
 #include "app/batch/DomainCommand.h"
+#include "app/batch/ExportCommand.h"
 #include "app/batch/HydrostaticsCommand.h"
 
 namespace {
@@ -37,6 +38,15 @@ const char* kUsage =
     "        up to the hull's depth), as CSV (default CASE-NAME-hydrostatics.csv next to\n"
     "        the case). Trim bow down +, heel starboard down +; --kg (G above the keel)\n"
     "        adds GM; with --mass, --lcg (x of G) and --kg also the floating draft and trim.\n"
+    "  domain CASE.json [--hull NAME]\n"
+    "        The towing-tank domain the case's /domain proposes around its hull: hull\n"
+    "        particulars, speed (U, Fr, Re), the box, its patches and their conditions, and\n"
+    "        the proposed refinement regions.\n"
+    "  export-openfoam CASE.json DIR [--ranks N] [--binary]\n"
+    "        Write the case as an interFoam case of OpenFOAM v1912 into the new folder DIR:\n"
+    "        its mesh and initial fields, conditions, fluids, schemes and solver settings,\n"
+    "        monitors as function objects, a decomposeParDict for N MPI ranks (default 1)\n"
+    "        and DIR/Allrun to run it. Mesh and fields in binary with --binary.\n"
     "\n"
     "Options:\n"
     "  --help       this text\n"
@@ -90,6 +100,7 @@ int main(int argc, char** argv)
         if (command == "check") return keelson::batch::checkCommand(args);
         if (command == "hydrostatics") return keelson::batch::hydrostaticsCommand(args);
         if (command == "domain") return keelson::batch::domainCommand(args);
+        if (command == "export-openfoam") return keelson::batch::exportOpenFoamCommand(args);
     } catch (const keelson::batch::UsageError& e) {
         std::fprintf(stderr, "keelson-batch %s: %s\n(keelson-batch --help lists the options)\n",
                      command.c_str(), e.what());

@@ -121,6 +121,21 @@ void appendVectorList(std::string& out, const VectorList& list, FoamFormat forma
     out += ")\n";
 }
 
+void appendScalarList(std::string& out, const ScalarList& list, FoamFormat format)
+{
+    if (!beginList(out, list.size(), format)) return;
+    if (format == FoamFormat::Binary) {
+        out.reserve(out.size() + 8 * list.size() + 2);
+        for (Scalar v : list) appendRaw(out, v);
+    } else {
+        for (Scalar v : list) {
+            appendScalar(out, v);
+            out += '\n';
+        }
+    }
+    out += ")\n";
+}
+
 void appendFaceList(std::string& out, const LabelRows& faces)
 {
     beginList(out, static_cast<std::size_t>(faces.size()), FoamFormat::Ascii);

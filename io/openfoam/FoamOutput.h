@@ -27,6 +27,7 @@ void appendFoamFooter(std::string& out);
 
 void appendLabelList(std::string& out, const LabelList& list, FoamFormat format);
 void appendVectorList(std::string& out, const VectorList& list, FoamFormat format);
+void appendScalarList(std::string& out, const ScalarList& list, FoamFormat format);
 void appendScalar(std::string& out, Scalar value);
 void appendLabel(std::string& out, Label value);
 

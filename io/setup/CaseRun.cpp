@@ -380,6 +380,7 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
 
     // Outputs.
     const json output = doc.value("output", json::object());
+    if (!options_.createOutputs) return;
     resultsDirectory_ = options_.resultsDirectory.empty()
                             ? resolveCasePath(caseFile, output.value("directory", "results"))
                             : options_.resultsDirectory;

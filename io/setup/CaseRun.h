@@ -40,6 +40,9 @@ struct CaseRunOptions {
     std::filesystem::path resultsDirectory;  // empty: the case's output.directory
     int threads = 0;                         // 0: the case's solver.threads (0 = all cores)
     bool writeFields = true;
+    // False: nothing is written at all (no results folder, monitors or fields), for
+    // commands that only need the case set up (check, export-openfoam).
+    bool createOutputs = true;
     std::function<void(const std::string&)> log;  // progress and log lines (may be empty)
 };
 

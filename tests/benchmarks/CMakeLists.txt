@@ -36,3 +36,11 @@ set_tests_properties(validation.benchmarks.damBreakAgainstInterFoam PROPERTIES
   SKIP_RETURN_CODE 77
   TIMEOUT 3600
   ENVIRONMENT "OMP_NUM_THREADS=1")
+add_test(NAME validation.benchmarks.damBreakExportedToInterFoam
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/damBreakExportedToInterFoam.sh
+          $<TARGET_FILE:keelson-batch> ${CMAKE_CURRENT_BINARY_DIR}/damBreakExportedToInterFoam)
+set_tests_properties(validation.benchmarks.damBreakExportedToInterFoam PROPERTIES
+  LABELS validation
+  SKIP_RETURN_CODE 77
+  TIMEOUT 3600
+  ENVIRONMENT "OMP_NUM_THREADS=1")

@@ -20,6 +20,9 @@ keelson_cli_test(truncatedCase 3 "truncated.json:[0-9]+:[0-9]+: malformed JSON" 
 keelson_cli_test(wrongType 7 "wrongType.json: /solver/endTime: expected a number" ${batch} run ${cases}/wrongType.json)
 keelson_cli_test(unknownKey 6 "unknownKey.json: /solver: unknown key 'maxCourant'; did you mean 'maxCo'" ${batch} run ${cases}/unknownKey.json)
 keelson_cli_test(missingPatch 6 "/boundaryConditions/roof: the mesh has no patch 'roof'" ${batch} run ${cases}/missingPatch.json --results ${work}/missingPatch)
+# An option's value of the wrong kind is a usage error naming it, not an abort.
+keelson_cli_test(runThreadsNotANumber 1 "option --threads needs a whole number of at least 1, not 'abc'" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/damBreak/damBreak.json --threads abc)
+keelson_cli_test(runEndTimeNotANumber 1 "--end-time 'soon' is not a number" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/damBreak/damBreak.json --end-time soon)
 keelson_cli_test(shortRun 0 "monitors: .*monitors.csv" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/damBreak/damBreak.json --end-time 0.02 --results ${work}/shortRun)
 keelson_cli_test(motionUnknownPatch 10 "motionUnknownPatch.json:[^/]*/motion/patches/0: the mesh has no patch 'hull'" ${batch} run ${cases}/motionUnknownPatch.json --results ${work}/motionUnknownPatch)
 keelson_cli_test(floatingBoxShortRun 0 "motion: translation free along earth y" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/floatingBox/floatingBox.json --end-time 0.004 --results ${work}/floatingBoxShortRun)
@@ -52,6 +55,18 @@ keelson_cli_test(domainMissing 12 "hydrostaticsBox.json: /domain: the case has n
 # above where it was meshed (the mesh moved there) and its wave-damping zone,
 # and takes its first steps.
 keelson_cli_test(waterEntryShortRun 0 "mesh: 14224 cells.*motion: the body starts displaced by .0, 0, 1.1. m.*motion: translation free along earth z.*wave damping 'tankWall': distance from the axis through .0, 0, 0. m along .0, 0, 1., from 3 m to 8 m, rate up to 3 1/s" ${batch} run ${PROJECT_SOURCE_DIR}/resources/cases/waterEntry/waterEntry.json --end-time 0.01 --results ${work}/waterEntryShortRun)
+# export-openfoam (issue 3: a Keelson mesh runs in OpenFOAM): the dam break with its
+# mesh, fields and settings; a moving body refused; a folder in use left alone. That
+# interFoam runs the exported case as Keelson does: validation.benchmarks.damBreakExportedToInterFoam.
+add_test(NAME cli.exportOpenFoam
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${batch};export-openfoam;${PROJECT_SOURCE_DIR}/resources/cases/damBreak/damBreak.json;${work}/exportOpenFoam;--ranks;2"
+          -DEXPECT_STATUS=0 -DCLEAN=${work}/exportOpenFoam
+          "-DEXPECT_REGEX=2268 cells written as an interFoam case \\(OpenFOAM v1912\\) in .*exportOpenFoam.*constant/polyMesh/faces.*0/alpha.water.*system/decomposeParDict.*note: /solver/pressure/preconditioner: p_rgh is solved by OpenFOAM's GAMG.*run it: .*exportOpenFoam/Allrun"
+          -DWORKDIR=${work} -P ${CMAKE_CURRENT_SOURCE_DIR}/RunAndCheck.cmake)
+set_tests_properties(cli.exportOpenFoam PROPERTIES LABELS unit ENVIRONMENT "DISPLAY=;OMP_NUM_THREADS=1")
+keelson_cli_test(exportOpenFoamMovingBody 12 "floatingBox.json: /motion: a moving body \\(6-DoF motion and mesh motion\\) is not exported to OpenFOAM" ${batch} export-openfoam ${PROJECT_SOURCE_DIR}/resources/cases/floatingBox/floatingBox.json ${work}/exportOpenFoamMovingBody)
+keelson_cli_test(exportOpenFoamFolderInUse 2 "the folder exists and is not empty; export into a new folder \\(nothing in this one was changed\\)" ${batch} export-openfoam ${PROJECT_SOURCE_DIR}/resources/cases/damBreak/damBreak.json ${cases})
+keelson_cli_test(exportOpenFoamRanks 1 "option --ranks needs a whole number of at least 1, not 'two'" ${batch} export-openfoam ${PROJECT_SOURCE_DIR}/resources/cases/damBreak/damBreak.json ${work}/exportOpenFoamRanks --ranks two)
 # Figures are drawn by the child keelson-figures, so that keelson-batch maps no OpenGL
 # library (issue 3, peak memory): the child's pictures, its errors, and the libraries.
 add_test(NAME cli.batchLoadsNoRenderingLibrary

@@ -1,5 +1,9 @@
 # Runs COMMAND (a ;-list), then checks its exit status equals EXPECT_STATUS and that its
 # combined output matches EXPECT_REGEX. Used for the keelson-batch command-line tests.
+# With CLEAN, that folder is removed first (a command that refuses to write into one).
+if(CLEAN)
+  file(REMOVE_RECURSE "${CLEAN}")
+endif()
 execute_process(COMMAND ${COMMAND} RESULT_VARIABLE status OUTPUT_VARIABLE out
                 ERROR_VARIABLE err WORKING_DIRECTORY "${WORKDIR}")
 set(all "${out}${err}")

@@ -120,7 +120,7 @@ def check_same_cells(boxes, vtu):
 def compare(args):
     boxes = read_cell_boxes(os.path.join(args.case, 'constant', 'polyMesh'))
     foam = foam_times(args.case)
-    keelson = read_collection(os.path.join(args.results, 'fields', CASE_NAME + '.pvd'))
+    keelson = read_collection(os.path.join(args.results, 'fields', args.name + '.pvd'))
     pairs = []
     for t, vtu_path in keelson:
         match = [tf for tf in foam if abs(tf - t) <= 1e-6]
@@ -298,6 +298,8 @@ def main():
     p.add_argument('--until', type=float, required=True)
     p.add_argument('--tolerance-cells', type=float, required=True)
     p.add_argument('--csv')
+    p.add_argument('--name', default=CASE_NAME,
+                   help="the Keelson case's name (its results' fields/NAME.pvd)")
     p.set_defaults(run=compare)
     p = sub.add_parser('report')
     p.add_argument('--case', required=True)

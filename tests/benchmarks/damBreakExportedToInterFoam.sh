@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Validation (issue 3, "a Keelson mesh runs in OpenFOAM"; DESIGN.md, cases exported to
+# OpenFOAM): the README's default case, resources/cases/damBreak/damBreak.json (meshed by
+# Keelson's block mesher), run to t = 0.4 s by Keelson and, exported with
+# `keelson-batch export-openfoam`, by interFoam of OpenFOAM v1912 through the Allrun script
+# the export writes. Nothing of the interFoam case comes from OpenFOAM's tutorial: mesh,
+# initial fields, conditions and settings are the export's. At every 0.01 s the surge front
+# along y = 0.005 m and the water height at x = 0.1 m and x = 0.45 m, measured by one script
+# from both codes' cell fields (dambreak/dambreak_tool.py compare, which first checks that
+# the initial alpha is identical cell for cell), must agree within 2 cell widths (the
+# issue's tolerance for the two codes on one mesh). Exit 77 (CTest skip) when OpenFOAM is
+# not installed.
+#
+#   damBreakExportedToInterFoam.sh KEELSON_BATCH WORKDIR
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/damBreakCommon.sh"
+
+[[ $# -eq 2 ]] || die "usage: $0 KEELSON_BATCH WORKDIR"
+batch=$1
+work=$2
+end=0.4
+tolerance_cells=2
+if [[ ! -f "$FOAM_BASHRC" ]]; then
+    say "skipped: OpenFOAM v1912 is not installed ($FOAM_BASHRC); apt-get install -y openfoam"
+    exit 77
+fi
+[[ -x "$batch" ]] || die "$batch is not an executable keelson-batch"
+source_root="$(cd "$BENCH_DIR/../.." && pwd)"
+rm -rf "$work"
+mkdir -p "$work/keelson"
+work=$(cd "$work" && pwd)
+
+# The default case to t = 0.4 s, written every 0.01 s, without its figures.
+python3 - "$source_root/resources/cases/damBreak/damBreak.json" "$work/keelson/damBreak.json" \
+    "$end" <<'PY'
+import json, sys
+case = json.load(open(sys.argv[1]))
+case["solver"]["endTime"] = float(sys.argv[3])
+case["output"]["writeInterval"] = 0.01
+case.pop("figures", None)
+json.dump(case, open(sys.argv[2], "w"), indent=2)
+PY
+"$batch" export-openfoam "$work/keelson/damBreak.json" "$work/interFoam" >&2
+timed interFoam "$work/interFoam" ./Allrun
+timed keelson "$work/keelson" env OMP_NUM_THREADS=1 "$batch" run damBreak.json --threads 1 \
+    --results "$work/keelson/results"
+python3 "$DAMBREAK_TOOL" compare "$work/interFoam" "$work/keelson/results" --name damBreak \
+    --until "$end" --tolerance-cells "$tolerance_cells" --csv "$work/comparison.csv"
