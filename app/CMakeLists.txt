@@ -6,7 +6,7 @@ if(KEELSON_BUILD_IO)
   # it runs from its own folder (batch/FigureProcess.h).
   add_executable(keelson-batch batch/main.cpp batch/BatchCommands.cpp batch/FigureProcess.cpp
                               batch/HydrostaticsCommand.cpp batch/DomainCommand.cpp
-                              batch/ExportCommand.cpp batch/CommandOptions.cpp)
+                              batch/OpenFoamCommands.cpp batch/CommandOptions.cpp)
   target_link_libraries(keelson-batch PRIVATE keelson_io keelson_warnings)
   # Off-screen rendering: GLX stand-ins exported, libOSMesa first (DESIGN.md).
   add_executable(keelson-figures figures/main.cpp)

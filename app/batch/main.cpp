@@ -12,8 +12,8 @@
 #include "app/ProcessMemory.h"
 #include "app/batch/BatchCommands.h"
 #include "app/batch/DomainCommand.h"
-#include "app/batch/ExportCommand.h"
 #include "app/batch/HydrostaticsCommand.h"
+#include "app/batch/OpenFoamCommands.h"
 
 namespace {
 
@@ -47,6 +47,10 @@ const char* kUsage =
     "        its mesh and initial fields, conditions, fluids, schemes and solver settings,\n"
     "        monitors as function objects, a decomposeParDict for N MPI ranks (default 1)\n"
     "        and DIR/Allrun to run it. Mesh and fields in binary with --binary.\n"
+    "  import-openfoam FOAMCASE RESULTS [--name NAME]\n"
+    "        Read an interFoam run (its time folders; reconstructPar a parallel one\n"
+    "        first) into the new results folder RESULTS, as a run of case NAME (default:\n"
+    "        the case folder's name), for render, ParaView and the GUI.\n"
     "\n"
     "Options:\n"
     "  --help       this text\n"
@@ -101,6 +105,7 @@ int main(int argc, char** argv)
         if (command == "hydrostatics") return keelson::batch::hydrostaticsCommand(args);
         if (command == "domain") return keelson::batch::domainCommand(args);
         if (command == "export-openfoam") return keelson::batch::exportOpenFoamCommand(args);
+        if (command == "import-openfoam") return keelson::batch::importOpenFoamCommand(args);
     } catch (const keelson::batch::UsageError& e) {
         std::fprintf(stderr, "keelson-batch %s: %s\n(keelson-batch --help lists the options)\n",
                      command.c_str(), e.what());

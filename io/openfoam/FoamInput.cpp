@@ -286,27 +286,43 @@ Scalar FoamInput::decodeScalar(const char* p) const
     return loadRaw<float>(p, swap);
 }
 
-LabelList FoamInput::readLabelList()
+// A list of single numbers (labels or scalars): `bytes` each in binary, decoded by
+// decode(p); in ASCII read one by one by read().
+template <class T, class Decode, class Read>
+std::vector<T> FoamInput::readNumberList(std::size_t bytes, Decode decode, Read read)
 {
     Label n = 0;
     if (!readListStart(n)) return {};
-    LabelList list(static_cast<std::size_t>(n));
+    std::vector<T> list(static_cast<std::size_t>(n));
     if (header_.format == FoamFormat::Binary) {
-        const std::size_t size = static_cast<std::size_t>(header_.labelBytes);
-        const char* p = readRaw(size * list.size());
-        for (std::size_t i = 0; i < list.size(); ++i) list[i] = decodeLabel(p + i * size);
+        const char* p = readRaw(bytes * list.size());
+        for (std::size_t i = 0; i < list.size(); ++i) list[i] = decode(p + i * bytes);
     } else {
         for (Label i = 0; i < n; ++i) {
             if (nextIs(')')) {
                 fail("the list ends after " + std::to_string(i) + " of its " + std::to_string(n) +
                      " entries");
             }
-            list[i] = readLabel();
+            list[i] = read();
         }
     }
     if (!nextIs(')')) fail("the list has more than its " + std::to_string(n) + " entries");
     expect(')');
     return list;
+}
+
+LabelList FoamInput::readLabelList()
+{
+    return readNumberList<Label>(
+        static_cast<std::size_t>(header_.labelBytes),
+        [this](const char* p) { return decodeLabel(p); }, [this] { return readLabel(); });
+}
+
+ScalarList FoamInput::readScalarList()
+{
+    return readNumberList<Scalar>(
+        static_cast<std::size_t>(header_.scalarBytes),
+        [this](const char* p) { return decodeScalar(p); }, [this] { return readScalar(); });
 }
 
 VectorList FoamInput::readVectorList()

@@ -41,6 +41,7 @@ public:
 
     // Lists in the header's format.
     LabelList readLabelList();
+    ScalarList readScalarList();
     VectorList readVectorList();
     // Faces as the header's class says: faceList (N(k(a b c ...) ...)) or
     // faceCompactList (a list of N+1 offsets, then the flat list of point labels), as
@@ -63,6 +64,8 @@ private:
     void readHeader();
     void skipSpace();
     bool readListStart(Label& size);  // size and '('; false for an empty binary list
+    template <class T, class Decode, class Read>
+    std::vector<T> readNumberList(std::size_t bytes, Decode decode, Read read);
     const char* readRaw(std::size_t bytes);
     Label decodeLabel(const char* p) const;
     Scalar decodeScalar(const char* p) const;

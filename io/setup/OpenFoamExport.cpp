@@ -1,5 +1,6 @@
 #include "io/setup/OpenFoamExport.h"
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -457,7 +458,12 @@ std::string allrun(int ranks)
          "failed, see log.$1\" >&2; exit 1; }; }\n"
          "run checkMesh\n";
     if (ranks > 1) {
-        s << "run decomposePar -force\n"
+        // OpenMPI refuses to start as root unless told that it is meant (the README's
+        // commands run as root on a fresh Debian machine).
+        s << "if [ \"$(id -u)\" = 0 ]; then\n"
+             "    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1\n"
+             "fi\n"
+          << "run decomposePar -force\n"
           << "echo \"Allrun: mpirun -np " << ranks << " interFoam -parallel\" >&2\n"
           << "mpirun -np " << ranks
           << " interFoam -parallel > log.interFoam 2>&1 || { echo \"Allrun: interFoam failed, "
@@ -467,6 +473,56 @@ std::string allrun(int ranks)
         s << "run interFoam\n";
     }
     return s.str();
+}
+
+// How the hierarchical decomposition cuts the mesh into `ranks` parts along x, y and z:
+// each prime factor of `ranks`, largest first, to the direction in which the parts are
+// longest so far, never across a 2D or axisymmetric mesh's single layer of cells (the
+// direction normal to its empty or wedge patches). Hierarchical, not scotch: Debian's
+// OpenFOAM comes without the scotch library, and geometric cuts need none.
+std::array<int, 3> decompositionSplit(const PolyMesh& mesh, int ranks)
+{
+    Vec3 low = mesh.points().front(), high = low;
+    for (const Vec3& p : mesh.points()) {
+        low = low.cwiseMin(p);
+        high = high.cwiseMax(p);
+    }
+    Vec3 extent = high - low;
+    for (const Patch& patch : mesh.patches()) {
+        if ((patch.type == PatchType::Empty || patch.type == PatchType::Wedge) && patch.size > 0) {
+            Vec3::Index layer = 0;
+            mesh.faceAreas()[static_cast<std::size_t>(patch.start)].cwiseAbs().maxCoeff(&layer);
+            extent[layer] = 0;
+        }
+    }
+    std::vector<int> factors;
+    for (int n = ranks, f = 2; n > 1; f += (f == 2 ? 1 : 2)) {
+        if (f * f > n) f = n;
+        while (n % f == 0) {
+            factors.push_back(f);
+            n /= f;
+        }
+    }
+    std::array<int, 3> split{1, 1, 1};
+    for (auto f = factors.rbegin(); f != factors.rend(); ++f) {
+        int longest = 0;
+        for (int d = 1; d < 3; ++d) {
+            if (extent[d] / split[d] > extent[longest] / split[longest]) longest = d;
+        }
+        split[static_cast<std::size_t>(longest)] *= *f;
+    }
+    return split;
+}
+
+std::string decomposeParDict(const PolyMesh& mesh, int ranks)
+{
+    const std::array<int, 3> n = decompositionSplit(mesh, ranks);
+    std::string body = entry("numberOfSubdomains", std::to_string(ranks), 0);
+    body += entry("method", "hierarchical", 0) + "\nhierarchicalCoeffs\n{\n";
+    body += entry("n", parenthesised(std::to_string(n[0]) + " " + std::to_string(n[1]) + " " +
+                                     std::to_string(n[2])));
+    body += entry("delta", "0.001") + entry("order", "xyz") + "}\n";
+    return dictionary("system", "decomposeParDict", body);
 }
 
 void refuseOccupiedFolder(const fs::path& dir)
@@ -551,10 +607,7 @@ OpenFoamExport exportToOpenFoam(const json& doc, const fs::path& caseFile, const
     out.write("system/controlDict", controlDict(doc, format));
     out.write("system/fvSchemes", schemes);
     out.write("system/fvSolution", solution);
-    out.write("system/decomposeParDict",
-              dictionary("system", "decomposeParDict",
-                         entry("numberOfSubdomains", std::to_string(options.ranks), 0) +
-                             entry("method", "scotch", 0)));
+    out.write("system/decomposeParDict", decomposeParDict(mesh, options.ranks));
     out.write("Allrun", allrun(options.ranks), true);
 
     if (solver.contains("threads")) {

@@ -67,6 +67,7 @@ set_tests_properties(cli.exportOpenFoam PROPERTIES LABELS unit ENVIRONMENT "DISP
 keelson_cli_test(exportOpenFoamMovingBody 12 "floatingBox.json: /motion: a moving body \\(6-DoF motion and mesh motion\\) is not exported to OpenFOAM" ${batch} export-openfoam ${PROJECT_SOURCE_DIR}/resources/cases/floatingBox/floatingBox.json ${work}/exportOpenFoamMovingBody)
 keelson_cli_test(exportOpenFoamFolderInUse 2 "the folder exists and is not empty; export into a new folder \\(nothing in this one was changed\\)" ${batch} export-openfoam ${PROJECT_SOURCE_DIR}/resources/cases/damBreak/damBreak.json ${cases})
 keelson_cli_test(exportOpenFoamRanks 1 "option --ranks needs a whole number of at least 1, not 'two'" ${batch} export-openfoam ${PROJECT_SOURCE_DIR}/resources/cases/damBreak/damBreak.json ${work}/exportOpenFoamRanks --ranks two)
+keelson_cli_test(importOpenFoamNotACase 2 "cases: not an OpenFOAM case \\(no constant/polyMesh folder\\)" ${batch} import-openfoam ${cases} ${work}/importOpenFoamNotACase)
 # Figures are drawn by the child keelson-figures, so that keelson-batch maps no OpenGL
 # library (issue 3, peak memory): the child's pictures, its errors, and the libraries.
 add_test(NAME cli.batchLoadsNoRenderingLibrary

@@ -145,7 +145,10 @@ TEST(OpenFoamExport, HydrostaticPressureAndReferenceAndRanksAreCarriedOver)
     EXPECT_THAT(readText(dir / "constant/polyMesh/owner"), HasSubstr("format      binary;"));
     meshtest::expectSameMesh(openfoam::readPolyMesh(dir / "constant/polyMesh"),
                              meshFromCase(doc.at("mesh"), kDamBreak), 0.0);
-    EXPECT_THAT(readText(dir / "system/decomposeParDict"), HasSubstr("numberOfSubdomains 4;"));
+    // Four parts of the square 2D tank: two along x, two along y, none across its one layer.
+    const std::string decomposition = readText(dir / "system/decomposeParDict");
+    EXPECT_THAT(decomposition, HasSubstr("numberOfSubdomains 4;"));
+    EXPECT_THAT(decomposition, HasSubstr("n               (2 2 1);"));
     EXPECT_THAT(readText(dir / "Allrun"), HasSubstr("mpirun -np 4 interFoam -parallel"));
     EXPECT_THAT(readText(dir / "system/controlDict"), HasSubstr("writeFormat     binary;"));
 }

@@ -1,4 +1,6 @@
 #pragma once
+// The OpenFOAM commands of keelson-batch.
+//
 // keelson-batch export-openfoam CASE.json DIR [--ranks N] [--binary]: the case as an
 // interFoam case of OpenFOAM v1912 in the new folder DIR (io/setup/OpenFoamExport.h), with
 // a decomposeParDict and an Allrun script for N MPI ranks (default 1). Prints what it wrote
@@ -14,5 +16,11 @@
 namespace keelson::batch {
 
 int exportOpenFoamCommand(const std::vector<std::string>& args);
+
+// keelson-batch import-openfoam FOAMCASE RESULTS [--name NAME]: an interFoam run's time
+// folders as a Keelson results folder (io/results/OpenFoamResults.h) in the new folder
+// RESULTS, the case named NAME (default: FOAMCASE's folder name), for `render`, ParaView
+// and the GUI. Exit status 2 when the case cannot be read or RESULTS is not empty.
+int importOpenFoamCommand(const std::vector<std::string>& args);
 
 }  // namespace keelson::batch

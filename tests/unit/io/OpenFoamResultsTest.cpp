@@ -1,0 +1,150 @@
+// importOpenFoamResults (io/results/OpenFoamResults.h): the time folders of an OpenFOAM
+// case, ASCII or binary, become a Keelson results folder whose cells hold the same values;
+// the water volume becomes a monitors column; a decomposed run and a folder in use are
+// refused with what to do.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <nlohmann/json.hpp>
+
+#include "io/case/CaseFile.h"
+#include "io/openfoam/FieldReader.h"
+#include "io/results/OpenFoamResults.h"
+#include "io/results/ResultsLayout.h"
+#include "io/results/ResultsReader.h"
+#include "io/setup/CaseRun.h"
+#include "io/setup/OpenFoamExport.h"
+#include "tests/unit/io/PolyMeshTestSupport.h"
+
+namespace keelson {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path kDamBreak = fs::path(KEELSON_SOURCE_DIR) / "resources/cases/damBreak/damBreak.json";
+
+std::string readText(const fs::path& file)
+{
+    std::ifstream in(file);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The exported dam break (ASCII) with a second time folder, 0.25, holding the binary
+// export's fields: an OpenFOAM case with results in both formats.
+struct TwoFormatCase {
+    explicit TwoFormatCase(const fs::path& root) : dir(root / "foam")
+    {
+        const nlohmann::json doc = loadCase(kDamBreak);
+        exportToOpenFoam(doc, kDamBreak, dir);
+        OpenFoamExportOptions binary;
+        binary.format = openfoam::FoamFormat::Binary;
+        exportToOpenFoam(doc, kDamBreak, root / "binary", binary);
+        fs::create_directories(dir / "0.25");
+        for (const char* f : {"U", "p_rgh", "alpha.water"}) {
+            fs::copy_file(root / "binary" / "0" / f, dir / "0.25" / f);
+        }
+        CaseRunOptions options;
+        options.createOutputs = false;
+        alpha = CaseRun(doc, kDamBreak, options).model().alpha().internal();
+    }
+    fs::path dir;
+    ScalarList alpha;
+};
+
+ScalarList cellArray(const results::ResultsReader& reader, std::size_t index, const char* name)
+{
+    const vtkSmartPointer<vtkUnstructuredGrid> cells = reader.readCells(index);
+    vtkDataArray* a = cells->GetCellData()->GetArray(name);
+    ScalarList values;
+    if (!a) return values;
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) values.push_back(a->GetTuple1(i));
+    return values;
+}
+
+TEST(OpenFoamResults, TimeFoldersInBothFormatsBecomeSnapshotsWithTheSameCellValues)
+{
+    meshtest::ScratchDir scratch("foam-results");
+    const TwoFormatCase foam(scratch.path());
+    // The water volume of two starts of the run: the second replaces the rows from 0.002 s on.
+    fs::create_directories(foam.dir / "postProcessing/waterVolume/0");
+    fs::create_directories(foam.dir / "postProcessing/waterVolume/0.002");
+    std::ofstream(foam.dir / "postProcessing/waterVolume/0/volFieldValue.dat")
+        << "# Time volIntegrate(alpha.water)\n0.001 6.4e-4\n0.002 6.3e-4\n0.003 6.2e-4\n";
+    std::ofstream(foam.dir / "postProcessing/waterVolume/0.002/volFieldValue.dat")
+        << "# Time volIntegrate(alpha.water)\n0.002 6.5e-4\n";
+
+    const fs::path resultsDir = scratch.path() / "results";
+    const results::OpenFoamResults r =
+        results::importOpenFoamResults(foam.dir, resultsDir, "damBreakFoam");
+    EXPECT_EQ(r.cells, 2268);
+    EXPECT_EQ(r.times, (std::vector<double>{0.0, 0.25}));
+    EXPECT_EQ(r.fields, (std::vector<std::string>{"alpha", "p_rgh", "U"}));
+
+    const results::ResultsReader reader(resultsDir);
+    EXPECT_EQ(reader.caseName(), "damBreakFoam");
+    EXPECT_EQ(reader.times(), (std::vector<double>{0.0, 0.25}));
+    EXPECT_EQ(cellArray(reader, 0, "alpha"), foam.alpha);
+    EXPECT_EQ(cellArray(reader, 1, "alpha"), foam.alpha);  // read from binary
+    EXPECT_EQ(cellArray(reader, 1, "p_rgh"), ScalarList(2268, 0.0));
+    EXPECT_TRUE(reader.readBoundary(1) != nullptr);
+
+    EXPECT_EQ(r.waterVolumeRows, 2);
+    EXPECT_THAT(readText(results::monitorsFile(resultsDir)),
+                HasSubstr("time [s],waterVolume [m^3]\n0.001,0.00064\n0.002,0.00065\n"));
+}
+
+TEST(OpenFoamResults, ADecomposedRunAFolderInUseAndAShortFieldAreRefused)
+{
+    meshtest::ScratchDir scratch("foam-results-refused");
+    const TwoFormatCase foam(scratch.path());
+    try {
+        results::importOpenFoamResults(foam.dir, kDamBreak.parent_path(), "x");
+        FAIL() << "read into a folder in use";
+    } catch (const std::runtime_error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("the folder exists and is not empty"));
+    }
+
+    // Only processor folders: the run was never reconstructed.
+    const fs::path decomposed = scratch.path() / "decomposed";
+    fs::create_directories(decomposed / "processor0" / "0.1");
+    fs::copy(foam.dir / "constant", decomposed / "constant", fs::copy_options::recursive);
+    try {
+        results::importOpenFoamResults(decomposed, scratch.path() / "r1", "x");
+        FAIL() << "a decomposed run was read";
+    } catch (const std::runtime_error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("run `reconstructPar` in the case first"));
+    }
+
+    // A field of another mesh: its size does not match, and the file is named.
+    std::ofstream(foam.dir / "0.25" / "alpha.water", std::ios::trunc)
+        << "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class volScalarField;\n"
+           "    object alpha.water;\n}\ndimensions [0 0 0 0 0 0 0];\n"
+           "internalField nonuniform List<scalar> 3(0 1 0);\nboundaryField\n{\n}\n";
+    try {
+        results::importOpenFoamResults(foam.dir, scratch.path() / "r2", "x");
+        FAIL() << "a field of 3 values was read for 2268 cells";
+    } catch (const std::runtime_error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("0.25/alpha.water"));
+        EXPECT_THAT(e.what(), HasSubstr("3 values for a mesh of 2268 cells"));
+    }
+}
+
+TEST(OpenFoamResults, GravityIsReadFromConstantG)
+{
+    meshtest::ScratchDir scratch("foam-results-g");
+    const TwoFormatCase foam(scratch.path());
+    EXPECT_EQ(openfoam::readUniformVector(foam.dir / "constant/g"), Vec3(0, -9.81, 0));
+}
+
+}  // namespace
+}  // namespace keelson
