@@ -65,6 +65,16 @@ public:
     const EventLoopLatency& latency() const { return latency_; }
     QString resultsDirectory() const { return resultsDirectory_; }
 
+    // The case as an interFoam case in the empty or new folder `dir` for `ranks` MPI ranks
+    // (File > Export to OpenFOAM). Returns why it could not be ("" when done; the summary is
+    // then in the log). The menu command shows the result in a message box.
+    QString exportToOpenFoam(const QString& dir, int ranks);
+    // An interFoam run read into `foamCase`/keelsonResults and shown in the 3D view (File >
+    // Open OpenFOAM Results); `replace` drops an earlier reading there first. Returns why it
+    // could not be ("" when done).
+    QString openOpenFoamResults(const QString& foamCase, bool replace);
+    static constexpr const char* kOpenFoamResultsFolder = "keelsonResults";
+
 public slots:
     void startRun();
     void pauseRun();
@@ -98,6 +108,9 @@ private:
     QString caseFileForRun() const;
     void requestPreview();
 
+    // MainWindowOpenFoam.cpp
+    void createOpenFoamActions();
+
     // MainWindowGeometry.cpp
     void createGeometryAction();
     void connectShipPreview();
@@ -126,6 +139,7 @@ private:
     RunProgress* progress_ = nullptr;
     QLabel* latencyLabel_ = nullptr;
     QString resultsDirectory_;
+    QString lastOpenFoamExport_;  // the summary of the last export, for its message box
     QString lastPreviewProblem_;
 
     QAction* newAction_ = nullptr;
@@ -133,6 +147,8 @@ private:
     QAction* saveAction_ = nullptr;
     QAction* saveAsAction_ = nullptr;
     QAction* importGeometryAction_ = nullptr;
+    QAction* exportOpenFoamAction_ = nullptr;
+    QAction* openOpenFoamResultsAction_ = nullptr;
     QAction* undoAction_ = nullptr;
     QAction* redoAction_ = nullptr;
     QAction* runAction_ = nullptr;

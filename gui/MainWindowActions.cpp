@@ -40,6 +40,7 @@ void MainWindow::createActions()
     });
 
     createGeometryAction();
+    createOpenFoamActions();
 
     saveAction_ = new QAction(s->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), this);
     saveAction_->setShortcut(QKeySequence::Save);
@@ -95,6 +96,8 @@ void MainWindow::createMenus()
     file->addSeparator();
     file->addAction(importGeometryAction_);
     file->addSeparator();
+    file->addActions({exportOpenFoamAction_, openOpenFoamResultsAction_});
+    file->addSeparator();
     file->addAction(quitAction_);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
@@ -143,6 +146,7 @@ void MainWindow::updateActions()
     newAction_->setEnabled(state == S::Idle);
     openAction_->setEnabled(state == S::Idle);
     importGeometryAction_->setEnabled(state == S::Idle);
+    openOpenFoamResultsAction_->setEnabled(state == S::Idle);  // the 3D view follows the run
     recentMenu_->setEnabled(state == S::Idle);
 }
 

@@ -553,7 +553,6 @@ OpenFoamExport exportToOpenFoam(const json& doc, const fs::path& caseFile, const
     CaseRunOptions runOptions;
     runOptions.createOutputs = false;
     runOptions.writeFields = false;
-    runOptions.threads = 1;
     runOptions.log = options.log;
     CaseRun run(doc, caseFile, runOptions);
     const PolyMesh& mesh = run.mesh();
