@@ -98,7 +98,6 @@ public:
         }
         result_.files.push_back(relative);
     }
-    const fs::path& dir() const { return dir_; }
 
 private:
     fs::path dir_;
@@ -114,10 +113,40 @@ std::string dictionary(const std::string& location, const std::string& object,
     return out;
 }
 
+// A name OpenFOAM reads as one word (a patch, a function object): no white space, quotes,
+// brackets, ';', '/', '\\', '$' or '#'.
+bool isFoamWord(const std::string& name)
+{
+    return !name.empty() && name.find_first_of(" \t\n\r\"'(){}[];/\\$#") == std::string::npos;
+}
+
+void refuseNonWord(const fs::path& caseFile, const std::string& pointer, const std::string& name,
+                   const char* what)
+{
+    if (!isFoamWord(name)) {
+        refuse(caseFile, pointer,
+               std::string("OpenFOAM cannot name a ") + what + " '" + name +
+                   "': rename it without spaces, quotes, brackets, ';', '/', '\\', '$' or '#'");
+    }
+}
+
 // What interFoam has no counterpart for in this export: refused before anything is
 // written, so that a case never runs in OpenFOAM without a part of its physics.
 void refuseUntranslatable(const json& doc, const fs::path& caseFile)
 {
+    for (const auto& [name, conditions] : doc.value("boundaryConditions", json::object()).items()) {
+        (void)conditions;
+        refuseNonWord(caseFile, "/boundaryConditions/" + name, name, "patch");
+    }
+    const json monitors = doc.value("monitors", json::object());
+    for (const char* kind : {"probes", "gauges", "fronts"}) {
+        const json list = monitors.value(kind, json::array());
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            refuseNonWord(caseFile,
+                          "/monitors/" + std::string(kind) + "/" + std::to_string(i) + "/name",
+                          list[i].value("name", std::string()), "monitor");
+        }
+    }
     if (doc.contains("motion")) {
         refuse(caseFile, "/motion",
                "a moving body (6-DoF motion and mesh motion) is not exported to OpenFOAM by "
@@ -126,13 +155,15 @@ void refuseUntranslatable(const json& doc, const fs::path& caseFile)
     }
     if (doc.contains("propulsion")) {
         refuse(caseFile, "/propulsion",
-               "actuator disks are not exported to OpenFOAM by this version (v1912's "
-               "actuationDiskSource is not the Hough–Ordway distribution Keelson applies)");
+               "actuator disks are not exported to OpenFOAM by this version (the Hough–Ordway "
+               "distribution Keelson applies is not among v1912's actuation-disk sources); "
+               "remove /propulsion to export the case without them");
     }
     if (doc.contains("waveDamping")) {
         refuse(caseFile, "/waveDamping",
-               "damping zones are not exported to OpenFOAM by this version (interFoam of "
-               "v1912 has no equivalent of Keelson's damping source)");
+               "damping zones are not exported to OpenFOAM by this version; remove "
+               "/waveDamping to export the case without them (its waves then reflect from "
+               "the tank's sides)");
     }
 }
 
@@ -263,7 +294,9 @@ std::string fvSchemes(const json& solver, OpenFoamExport& result)
                                " limits U as a vector with one limiter, Keelson each component");
     }
     std::string body;
-    body += "ddtSchemes\n{\n" + entry("default", ddt) + "}\n\n";
+    // α is advanced by MULES with Euler in both codes (Keelson's backward scheme is the
+    // momentum equation's; interFoam refuses any other for ddt(alpha)).
+    body += "ddtSchemes\n{\n" + entry("default", ddt) + entry("ddt(alpha)", "Euler") + "}\n\n";
     body += "gradSchemes\n{\n" +
             entry("default", gradient == "leastSquares" ? "leastSquares" : "Gauss linear") +
             "}\n\n";
@@ -595,7 +628,8 @@ OpenFoamExport exportToOpenFoam(const json& doc, const fs::path& caseFile, const
     // Keelson's p_rgh = p − ρ g·(x − x_ref); interFoam's p_rgh = p − ρ (g·x + |g| hRef), so
     // hRef = −g·x_ref / |g| (the height of x_ref against gravity).
     const Vec3 reference = model.settings().hydrostaticReference;
-    const Scalar hRef = g.norm() > 0 ? -g.dot(reference) / g.norm() : 0.0;
+    // (+ 0.0: a reference on the origin is written 0, not -0.)
+    const Scalar hRef = (g.norm() > 0 ? -g.dot(reference) / g.norm() : 0.0) + 0.0;
     out.write("constant/hRef", dictionary("constant", "hRef",
                                           entry("dimensions", "[0 1 0 0 0 0 0]", 0) +
                                               entry("value", number(hRef), 0),

@@ -116,6 +116,7 @@ TEST(OpenFoamExport, TheDamBreakArrivesWithKeelsonsMeshAndInitialWater)
     const std::string schemes = readText(dir / "system/fvSchemes");
     EXPECT_THAT(schemes, HasSubstr("div(rhoPhi,U)   Gauss linearUpwind grad(U);"));
     EXPECT_THAT(schemes, HasSubstr("div(phi,alpha)  Gauss vanLeer;"));
+    EXPECT_THAT(schemes, HasSubstr("ddt(alpha)      Euler;"));
     EXPECT_THAT(readText(dir / "constant/g"), HasSubstr("value           (0 -9.81 0);"));
     EXPECT_THAT(readText(dir / "constant/transportProperties"), HasSubstr("sigma           0.07;"));
     EXPECT_THAT(readText(dir / "system/decomposeParDict"), HasSubstr("numberOfSubdomains 1;"));
@@ -183,6 +184,19 @@ TEST(OpenFoamExport, WhatInterFoamLacksIsRefusedBeforeAnythingIsWritten)
     nlohmann::json doc = loadCase(kDamBreak);
     doc["waveDamping"] = nlohmann::json::array();
     EXPECT_THROW(exportToOpenFoam(doc, kDamBreak, dir), CaseSetupError);
+    EXPECT_FALSE(fs::exists(dir));
+
+    // Names OpenFOAM would read as several words.
+    doc = loadCase(kDamBreak);
+    doc["monitors"]["probes"][0]["name"] = "right wall";
+    try {
+        exportToOpenFoam(doc, kDamBreak, dir);
+        FAIL() << "a monitor name with a space was exported";
+    } catch (const CaseSetupError& e) {
+        EXPECT_THAT(
+            e.what(),
+            HasSubstr("/monitors/probes/0/name: OpenFOAM cannot name a monitor 'right wall'"));
+    }
     EXPECT_FALSE(fs::exists(dir));
 
     // A folder with something in it is left as it is.
