@@ -273,8 +273,7 @@ int checkCommand(const std::vector<std::string>& args)
     try {
         const nlohmann::json doc = loadCase(args[0]);
         CaseRunOptions options;
-        options.writeFields = false;
-        options.resultsDirectory = fs::temp_directory_path() / "keelson-check";
+        options.createOutputs = false;  // a check writes nothing
         options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
         CaseRun run(doc, args[0], options);
         std::printf("%s: valid; %d cells, %zu patches\n", args[0].c_str(), run.mesh().nCells(),
