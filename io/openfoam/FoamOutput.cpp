@@ -84,6 +84,55 @@ void appendLabel(std::string& out, Label value)
     out.append(buffer, result.ptr);
 }
 
+std::string foamNumber(Scalar value)
+{
+    std::string s;
+    appendScalar(s, value);
+    return s;
+}
+
+// Appended piece by piece: g++ 12 warns (-Wrestrict, a false positive) on a literal added
+// to a temporary string.
+std::string parenthesised(const std::string& items)
+{
+    std::string out = "(";
+    out += items;
+    out += ')';
+    return out;
+}
+
+std::string foamVector(const Vec3& v)
+{
+    std::string items = foamNumber(v.x());
+    for (int c = 1; c < 3; ++c) {
+        items += ' ';
+        items += foamNumber(v[c]);
+    }
+    return parenthesised(items);
+}
+
+std::string foamYesNo(bool b)
+{
+    return b ? "yes" : "no";
+}
+
+std::string foamEntry(const std::string& key, const std::string& value, int indent)
+{
+    std::string out(static_cast<std::size_t>(indent), ' ');
+    out += key;
+    out.append(key.size() < 16 ? 16 - key.size() : 1, ' ');
+    return out + value + ";\n";
+}
+
+std::string foamDictionaryFile(const std::string& location, const std::string& object,
+                               const std::string& body, const std::string& className)
+{
+    std::string out = foamHeader(FoamFormat::Ascii, className, location, object);
+    out += body;
+    appendFoamFooter(out);
+    return out;
+}
+
 void appendLabelList(std::string& out, const LabelList& list, FoamFormat format)
 {
     if (!beginList(out, list.size(), format)) return;

@@ -25,6 +25,18 @@ std::string foamHeader(FoamFormat format, const std::string& className,
 // The closing comment line OpenFOAM puts at the end of every file.
 void appendFoamFooter(std::string& out);
 
+// Dictionary text: a number in its shortest exact form, "(items)", a vector "(x y z)",
+// yes or no, an entry "key value;" with the value at column indent + 16 (as OpenFOAM
+// aligns its own), and a whole ASCII dictionary file (header, body, closing line).
+std::string foamNumber(Scalar value);
+std::string parenthesised(const std::string& items);
+std::string foamVector(const Vec3& v);
+std::string foamYesNo(bool b);
+std::string foamEntry(const std::string& key, const std::string& value, int indent = 4);
+std::string foamDictionaryFile(const std::string& location, const std::string& object,
+                               const std::string& body,
+                               const std::string& className = "dictionary");
+
 void appendLabelList(std::string& out, const LabelList& list, FoamFormat format);
 void appendVectorList(std::string& out, const VectorList& list, FoamFormat format);
 void appendScalarList(std::string& out, const ScalarList& list, FoamFormat format);

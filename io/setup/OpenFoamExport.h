@@ -8,10 +8,10 @@
 // boundary conditions, fluids, gravity and hydrostatic reference (constant/hRef), time
 // controls, schemes, PIMPLE, MULES and linear-solver settings, the probes and monitor
 // lines as function objects, a decomposeParDict for `ranks` MPI ranks (hierarchical cuts
-// along the mesh's longest directions) and an Allrun script. What has no interFoam equivalent here (a moving body, actuator disks, damping
-// zones) is refused before anything is written, naming the case file and the JSON
-// pointer; settings that only steer Keelson (threads, figures, output folder) are listed
-// in the summary as not carried over.
+// along the mesh's longest directions) and an Allrun script. What has no interFoam equivalent here
+// (a moving body, actuator disks, damping zones) is refused before anything is written, naming the
+// case file and the JSON pointer; settings that only steer Keelson (threads, figures, output
+// folder) are listed in the summary as not carried over.
 //
 // Where the two codes differ by design, the export takes interFoam's nearest setting and
 // says so in the summary: the pressure solve is OpenFOAM's GAMG (Keelson's PCG with an
