@@ -36,8 +36,11 @@ void MainWindow::createOpenFoamActions()
                                  tr("MPI ranks of the OpenFOAM run:"), 1, 1, 65536, 1, &ok);
         if (!ok) return;
         const QString problem = exportToOpenFoam(dir, ranks);
-        QMessageBox::information(this, tr("Export to OpenFOAM"),
-                                 problem.isEmpty() ? lastOpenFoamExport_ : problem);
+        if (problem.isEmpty()) {
+            QMessageBox::information(this, tr("Export to OpenFOAM"), lastOpenFoamExport_);
+        } else {
+            QMessageBox::warning(this, tr("Export to OpenFOAM"), problem);
+        }
     });
 
     openOpenFoamResultsAction_ = new QAction(tr("Open OpenFOAM &Results..."), this);
@@ -49,13 +52,24 @@ void MainWindow::createOpenFoamActions()
         if (dir.isEmpty()) return;
         const fs::path converted = fs::path(dir.toStdString()) / kOpenFoamResultsFolder;
         std::error_code ec;
-        if (fs::exists(converted, ec) && !fs::is_empty(converted, ec) &&
-            QMessageBox::question(this, tr("Open OpenFOAM results"),
-                                  tr("%1 holds an earlier reading of this run. Read the run again "
-                                     "and replace it?")
-                                      .arg(QString::fromStdString(converted.string()))) !=
-                QMessageBox::Yes) {
-            return;
+        if (fs::exists(converted, ec) && !fs::is_empty(converted, ec)) {
+            const auto answer = QMessageBox::question(
+                this, tr("Open OpenFOAM results"),
+                tr("%1 holds an earlier reading of this run. Read the run again and replace "
+                   "it? (No shows the earlier reading.)")
+                    .arg(QString::fromStdString(converted.string())),
+                QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel, QMessageBox::Yes);
+            if (answer == QMessageBox::Cancel) return;
+            if (answer == QMessageBox::No) {
+                const QString earlier = QString::fromStdString(converted.string());
+                if (view_->showResults(earlier)) {
+                    resultsDirectory_ = earlier;
+                } else {
+                    QMessageBox::warning(this, tr("Open OpenFOAM results"),
+                                         tr("The 3D view cannot show %1").arg(earlier));
+                }
+                return;
+            }
         }
         const QString problem = openOpenFoamResults(dir, true);
         if (!problem.isEmpty()) QMessageBox::warning(this, tr("Open OpenFOAM results"), problem);
