@@ -10,6 +10,7 @@
 
 #include "io/openfoam/FieldReader.h"
 #include "io/openfoam/FoamFileData.h"
+#include "io/openfoam/FoamInput.h"
 #include "io/openfoam/PolyMeshReader.h"
 #include "io/results/ResultsLayout.h"
 #include "io/results/ResultsWriter.h"
@@ -116,7 +117,7 @@ OpenFoamResults importOpenFoamResults(const fs::path& foamCase, const fs::path& 
         throw std::runtime_error(foamCase.string() + ": no time folder holds alpha.water");
     }
 
-    const PolyMesh mesh = openfoam::readPolyMesh(foamCase / "constant" / "polyMesh");
+    PolyMesh mesh = openfoam::readPolyMesh(foamCase / "constant" / "polyMesh");
     const Vec3 gravity = openfoam::foamFileExists(foamCase / "constant" / "g")
                              ? openfoam::readUniformVector(foamCase / "constant" / "g")
                              : Vec3(0, 0, -9.81);
@@ -126,11 +127,34 @@ OpenFoamResults importOpenFoamResults(const fs::path& foamCase, const fs::path& 
 
     OpenFoamResults result;
     result.cells = mesh.nCells();
+    // A reading that fails half-way leaves no half-written folder behind (it was new or
+    // empty).
+    struct RemoveUnlessDone {
+        const fs::path& dir;
+        bool done = false;
+        ~RemoveUnlessDone()
+        {
+            std::error_code ignored;
+            if (!done) fs::remove_all(dir, ignored);
+        }
+    } cleanUp{resultsDir};
     ResultsWriter writer(resultsDir, caseName, gravity);
     const std::pair<const char*, const char*> scalars[] = {{"alpha.water", fieldNames::alpha},
                                                            {"p_rgh", fieldNames::pressureRgh},
                                                            {"p", fieldNames::pressure}};
     for (const auto& [time, folder] : times) {
+        // A moving mesh writes its points at every time (TIME/polyMesh/points).
+        if (openfoam::foamFileExists(folder / "polyMesh" / "points")) {
+            openfoam::FoamFileData data =
+                openfoam::readFoamFileData(folder / "polyMesh" / "points");
+            openfoam::FoamInput in(data.path.string(), std::move(data.bytes));
+            VectorList points = in.readVectorList();
+            if (static_cast<Label>(points.size()) != mesh.nPoints()) {
+                in.fail(std::to_string(points.size()) + " points for a mesh of " +
+                        std::to_string(mesh.nPoints()));
+            }
+            mesh.movePoints(points);
+        }
         std::vector<ScalarList> cellScalars, faceScalars;
         std::vector<std::string> names;
         for (const auto& [file, name] : scalars) {
@@ -177,6 +201,7 @@ OpenFoamResults importOpenFoamResults(const fs::path& foamCase, const fs::path& 
         if (!out) throw std::runtime_error(monitorsFile(resultsDir).string() + ": cannot write");
         result.waterVolumeRows = static_cast<int>(volumes.size());
     }
+    cleanUp.done = true;
     return result;
 }
 

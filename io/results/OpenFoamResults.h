@@ -6,7 +6,8 @@
 // From the case folder: the mesh (constant/polyMesh), gravity (constant/g) and, from every
 // time folder holding alpha.water, the cell fields alpha, U, p_rgh and p that are there
 // (ASCII or binary, compressed or not; io/openfoam/FieldReader.h), written as one snapshot
-// each in time order. The boundary snapshots carry each boundary face's cell value (the
+// each in time order, on the points of that time where a moving mesh wrote them
+// (TIME/polyMesh/points). The boundary snapshots carry each boundary face's cell value (the
 // patch conditions' own face values are not read). When the run wrote the water volume
 // (the `waterVolume` function object an export adds: postProcessing/waterVolume) it becomes
 // the waterVolume column of monitors.csv. A run still decomposed into processor folders is
@@ -30,7 +31,8 @@ struct OpenFoamResults {
 };
 
 // Writes into `resultsDir`, which must not exist or be empty (nothing is overwritten).
-// Throws std::runtime_error naming the folder or file and the reason.
+// Throws std::runtime_error naming the folder or file and the reason, and then leaves no
+// half-written results folder.
 OpenFoamResults importOpenFoamResults(const std::filesystem::path& foamCase,
                                       const std::filesystem::path& resultsDir,
                                       const std::string& caseName,

@@ -16,6 +16,8 @@
 
 #include "io/case/CaseFile.h"
 #include "io/openfoam/FieldReader.h"
+#include "io/openfoam/PolyMeshReader.h"
+#include "io/openfoam/PolyMeshWriter.h"
 #include "io/results/OpenFoamResults.h"
 #include "io/results/ResultsLayout.h"
 #include "io/results/ResultsReader.h"
@@ -137,6 +139,31 @@ TEST(OpenFoamResults, ADecomposedRunAFolderInUseAndAShortFieldAreRefused)
         EXPECT_THAT(e.what(), HasSubstr("0.25/alpha.water"));
         EXPECT_THAT(e.what(), HasSubstr("3 values for a mesh of 2268 cells"));
     }
+    // t = 0 had been written when t = 0.25 failed: nothing of it is left.
+    EXPECT_FALSE(fs::exists(scratch.path() / "r2"));
+}
+
+TEST(OpenFoamResults, AMovingMeshIsShownOnThePointsOfEachTime)
+{
+    meshtest::ScratchDir scratch("foam-results-moving");
+    const TwoFormatCase foam(scratch.path());
+    // The run's mesh at 0.25 s (TIME/polyMesh/points): every point 1 cm higher.
+    PolyMesh mesh = openfoam::readPolyMesh(foam.dir / "constant/polyMesh");
+    VectorList shifted = mesh.points();
+    for (Vec3& p : shifted) p.y() += 0.01;
+    mesh.movePoints(shifted);
+    openfoam::writePolyMesh(mesh, scratch.path() / "shifted", {openfoam::FoamFormat::Ascii, false});
+    fs::create_directories(foam.dir / "0.25" / "polyMesh");
+    fs::copy_file(scratch.path() / "shifted" / "points", foam.dir / "0.25" / "polyMesh" / "points");
+
+    const fs::path resultsDir = scratch.path() / "results";
+    results::importOpenFoamResults(foam.dir, resultsDir, "moving");
+    const results::ResultsReader reader(resultsDir);
+    double at0[6], at1[6];
+    reader.readCells(0)->GetBounds(at0);
+    reader.readCells(1)->GetBounds(at1);
+    EXPECT_NEAR(at1[2] - at0[2], 0.01, 1e-12);  // the lowest y
+    EXPECT_NEAR(at1[3] - at0[3], 0.01, 1e-12);  // the highest y
 }
 
 TEST(OpenFoamResults, GravityIsReadFromConstantG)
