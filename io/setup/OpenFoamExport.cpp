@@ -204,10 +204,13 @@ OpenFoamExport exportToOpenFoam(const json& doc, const fs::path& caseFile, const
     if (solver.contains("divergence")) {
         result.notes.push_back("/solver/divergence: interFoam has no runaway-Courant stop");
     }
-    if (doc.contains("figures")) {
-        result.notes.push_back("/figures: not carried over (figures are drawn by Keelson)");
+    if (!doc.value("figures", json::array()).empty()) {
+        result.notes.push_back(
+            "/figures: not carried over (draw them with keelson-batch render "
+            "after import-openfoam)");
     }
-    if (doc.contains("output") && doc.at("output").contains("fields")) {
+    const auto fields = doc.value("/output/fields"_json_pointer, std::vector<std::string>{});
+    if (!fields.empty() && fields.size() < 4) {
         result.notes.push_back("/output/fields: interFoam writes all of its fields");
     }
     return result;
