@@ -1,7 +1,5 @@
 #include "io/openfoam/FieldReader.h"
 
-#include <string>
-
 #include "io/openfoam/FoamFileData.h"
 #include "io/openfoam/FoamInput.h"
 
@@ -41,48 +39,129 @@ Vec3 readVector(FoamInput& in)
     return v;
 }
 
-template <class T, class ReadOne, class ReadList>
-std::vector<T> readCells(const std::filesystem::path& file, const std::string& className,
-                         const std::string& listType, Label nCells, ReadOne readOne,
-                         ReadList readList)
+Scalar readOne(FoamInput& in, Scalar*)
 {
-    FoamInput in = open(file, className);
-    findEntry(in, "internalField");
+    return in.readScalar();
+}
+Vec3 readOne(FoamInput& in, Vec3*)
+{
+    return readVector(in);
+}
+ScalarList readList(FoamInput& in, Scalar*)
+{
+    return in.readScalarList();
+}
+VectorList readList(FoamInput& in, Vec3*)
+{
+    return in.readVectorList();
+}
+const char* listType(Scalar*)
+{
+    return "List<scalar>";
+}
+const char* listType(Vec3*)
+{
+    return "List<vector>";
+}
+
+// After the entry's key: `uniform V` (one value) or `nonuniform List<T> N(...)`, up to and
+// including the ';'.
+template <class T>
+std::vector<T> readValues(FoamInput& in, const std::string& entry)
+{
     const std::string kind = in.readWord();
     std::vector<T> values;
     if (kind == "uniform") {
-        values.assign(static_cast<std::size_t>(nCells), readOne(in));
+        values.push_back(readOne(in, static_cast<T*>(nullptr)));
     } else if (kind == "nonuniform") {
         const std::string type = in.readWord();
-        if (type != listType) in.fail("internalField: expected a " + listType + ", found " + type);
-        values = readList(in);
-        if (static_cast<Label>(values.size()) != nCells) {
-            in.fail("internalField: " + std::to_string(values.size()) + " values for a mesh of " +
-                    std::to_string(nCells) + " cells");
-        }
+        const std::string expected = listType(static_cast<T*>(nullptr));
+        if (type != expected) in.fail(entry + ": expected a " + expected + ", found " + type);
+        values = readList(in, static_cast<T*>(nullptr));
     } else {
-        in.fail("internalField: expected 'uniform' or 'nonuniform', found '" + kind + "'");
+        in.fail(entry + ": expected 'uniform' or 'nonuniform', found '" + kind + "'");
     }
     in.expect(';');
     return values;
 }
 
+// An entry whose value is not wanted. A nonuniform list is read as a list (its binary
+// form is no text to skip); anything else up to its ';'.
+void skipEntry(FoamInput& in)
+{
+    if (in.nextIs('n')) {
+        const std::string kind = in.readWord();
+        if (kind == "nonuniform") {
+            const std::string type = in.readWord();
+            if (type == "List<scalar>") {
+                in.readScalarList();
+            } else if (type == "List<vector>") {
+                in.readVectorList();
+            } else {
+                in.fail("cannot read a nonuniform " + type);
+            }
+            in.expect(';');
+            return;
+        }
+    }
+    in.skipToSemicolon();
+}
+
+template <class T>
+FieldValues<T> readField(const std::filesystem::path& file, const std::string& className,
+                         Label nCells)
+{
+    FoamInput in = open(file, className);
+    findEntry(in, "internalField");
+    FieldValues<T> field;
+    field.cells = readValues<T>(in, "internalField");
+    if (field.cells.size() == 1) {
+        field.cells.assign(static_cast<std::size_t>(nCells), field.cells.front());
+    } else if (static_cast<Label>(field.cells.size()) != nCells) {
+        in.fail("internalField: " + std::to_string(field.cells.size()) + " values for a mesh of " +
+                std::to_string(nCells) + " cells");
+    }
+    // boundaryField { PATCH { type ...; value ...; ... } ... }
+    while (!in.atEnd() && in.readWord() != "boundaryField") in.skipToSemicolon();
+    if (in.atEnd()) return field;
+    in.expect('{');
+    while (!in.nextIs('}')) {
+        const std::string patch = in.readWord();
+        in.expect('{');
+        while (!in.nextIs('}')) {
+            const std::string key = in.readWord();
+            if (key == "value") {
+                field.patches[patch] = readValues<T>(in, "boundaryField/" + patch + "/value");
+            } else {
+                skipEntry(in);
+            }
+        }
+        in.expect('}');
+    }
+    in.expect('}');
+    return field;
+}
+
 }  // namespace
+
+FieldValues<Scalar> readScalarField(const std::filesystem::path& file, Label nCells)
+{
+    return readField<Scalar>(file, "volScalarField", nCells);
+}
+
+FieldValues<Vec3> readVectorField(const std::filesystem::path& file, Label nCells)
+{
+    return readField<Vec3>(file, "volVectorField", nCells);
+}
 
 ScalarList readCellScalars(const std::filesystem::path& file, Label nCells)
 {
-    return readCells<Scalar>(
-        file, "volScalarField", "List<scalar>", nCells,
-        [](FoamInput& in) { return in.readScalar(); },
-        [](FoamInput& in) { return in.readScalarList(); });
+    return readScalarField(file, nCells).cells;
 }
 
 VectorList readCellVectors(const std::filesystem::path& file, Label nCells)
 {
-    return readCells<Vec3>(
-        file, "volVectorField", "List<vector>", nCells,
-        [](FoamInput& in) { return readVector(in); },
-        [](FoamInput& in) { return in.readVectorList(); });
+    return readVectorField(file, nCells).cells;
 }
 
 Vec3 readUniformVector(const std::filesystem::path& file)

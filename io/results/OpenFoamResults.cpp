@@ -43,14 +43,26 @@ std::vector<std::pair<double, fs::path>> timeFolders(const fs::path& dir)
     return times;
 }
 
-// Each boundary face takes its cell's value (the empty patches' too, as the writer wants
-// values on every boundary face).
+// The values on every boundary face (the writer wants the empty patches' too): a patch's
+// own `value` where the field file gives one for each of its faces (or a uniform one),
+// else the value of the face's cell (zeroGradient, empty and the like).
 template <class T>
-std::vector<T> ownerValues(const PolyMesh& mesh, const std::vector<T>& cells)
+std::vector<T> boundaryValues(const PolyMesh& mesh, const openfoam::FieldValues<T>& field)
 {
-    std::vector<T> faces(static_cast<std::size_t>(mesh.nFaces() - mesh.nInternalFaces()));
-    for (Label f = mesh.nInternalFaces(); f < mesh.nFaces(); ++f) {
-        faces[static_cast<std::size_t>(f - mesh.nInternalFaces())] = cells[mesh.owner()[f]];
+    const Label nInternal = mesh.nInternalFaces();
+    std::vector<T> faces(static_cast<std::size_t>(mesh.nFaces() - nInternal));
+    for (const Patch& patch : mesh.patches()) {
+        const auto given = field.patches.find(patch.name);
+        const std::vector<T>* values = given == field.patches.end() ? nullptr : &given->second;
+        const bool perFace = values && static_cast<Label>(values->size()) == patch.size;
+        const bool uniform = values && values->size() == 1;
+        for (Label i = 0; i < patch.size; ++i) {
+            const Label f = patch.start + i;
+            faces[static_cast<std::size_t>(f - nInternal)] =
+                perFace   ? (*values)[static_cast<std::size_t>(i)]
+                : uniform ? values->front()
+                          : field.cells[static_cast<std::size_t>(mesh.owner()[f])];
+        }
     }
     return faces;
 }
@@ -159,15 +171,19 @@ OpenFoamResults importOpenFoamResults(const fs::path& foamCase, const fs::path& 
         std::vector<std::string> names;
         for (const auto& [file, name] : scalars) {
             if (!openfoam::foamFileExists(folder / file)) continue;
-            cellScalars.push_back(openfoam::readCellScalars(folder / file, mesh.nCells()));
-            faceScalars.push_back(ownerValues(mesh, cellScalars.back()));
+            openfoam::FieldValues<Scalar> field =
+                openfoam::readScalarField(folder / file, mesh.nCells());
+            faceScalars.push_back(boundaryValues(mesh, field));
+            cellScalars.push_back(std::move(field.cells));
             names.emplace_back(name);
         }
         VectorList U, UFaces;
         const bool hasU = openfoam::foamFileExists(folder / "U");
         if (hasU) {
-            U = openfoam::readCellVectors(folder / "U", mesh.nCells());
-            UFaces = ownerValues(mesh, U);
+            openfoam::FieldValues<Vec3> field =
+                openfoam::readVectorField(folder / "U", mesh.nCells());
+            UFaces = boundaryValues(mesh, field);
+            U = std::move(field.cells);
         }
         FieldSet cells, faces;
         for (std::size_t k = 0; k < names.size(); ++k) {

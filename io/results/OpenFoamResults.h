@@ -7,11 +7,11 @@
 // time folder holding alpha.water, the cell fields alpha, U, p_rgh and p that are there
 // (ASCII or binary, compressed or not; io/openfoam/FieldReader.h), written as one snapshot
 // each in time order, on the points of that time where a moving mesh wrote them
-// (TIME/polyMesh/points). The boundary snapshots carry each boundary face's cell value (the
-// patch conditions' own face values are not read). When the run wrote the water volume
-// (the `waterVolume` function object an export adds: postProcessing/waterVolume) it becomes
-// the waterVolume column of monitors.csv. A run still decomposed into processor folders is
-// refused with the command that reconstructs it.
+// (TIME/polyMesh/points). The boundary snapshots carry the patches' own face values
+// (their `value` entries) and, where a condition writes none, the face's cell value. When the run
+// wrote the water volume (the `waterVolume` function object an export adds:
+// postProcessing/waterVolume) it becomes the waterVolume column of monitors.csv. A run still
+// decomposed into processor folders is refused with the command that reconstructs it.
 //
 // Example:
 //   importOpenFoamResults("damBreakFoam", "results/damBreakFoam", "damBreak", log);

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
 #include <nlohmann/json.hpp>
 
@@ -164,6 +165,69 @@ TEST(OpenFoamResults, AMovingMeshIsShownOnThePointsOfEachTime)
     reader.readCells(1)->GetBounds(at1);
     EXPECT_NEAR(at1[2] - at0[2], 0.01, 1e-12);  // the lowest y
     EXPECT_NEAR(at1[3] - at0[3], 0.01, 1e-12);  // the highest y
+}
+
+TEST(OpenFoamResults, PatchesShowTheirOwnValuesAndTheCellsWhereTheyWriteNone)
+{
+    meshtest::ScratchDir scratch("foam-results-patches");
+    const TwoFormatCase foam(scratch.path());
+    const PolyMesh mesh = openfoam::readPolyMesh(foam.dir / "constant/polyMesh");
+    const Patch& lower = mesh.patches()[static_cast<std::size_t>(mesh.findPatch("lowerWall"))];
+    // alpha at 0.25 s (the ASCII export's, with its cells as a list before the patches):
+    // face k of lowerWall k/1000, atmosphere uniform 0.25, the other walls zeroGradient.
+    std::ostringstream faces;
+    for (Label k = 0; k < lower.size; ++k) faces << (k ? " " : "") << k / 1000.0;
+    std::string text = readText(foam.dir / "0" / "alpha.water");
+    const auto replaceEntry = [&](const std::string& patch, const std::string& entry) {
+        const std::size_t at = text.rfind("    " + patch + "\n    {");
+        ASSERT_NE(at, std::string::npos) << patch;
+        const std::size_t end = text.find("    }", at);
+        text.replace(at, end - at, "    " + patch + "\n    {\n" + entry);
+    };
+    replaceEntry("lowerWall", "        type fixedValue;\n        value nonuniform List<scalar> " +
+                                  std::to_string(lower.size) + "(" + faces.str() + ");\n");
+    replaceEntry("atmosphere",
+                 "        type inletOutlet;\n        inletValue uniform 0;\n"
+                 "        value uniform 0.25;\n");
+    std::ofstream(foam.dir / "0.25" / "alpha.water", std::ios::binary | std::ios::trunc) << text;
+
+    const openfoam::FieldValues<Scalar> field =
+        openfoam::readScalarField(foam.dir / "0.25" / "alpha.water", mesh.nCells());
+    EXPECT_EQ(field.cells, foam.alpha);
+    ASSERT_EQ(field.patches.count("lowerWall"), 1u);
+    EXPECT_EQ(field.patches.at("lowerWall").size(), static_cast<std::size_t>(lower.size));
+    EXPECT_EQ(field.patches.at("atmosphere"), ScalarList{0.25});
+    EXPECT_EQ(field.patches.count("leftWall"), 0u);      // zeroGradient: no value
+    EXPECT_EQ(field.patches.count("frontAndBack"), 0u);  // empty: no value
+
+    const fs::path resultsDir = scratch.path() / "results";
+    results::importOpenFoamResults(foam.dir, resultsDir, "patches");
+    const results::ResultsReader reader(resultsDir);
+    const vtkSmartPointer<vtkPolyData> boundary = reader.readBoundary(1);
+    vtkDataArray* alpha = boundary->GetCellData()->GetArray("alpha");
+    vtkDataArray* patchIndex = boundary->GetCellData()->GetArray("patch");
+    ASSERT_TRUE(alpha && patchIndex);
+    const Label lowerIndex = mesh.findPatch("lowerWall");
+    const Label atmosphere = mesh.findPatch("atmosphere");
+    const Label left = mesh.findPatch("leftWall");
+    const Patch& leftWall = mesh.patches()[static_cast<std::size_t>(left)];
+    Label k = 0, j = 0;
+    for (vtkIdType i = 0; i < alpha->GetNumberOfTuples(); ++i) {
+        const Label index = static_cast<Label>(patchIndex->GetTuple1(i));
+        if (index == lowerIndex) {
+            EXPECT_EQ(alpha->GetTuple1(i), k++ / 1000.0);
+        }
+        if (index == atmosphere) {
+            EXPECT_EQ(alpha->GetTuple1(i), 0.25);
+        }
+        if (index == left) {
+            // The face's cell: the column of water touches the left wall.
+            const Label cell = mesh.owner()[leftWall.start + j++];
+            EXPECT_EQ(alpha->GetTuple1(i), foam.alpha[static_cast<std::size_t>(cell)]);
+        }
+    }
+    EXPECT_EQ(k, lower.size);
+    EXPECT_EQ(j, leftWall.size);
 }
 
 TEST(OpenFoamResults, GravityIsReadFromConstantG)
