@@ -42,6 +42,24 @@ bool beginList(std::string& out, std::size_t size, FoamFormat format)
     return true;
 }
 
+// A list of single numbers: raw in binary, one a line in ASCII (by appendAscii).
+template <class T, class AppendAscii>
+void appendNumberList(std::string& out, const std::vector<T>& list, FoamFormat format,
+                      AppendAscii appendAscii)
+{
+    if (!beginList(out, list.size(), format)) return;
+    if (format == FoamFormat::Binary) {
+        out.reserve(out.size() + sizeof(T) * list.size() + 2);
+        for (T v : list) appendRaw(out, v);
+    } else {
+        for (T v : list) {
+            appendAscii(out, v);
+            out += '\n';
+        }
+    }
+    out += ")\n";
+}
+
 }  // namespace
 
 std::string foamHeader(FoamFormat format, const std::string& className,
@@ -135,17 +153,7 @@ std::string foamDictionaryFile(const std::string& location, const std::string& o
 
 void appendLabelList(std::string& out, const LabelList& list, FoamFormat format)
 {
-    if (!beginList(out, list.size(), format)) return;
-    if (format == FoamFormat::Binary) {
-        out.reserve(out.size() + 4 * list.size() + 2);
-        for (Label v : list) appendRaw(out, v);
-    } else {
-        for (Label v : list) {
-            appendLabel(out, v);
-            out += '\n';
-        }
-    }
-    out += ")\n";
+    appendNumberList(out, list, format, appendLabel);
 }
 
 void appendVectorList(std::string& out, const VectorList& list, FoamFormat format)
@@ -172,17 +180,7 @@ void appendVectorList(std::string& out, const VectorList& list, FoamFormat forma
 
 void appendScalarList(std::string& out, const ScalarList& list, FoamFormat format)
 {
-    if (!beginList(out, list.size(), format)) return;
-    if (format == FoamFormat::Binary) {
-        out.reserve(out.size() + 8 * list.size() + 2);
-        for (Scalar v : list) appendRaw(out, v);
-    } else {
-        for (Scalar v : list) {
-            appendScalar(out, v);
-            out += '\n';
-        }
-    }
-    out += ")\n";
+    appendNumberList(out, list, format, appendScalar);
 }
 
 void appendFaceList(std::string& out, const LabelRows& faces)

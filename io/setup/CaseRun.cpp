@@ -34,12 +34,6 @@ using nlohmann::json;
 
 Vec3 toVec3(const json& j) { return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()); }
 
-[[noreturn]] void setupError(const std::filesystem::path& file, const std::string& pointer,
-                             const std::string& reason)
-{
-    throw CaseSetupError(file.filename().string() + ": " + pointer + ": " + reason);
-}
-
 template <class T>
 void applyCommon(VolField<T>& field, Label patch, const std::string& type, const json& spec,
                  const std::filesystem::path& file, const std::string& pointer, T zero)
@@ -53,8 +47,9 @@ void applyCommon(VolField<T>& field, Label patch, const std::string& type, const
     } else {
         (void)spec;
         (void)zero;
-        setupError(file, pointer, "boundary condition type '" + type + "' is not available for " +
-                                      field.name());
+        throwCaseSetupError(
+            file, pointer,
+            "boundary condition type '" + type + "' is not available for " + field.name());
     }
 }
 
@@ -91,8 +86,9 @@ void setVelocityCondition(VolVectorField& U, Label patch, const json& spec,
         applyCommon(U, patch, type, spec, file, pointer, Vec3(Vec3::Zero()));
     }
     if ((type == "empty") != (patchType == PatchType::Empty)) {
-        setupError(file, pointer, "condition '" + type + "' does not match the patch type '" +
-                                      toString(patchType) + "'");
+        throwCaseSetupError(
+            file, pointer,
+            "condition '" + type + "' does not match the patch type '" + toString(patchType) + "'");
     }
 }
 
@@ -203,8 +199,9 @@ void moveMeshToStartPose(PolyMesh& mesh, const MeshMotion& motion, const RigidBo
     } catch (const std::exception& e) {
         const char* key =
             shift.isZero(0) ? "/motion/initialRotation" : "/motion/initialDisplacement";
-        setupError(caseFile, key,
-                   std::string("the mesh cannot follow the body to its start pose: ") + e.what());
+        throwCaseSetupError(
+            caseFile, key,
+            std::string("the mesh cannot follow the body to its start pose: ") + e.what());
     }
     mesh.movePoints(moved.points, std::move(moved.faces));
     const EulerAngles angles = body.state().eulerAngles();
@@ -220,6 +217,12 @@ void moveMeshToStartPose(PolyMesh& mesh, const MeshMotion& motion, const RigidBo
 
 }  // namespace
 
+void throwCaseSetupError(const std::filesystem::path& caseFile, const std::string& pointer,
+                         const std::string& reason)
+{
+    throw CaseSetupError(caseFile.filename().string() + ": " + pointer + ": " + reason);
+}
+
 CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFile,
                  CaseRunOptions options)
     : options_(std::move(options))
@@ -234,10 +237,11 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
     // case that asks for one is refused rather than run as laminar flow without a word.
     const std::string turbulence = doc.value("/turbulence/model"_json_pointer, "laminar");
     if (turbulence != "laminar") {
-        setupError(caseFile, "/turbulence/model",
-                   "the '" + turbulence +
-                       "' turbulence model is not in this version's solver, which computes "
-                       "laminar flow only; set it to 'laminar' to run the case without one");
+        throwCaseSetupError(
+            caseFile, "/turbulence/model",
+            "the '" + turbulence +
+                "' turbulence model is not in this version's solver, which computes "
+                "laminar flow only; set it to 'laminar' to run the case without one");
     }
 
     // Threads: the results are the same for any count (solver/core/ParallelLoops.h).
@@ -270,7 +274,7 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
         try {
             meshMotion_ = std::make_unique<MeshMotion>(*mesh_, body->meshMotion);
         } catch (const std::invalid_argument& e) {
-            setupError(caseFile, "/motion/meshMotion", e.what());
+            throwCaseSetupError(caseFile, "/motion/meshMotion", e.what());
         }
         moveMeshToStartPose(*mesh_, *meshMotion_, *body_, caseFile, log);
     }
@@ -283,7 +287,7 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
     try {
         fillInitialAlpha(alpha, ic.value("alpha", json::object()));
     } catch (const std::invalid_argument& e) {
-        setupError(caseFile, "/initialConditions/alpha", e.what());
+        throwCaseSetupError(caseFile, "/initialConditions/alpha", e.what());
     }
 
     const json& bcs = doc.at("boundaryConditions");
@@ -291,8 +295,9 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
         if (mesh_->findPatch(it.key()) < 0) {
             std::string names;
             for (const Patch& p : mesh_->patches()) names += (names.empty() ? "" : ", ") + p.name;
-            setupError(caseFile, "/boundaryConditions/" + it.key(),
-                       "the mesh has no patch named '" + it.key() + "' (its patches: " + names + ")");
+            throwCaseSetupError(
+                caseFile, "/boundaryConditions/" + it.key(),
+                "the mesh has no patch named '" + it.key() + "' (its patches: " + names + ")");
         }
     }
     for (std::size_t i = 0; i < mesh_->patches().size(); ++i) {
@@ -300,14 +305,15 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
         const Label pi = static_cast<Label>(i);
         const std::string pointer = "/boundaryConditions/" + patch.name;
         if (!bcs.contains(patch.name)) {
-            setupError(caseFile, "/boundaryConditions",
-                       "patch '" + patch.name + "' of the mesh has no boundary conditions");
+            throwCaseSetupError(
+                caseFile, "/boundaryConditions",
+                "patch '" + patch.name + "' of the mesh has no boundary conditions");
         }
         const json& spec = bcs.at(patch.name);
         for (const char* field : {"U", "p_rgh", "alpha"}) {
             if (!spec.contains(field)) {
-                setupError(caseFile, pointer, std::string("missing the condition for field '") +
-                                                  field + "'");
+                throwCaseSetupError(caseFile, pointer,
+                                    std::string("missing the condition for field '") + field + "'");
             }
         }
         setVelocityCondition(U, pi, spec["U"], caseFile, pointer + "/U", patch.type);
@@ -338,7 +344,7 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
             coupling_ = std::make_unique<RigidBodyCoupling>(*mesh_, *model_, *body_,
                                                             *meshMotion_, body->coupling);
         } catch (const std::invalid_argument& e) {
-            setupError(caseFile, "/motion/patches", e.what());
+            throwCaseSetupError(caseFile, "/motion/patches", e.what());
         }
         // The body is sub-iterated with the flow: it moves in every outer corrector.
         model_->settings().moveMeshOuterCorrectors = true;

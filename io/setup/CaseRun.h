@@ -36,6 +36,11 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// Throws CaseSetupError as "CASE.json: POINTER: reason": the case file's name, the JSON
+// pointer of the entry at fault and why (the form of every set-up error).
+[[noreturn]] void throwCaseSetupError(const std::filesystem::path& caseFile,
+                                      const std::string& pointer, const std::string& reason);
+
 struct CaseRunOptions {
     std::filesystem::path resultsDirectory;  // empty: the case's output.directory
     int threads = 0;                         // 0: the case's solver.threads (0 = all cores)

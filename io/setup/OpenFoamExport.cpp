@@ -24,12 +24,6 @@ using openfoam::FoamFormat;
 using openfoam::foamNumber;
 using openfoam::foamVector;
 
-[[noreturn]] void refuse(const fs::path& caseFile, const std::string& pointer,
-                         const std::string& reason)
-{
-    throw CaseSetupError(caseFile.filename().string() + ": " + pointer + ": " + reason);
-}
-
 class CaseWriter {
 public:
     CaseWriter(fs::path dir, OpenFoamExport& result) : dir_(std::move(dir)), result_(result) {}
@@ -68,9 +62,10 @@ void refuseNonWord(const fs::path& caseFile, const std::string& pointer, const s
                    const char* what)
 {
     if (!isFoamWord(name)) {
-        refuse(caseFile, pointer,
-               std::string("OpenFOAM cannot name a ") + what + " '" + name +
-                   "': rename it without spaces, quotes, brackets, ';', '/', '\\', '$' or '#'");
+        throwCaseSetupError(
+            caseFile, pointer,
+            std::string("OpenFOAM cannot name a ") + what + " '" + name +
+                "': rename it without spaces, quotes, brackets, ';', '/', '\\', '$' or '#'");
     }
 }
 
@@ -92,22 +87,25 @@ void refuseUntranslatable(const json& doc, const fs::path& caseFile)
         }
     }
     if (doc.contains("motion")) {
-        refuse(caseFile, "/motion",
-               "a moving body (6-DoF motion and mesh motion) is not exported to OpenFOAM by "
-               "this version; run the case in Keelson, or export it without /motion for a "
-               "fixed body");
+        throwCaseSetupError(
+            caseFile, "/motion",
+            "a moving body (6-DoF motion and mesh motion) is not exported to OpenFOAM by "
+            "this version; run the case in Keelson, or export it without /motion for a "
+            "fixed body");
     }
     if (doc.contains("propulsion")) {
-        refuse(caseFile, "/propulsion",
-               "actuator disks are not exported to OpenFOAM by this version (the Hough–Ordway "
-               "distribution Keelson applies is not among v1912's actuation-disk sources); "
-               "remove /propulsion to export the case without them");
+        throwCaseSetupError(
+            caseFile, "/propulsion",
+            "actuator disks are not exported to OpenFOAM by this version (the Hough–Ordway "
+            "distribution Keelson applies is not among v1912's actuation-disk sources); "
+            "remove /propulsion to export the case without them");
     }
     if (doc.contains("waveDamping")) {
-        refuse(caseFile, "/waveDamping",
-               "damping zones are not exported to OpenFOAM by this version; remove "
-               "/waveDamping to export the case without them (its waves then reflect from "
-               "the tank's sides)");
+        throwCaseSetupError(
+            caseFile, "/waveDamping",
+            "damping zones are not exported to OpenFOAM by this version; remove "
+            "/waveDamping to export the case without them (its waves then reflect from "
+            "the tank's sides)");
     }
 }
 

@@ -17,12 +17,6 @@ using openfoam::FoamFormat;
 using openfoam::foamNumber;
 using openfoam::foamVector;
 
-[[noreturn]] void refuse(const std::filesystem::path& caseFile, const std::string& pointer,
-                         const std::string& reason)
-{
-    throw CaseSetupError(caseFile.filename().string() + ": " + pointer + ": " + reason);
-}
-
 // A case file's [x, y, z] as OpenFOAM writes a vector.
 std::string foamVectorOf(const json& v)
 {
@@ -55,9 +49,9 @@ std::string boundaryEntry(const Patch& patch, const std::string& field, const js
             type == constraint || (patch.type == PatchType::Symmetry &&
                                    (isVector ? type == "slip" : type == "zeroGradient"));
         if (!sameMeaning) {
-            refuse(caseFile, pointer,
-                   "OpenFOAM takes only the '" + constraint + "' condition on the " + constraint +
-                       " patch '" + patch.name + "', not '" + type + "'");
+            throwCaseSetupError(caseFile, pointer,
+                                "OpenFOAM takes only the '" + constraint + "' condition on the " +
+                                    constraint + " patch '" + patch.name + "', not '" + type + "'");
         }
         foamType = constraint;
     } else if (type == "symmetry") {
@@ -65,9 +59,9 @@ std::string boundaryEntry(const Patch& patch, const std::string& field, const js
         // scalars (CaseRun); OpenFOAM's symmetry needs a symmetry patch.
         foamType = isVector ? "slip" : "zeroGradient";
     } else if (type == "empty" || type == "wedge") {
-        refuse(caseFile, pointer,
-               "the '" + type + "' condition needs a patch of type " + type + " ('" + patch.name +
-                   "' is " + toString(patch.type) + ")");
+        throwCaseSetupError(caseFile, pointer,
+                            "the '" + type + "' condition needs a patch of type " + type + " ('" +
+                                patch.name + "' is " + toString(patch.type) + ")");
     } else if (type == "fixedValue") {
         value("value", uniform("value", zero));
     } else if (type == "inletOutlet") {
@@ -80,7 +74,8 @@ std::string boundaryEntry(const Patch& patch, const std::string& field, const js
         value("p0", uniform("p0", zero));
         value("value", uniform("p0", zero));
     } else if (type != "noSlip" && type != "slip" && type != "zeroGradient") {
-        refuse(caseFile, pointer, "the condition '" + type + "' has no interFoam equivalent here");
+        throwCaseSetupError(caseFile, pointer,
+                            "the condition '" + type + "' has no interFoam equivalent here");
     }
     return "    " + patch.name + "\n    {\n" + foamEntry("type", foamType, 8) + body + "    }\n";
 }
@@ -94,25 +89,41 @@ bool allEqual(const std::vector<T>& values)
     return true;
 }
 
-void appendInternalField(std::string& out, const ScalarList& values, FoamFormat format)
+std::string valueText(Scalar v)
 {
-    if (!values.empty() && allEqual(values)) {
-        out += "internalField   uniform " + foamNumber(values.front()) + ";\n\n";
-        return;
-    }
-    out += "internalField   nonuniform List<scalar> ";
+    return foamNumber(v);
+}
+std::string valueText(const Vec3& v)
+{
+    return foamVector(v);
+}
+const char* listType(const ScalarList&)
+{
+    return "List<scalar>";
+}
+const char* listType(const VectorList&)
+{
+    return "List<vector>";
+}
+void appendList(std::string& out, const ScalarList& values, FoamFormat format)
+{
     openfoam::appendScalarList(out, values, format);
-    out += ";\n\n";
+}
+void appendList(std::string& out, const VectorList& values, FoamFormat format)
+{
+    openfoam::appendVectorList(out, values, format);
 }
 
-void appendInternalField(std::string& out, const VectorList& values, FoamFormat format)
+// uniform when every cell holds the same value, else the list in the file's format.
+template <class T>
+void appendInternalField(std::string& out, const std::vector<T>& values, FoamFormat format)
 {
     if (!values.empty() && allEqual(values)) {
-        out += "internalField   uniform " + foamVector(values.front()) + ";\n\n";
+        out += "internalField   uniform " + valueText(values.front()) + ";\n\n";
         return;
     }
-    out += "internalField   nonuniform List<vector> ";
-    openfoam::appendVectorList(out, values, format);
+    out += std::string("internalField   nonuniform ") + listType(values) + " ";
+    appendList(out, values, format);
     out += ";\n\n";
 }
 

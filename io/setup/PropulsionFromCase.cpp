@@ -19,12 +19,6 @@ namespace {
 
 using nlohmann::json;
 
-[[noreturn]] void propulsionError(const std::filesystem::path& file, const std::string& pointer,
-                                  const std::string& reason)
-{
-    throw CaseSetupError(file.filename().string() + ": " + pointer + ": " + reason);
-}
-
 std::string number(Scalar value)
 {
     std::ostringstream s;
@@ -45,26 +39,26 @@ OpenWaterTable tableFromCase(const json& table, const std::string& pointer,
     const ScalarList J = toList(table.at("J"));
     for (const char* column : {"KT", "KQ"}) {
         if (table.at(column).size() != J.size()) {
-            propulsionError(file, pointer + "/" + column,
-                            "has " + std::to_string(table.at(column).size()) +
-                                " values but J has " + std::to_string(J.size()));
+            throwCaseSetupError(file, pointer + "/" + column,
+                                "has " + std::to_string(table.at(column).size()) +
+                                    " values but J has " + std::to_string(J.size()));
         }
     }
     if (J.size() < 2) {
-        propulsionError(file, pointer + "/J", "at least two rows are needed to interpolate");
+        throwCaseSetupError(file, pointer + "/J", "at least two rows are needed to interpolate");
     }
     for (std::size_t k = 1; k < J.size(); ++k) {
         if (!(J[k] > J[k - 1])) {
-            propulsionError(file, pointer + "/J/" + std::to_string(k),
-                            "advance ratios must increase strictly: " + number(J[k]) +
-                                " follows " + number(J[k - 1]));
+            throwCaseSetupError(file, pointer + "/J/" + std::to_string(k),
+                                "advance ratios must increase strictly: " + number(J[k]) +
+                                    " follows " + number(J[k - 1]));
         }
     }
     try {
         return OpenWaterTable(J, toList(table.at("KT")), toList(table.at("KQ")),
                               table.value("extrapolate", false));
     } catch (const std::invalid_argument& e) {
-        propulsionError(file, pointer, e.what());
+        throwCaseSetupError(file, pointer, e.what());
     }
 }
 
@@ -85,21 +79,21 @@ DiskSpecification diskFromCase(const json& disk, const std::string& pointer, Sca
     spec.frame = disk.value("frame", "body") == "earth" ? DiskFrame::Earth : DiskFrame::Body;
 
     if (!(g.tipRadius > 0)) {
-        propulsionError(file, pointer + "/tipRadius",
-                        "the tip radius must be positive, got " + number(g.tipRadius) + " m");
+        throwCaseSetupError(file, pointer + "/tipRadius",
+                            "the tip radius must be positive, got " + number(g.tipRadius) + " m");
     }
     if (!(g.hubRadius >= 0 && g.hubRadius < g.tipRadius)) {
-        propulsionError(file, pointer + "/hubRadius",
-                        "the hub radius " + number(g.hubRadius) +
-                            " m must be at least 0 and below the tip radius " +
-                            number(g.tipRadius) + " m");
+        throwCaseSetupError(file, pointer + "/hubRadius",
+                            "the hub radius " + number(g.hubRadius) +
+                                " m must be at least 0 and below the tip radius " +
+                                number(g.tipRadius) + " m");
     }
     if (!(g.thickness > 0)) {
-        propulsionError(file, pointer + "/thickness",
-                        "the thickness must be positive, got " + number(g.thickness) + " m");
+        throwCaseSetupError(file, pointer + "/thickness",
+                            "the thickness must be positive, got " + number(g.thickness) + " m");
     }
     if (!(g.axis.norm() > 0)) {
-        propulsionError(file, pointer + "/axis", "the axis must not be the zero vector");
+        throwCaseSetupError(file, pointer + "/axis", "the axis must not be the zero vector");
     }
 
     const std::string opPointer = pointer + "/operatingPoint";
@@ -109,31 +103,31 @@ DiskSpecification diskFromCase(const json& disk, const std::string& pointer, Sca
             spec.diameter = op.at("diameter").get<double>();
             spec.revolutionsPerSecond = op.at("revolutionsPerSecond").get<double>();
             if (!(spec.diameter > 0)) {
-                propulsionError(file, opPointer + "/diameter",
-                                "the diameter must be positive, got " + number(spec.diameter) +
-                                    " m");
+                throwCaseSetupError(
+                    file, opPointer + "/diameter",
+                    "the diameter must be positive, got " + number(spec.diameter) + " m");
             }
             if (!(spec.revolutionsPerSecond > 0)) {
-                propulsionError(file, opPointer + "/revolutionsPerSecond",
-                                "the rate of revolution must be positive, got " +
-                                    number(spec.revolutionsPerSecond) + " 1/s");
+                throwCaseSetupError(file, opPointer + "/revolutionsPerSecond",
+                                    "the rate of revolution must be positive, got " +
+                                        number(spec.revolutionsPerSecond) + " 1/s");
             }
             if (!op.contains("inflow")) {
-                propulsionError(file, opPointer,
-                                "an open-water disk needs 'inflow', the place where its speed "
-                                "of advance is measured");
+                throwCaseSetupError(file, opPointer,
+                                    "an open-water disk needs 'inflow', the place where its speed "
+                                    "of advance is measured");
             }
             const json& inflow = op.at("inflow");
             InflowVolume volume{inflow.at("upstreamDistance").get<double>(),
                                 inflow.at("length").get<double>()};
             if (!(volume.upstreamDistance >= 0)) {
-                propulsionError(file, opPointer + "/inflow/upstreamDistance",
-                                "must be at least 0, got " + number(volume.upstreamDistance) +
-                                    " m");
+                throwCaseSetupError(
+                    file, opPointer + "/inflow/upstreamDistance",
+                    "must be at least 0, got " + number(volume.upstreamDistance) + " m");
             }
             if (!(volume.length > 0)) {
-                propulsionError(file, opPointer + "/inflow/length",
-                                "must be positive, got " + number(volume.length) + " m");
+                throwCaseSetupError(file, opPointer + "/inflow/length",
+                                    "must be positive, got " + number(volume.length) + " m");
             }
             spec.inflow = volume;
             spec.loading = PropellerLoading::fromOpenWater(
@@ -144,7 +138,7 @@ DiskSpecification diskFromCase(const json& disk, const std::string& pointer, Sca
                                                         op.at("torque").get<double>());
         }
     } catch (const std::invalid_argument& e) {
-        propulsionError(file, opPointer, e.what());
+        throwCaseSetupError(file, opPointer, e.what());
     }
     return spec;
 }
@@ -162,9 +156,9 @@ std::vector<DiskSpecification> diskSpecificationsFromCase(const json& propulsion
         disks.push_back(diskFromCase(list[i], pointer, waterDensity, caseFile));
         for (std::size_t k = 0; k + 1 < disks.size(); ++k) {
             if (disks[k].name == disks.back().name) {
-                propulsionError(caseFile, pointer + "/name",
-                                "the name '" + disks.back().name + "' is already used at " +
-                                    disks[k].pointer);
+                throwCaseSetupError(
+                    caseFile, pointer + "/name",
+                    "the name '" + disks.back().name + "' is already used at " + disks[k].pointer);
             }
         }
     }
@@ -212,9 +206,9 @@ void CasePropulsion::update(const TwoPhasePimple& model, State& state, bool setu
         state.distributed = true;
         if (setup && state.distribution.cells.empty()) {
             const Vec3 c = state.disk.centre();
-            propulsionError(caseFile_, state.spec.pointer + "/centre",
-                            "the disk touches no cell of the mesh (centre (" + number(c.x()) +
-                                ", " + number(c.y()) + ", " + number(c.z()) + ") m)");
+            throwCaseSetupError(caseFile_, state.spec.pointer + "/centre",
+                                "the disk touches no cell of the mesh (centre (" + number(c.x()) +
+                                    ", " + number(c.y()) + ", " + number(c.z()) + ") m)");
         }
     }
     if (!state.spec.inflow) {
@@ -245,7 +239,7 @@ void CasePropulsion::update(const TwoPhasePimple& model, State& state, bool setu
           << " m and length " << inflow.length << " m centred at (" << centre.x() << ", "
           << centre.y() << ", " << centre.z()
           << ") m); make it longer or move it into the mesh";
-        if (setup) propulsionError(caseFile_, inflowPointer, s.str());
+        if (setup) throwCaseSetupError(caseFile_, inflowPointer, s.str());
         throw std::runtime_error(caseFile_.filename().string() + ": " + inflowPointer + ": " +
                                  s.str());
     }
@@ -264,7 +258,7 @@ void CasePropulsion::update(const TwoPhasePimple& model, State& state, bool setu
           << table.minAdvanceRatio() << ", " << table.maxAdvanceRatio()
           << "]; extend the table or set \"extrapolate\": true";
         const std::string pointer = state.spec.pointer + "/operatingPoint/openWaterTable";
-        if (setup) propulsionError(caseFile_, pointer, s.str());
+        if (setup) throwCaseSetupError(caseFile_, pointer, s.str());
         throw std::runtime_error(caseFile_.filename().string() + ": " + pointer + ": " + s.str());
     }
     state.load = state.spec.loading.load(state.advanceSpeed);

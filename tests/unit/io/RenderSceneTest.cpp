@@ -56,13 +56,20 @@ Result damBreak()
     return {reader.readCells(0), reader.readBoundary(0)};
 }
 
+// The scene of `r` drawn with `options` (its renderer must outlive it).
+void build(Scene& scene, const Result& r, const SceneOptions& options = {})
+{
+    scene.setData(r.cells, r.boundary);
+    scene.setOptions(options);
+    scene.build();
+}
+
 TEST(RenderScene, TwoDimensionalMeshIsSeenAlongItsThicknessWithUpAgainstGravity)
 {
     const Result r = damBreak();
     vtkNew<vtkRenderer> renderer;
     Scene scene(renderer);
-    scene.setData(r.cells, r.boundary);
-    scene.build();
+    build(scene, r);
     EXPECT_TRUE(scene.isTwoDimensional());
     // Gravity is -y in the results, the empty patches face along z.
     EXPECT_NEAR((scene.frame().up - Vec3::UnitY()).norm(), 0.0, 1e-12);
@@ -81,8 +88,7 @@ TEST(RenderScene, FreeSurfaceLiesOnTheInterfaceOfTheAlphaField)
     const Result r = damBreak();
     vtkNew<vtkRenderer> renderer;
     Scene scene(renderer);
-    scene.setData(r.cells, r.boundary);
-    scene.build();
+    build(scene, r);
     vtkPolyData* surface = scene.freeSurface();
     ASSERT_NE(surface, nullptr);
     ASSERT_GT(surface->GetNumberOfPoints(), 40);
@@ -114,13 +120,11 @@ TEST(RenderScene, SliceCarriesTheCellValuesAndItsColourRange)
     const Result r = damBreak();
     vtkNew<vtkRenderer> renderer;
     Scene scene(renderer);
-    scene.setData(r.cells, r.boundary);
     SceneOptions options;
     options.freeSurface = false;
     options.sliceField = "U";
     options.vectors = true;
-    scene.setOptions(options);
-    scene.build();
+    build(scene, r, options);
     vtkPolyData* slice = scene.slice();
     ASSERT_NE(slice, nullptr);
     // The mid-plane of a one-cell-thick mesh cuts every cell once.
@@ -148,24 +152,20 @@ TEST(RenderScene, AGivenColourRangeAndIsoValueAreDrawn)
     const Result r = damBreak();
     vtkNew<vtkRenderer> renderer;
     Scene slice(renderer);
-    slice.setData(r.cells, r.boundary);
     SceneOptions options;
     options.freeSurface = false;
     options.sliceField = "U";
     options.colourRange = std::make_pair(-0.5, 2.0);
-    slice.setOptions(options);
-    slice.build();
+    build(slice, r, options);
     EXPECT_EQ(slice.colourRange(), std::make_pair(-0.5, 2.0));
 
     auto meanHeight = [&](double iso) {
         vtkNew<vtkRenderer> surfaceRenderer;
         Scene scene(surfaceRenderer);
-        scene.setData(r.cells, r.boundary);
         SceneOptions surfaceOptions;
         surfaceOptions.isoValue = iso;
         surfaceOptions.colourRange = std::make_pair(0.0, 0.3);
-        scene.setOptions(surfaceOptions);
-        scene.build();
+        build(scene, r, surfaceOptions);
         EXPECT_EQ(scene.colourRange(), std::make_pair(0.0, 0.3));
         vtkPolyData* surface = scene.freeSurface();
         double sum = 0;
@@ -328,12 +328,10 @@ TEST(RenderScene, ActuatorDisksAreDrawnAsTheirAnnuli)
     const Result r = damBreak();
     vtkNew<vtkRenderer> renderer;
     Scene scene(renderer);
-    scene.setData(r.cells, r.boundary);
     SceneOptions options;
     const DiskOutline disk{Vec3(0.2, 0.3, 0.0), Vec3(1, 1, 0), 0.02, 0.1};
     options.disks = {disk};
-    scene.setOptions(options);
-    scene.build();
+    build(scene, r, options);
     ASSERT_NE(scene.disks(), nullptr);
     vtkNew<vtkMassProperties> mass;
     vtkNew<vtkTriangleFilter> triangles;
