@@ -162,6 +162,43 @@ CsrMatrix galerkinProduct(const CsrMatrix& A, const LabelList& aggregate, Label 
     return C;
 }
 
+void requirePositiveDiagonal(const CsrMatrix& A)
+{
+    for (Label i = 0; i < A.n; ++i) {
+        if (!(A.diagonal[i] > 0)) {
+            throw std::invalid_argument("AggregationMultigrid: row " + std::to_string(i) +
+                                        " has a diagonal that is not positive");
+        }
+    }
+}
+
+// For each off-diagonal entry of the fine matrix A, where the Galerkin product sums it:
+// the index of entry (aggregate[i], aggregate[j]) among the coarse matrix C's values, or
+// `intoDiagonal` when i and j lie in one aggregate. C's rows hold ascending columns.
+LabelList coarseEntries(const CsrMatrix& A, const LabelList& aggregate, const CsrMatrix& C,
+                        Label intoDiagonal)
+{
+    LabelList target(A.column.size());
+    for (Label i = 0; i < A.n; ++i) {
+        const Label I = aggregate[i];
+        const auto rowBegin = C.column.begin() + C.rowStart[I];
+        const auto rowEnd = C.column.begin() + C.rowStart[I + 1];
+        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
+            const Label J = aggregate[A.column[k]];
+            if (J == I) {
+                target[k] = intoDiagonal;
+                continue;
+            }
+            const auto at = std::lower_bound(rowBegin, rowEnd, J);
+            if (at == rowEnd || *at != J) {
+                throw std::logic_error("AggregationMultigrid: a coarse entry is missing");
+            }
+            target[k] = static_cast<Label>(at - C.column.begin());
+        }
+    }
+    return target;
+}
+
 }  // namespace
 
 AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSize,
@@ -173,12 +210,7 @@ AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSiz
             "ordering was made for another matrix");
     }
     if (coarsestSize < 1) throw std::invalid_argument("AggregationMultigrid: coarsestSize < 1");
-    for (Label i = 0; i < A.n; ++i) {
-        if (!(A.diagonal[i] > 0)) {
-            throw std::invalid_argument("AggregationMultigrid: row " + std::to_string(i) +
-                                        " has a diagonal that is not positive");
-        }
-    }
+    requirePositiveDiagonal(A);
     levels_.emplace_back();
     levels_.back().A = &A;
     while (levels_.back().A->n > coarsestSize) {
@@ -198,8 +230,10 @@ AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSiz
         levels_.push_back(std::move(coarse));
     }
     for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
-        aggregateMembers(levels_[l].aggregate, levels_[l + 1].A->n, levels_[l].memberStart,
-                         levels_[l].members);
+        Level& fine = levels_[l];
+        const CsrMatrix& coarse = *levels_[l + 1].A;
+        aggregateMembers(fine.aggregate, coarse.n, fine.memberStart, fine.members);
+        fine.coarseEntry = coarseEntries(*fine.A, fine.aggregate, coarse, kIntoDiagonal);
     }
     levels_.front().smoother = std::move(fineOrdering);
     for (std::size_t l = 0; l < levels_.size(); ++l) {
@@ -212,6 +246,11 @@ AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSiz
             level.b.assign(level.A->n, 0.0);
         }
     }
+    factoriseCoarsest();
+}
+
+void AggregationMultigrid::factoriseCoarsest()
+{
     // The coarsest level exactly, as a dense matrix.
     const CsrMatrix& C = *levels_.back().A;
     Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(C.n, C.n);
@@ -225,6 +264,48 @@ AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSiz
         coarsestSemidefinite_.compute(dense);
         useSemidefinite_ = true;
     }
+}
+
+void AggregationMultigrid::refresh(const CsrMatrix& A)
+{
+    if (A.n != levels_.front().A->n || A.column.size() != levels_.front().coarseEntry.size()) {
+        throw std::invalid_argument(
+            "AggregationMultigrid::refresh: the matrix has another structure than the one "
+            "the hierarchy was built for");
+    }
+    requirePositiveDiagonal(A);
+    levels_.front().A = &A;
+    for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
+        const Level& level = levels_[l];
+        const CsrMatrix& fine = *level.A;
+        CsrMatrix& coarse = *levels_[l + 1].owned;
+        // Each coarse row sums its members' rows in ascending order, as the build does, so
+        // the rows are independent and the sums the same for any number of threads.
+        auto sumRows = [&](Label first, Label last) {
+            for (Label I = first; I < last; ++I) {
+                Scalar diagonal = 0.0;
+                for (Label k = coarse.rowStart[I]; k < coarse.rowStart[I + 1]; ++k) {
+                    coarse.value[k] = 0.0;
+                }
+                for (Label m = level.memberStart[I]; m < level.memberStart[I + 1]; ++m) {
+                    const Label i = level.members[m];
+                    diagonal += fine.diagonal[i];
+                    for (Label k = fine.rowStart[i]; k < fine.rowStart[i + 1]; ++k) {
+                        const Label target = level.coarseEntry[k];
+                        if (target == kIntoDiagonal) {
+                            diagonal += fine.value[k];
+                        } else {
+                            coarse.value[target] += fine.value[k];
+                        }
+                    }
+                }
+                coarse.diagonal[I] = diagonal;
+            }
+        };
+        parallelRanges(coarse.n, sumRows);
+    }
+    useSemidefinite_ = false;
+    factoriseCoarsest();
 }
 
 Label AggregationMultigrid::cellsOnLevel(int level) const

@@ -7,14 +7,15 @@
 // only smooths the error locally; a multigrid cycle also removes its smooth, long-wave
 // part on coarser levels, so the count stays nearly flat as the mesh is refined.
 //
-// Setup (whenever the coefficients change, LinearSolverWorkspace; it costs a few matrix-
-// vector products): on each level, cells are paired with the free neighbour they are most strongly
-// coupled to (the most negative off-diagonal coefficient), twice in a row, so a coarse cell
-// gathers about four fine ones; a cell without a free neighbour joins the aggregate of its
-// strongest neighbour. The coarse matrix is the Galerkin product P^T A P for the piecewise-
-// constant prolongation P (the sums of the coefficients between aggregates), so it stays
-// symmetric and keeps the matrix's row sums. Levels are added until at most
-// `coarsestSize` cells remain, which are solved exactly (dense Cholesky).
+// Setup (once for a matrix structure, LinearSolverWorkspace; refresh() then takes new
+// coefficients on the same aggregates): on each level, cells are paired with the free
+// neighbour they are most strongly coupled to (the most negative off-diagonal
+// coefficient), twice in a row, so a coarse cell gathers about four fine ones; a cell
+// without a free neighbour joins the aggregate of its strongest neighbour. The coarse
+// matrix is the Galerkin product P^T A P for the piecewise-constant prolongation P (the
+// sums of the coefficients between aggregates), so it stays symmetric and keeps the
+// matrix's row sums. Levels are added until at most `coarsestSize` cells remain, which
+// are solved exactly (dense Cholesky).
 //
 // apply() is one V-cycle from a zero guess: a forward Gauss–Seidel sweep, the coarse-level
 // correction (over-corrected by a fixed factor, see the .cpp), a backward sweep. The sweeps
@@ -46,6 +47,17 @@ public:
     explicit AggregationMultigrid(const CsrMatrix& A, Label coarsestSize = 200,
                                   std::shared_ptr<const GaussSeidelOrdering> fineOrdering = {});
 
+    // The same aggregates and coarse structure for new coefficients: `A` must have the
+    // structure of the matrix the hierarchy was built for (the same rows and columns; a
+    // different row or entry count is refused) and takes its place (it must outlive this
+    // object). Only the coarse coefficients (the Galerkin sums, by
+    // all threads) and the coarsest level's factorisation are computed again, none of the
+    // aggregation, member lists and Gauss–Seidel orderings, which are most of a build and
+    // run on one thread. Aggregates chosen from older coefficients couple less strongly
+    // than fresh ones would, so a cycle may do a little less (LinearSolverWorkspace decides
+    // when to build anew). The result does not depend on the number of threads.
+    void refresh(const CsrMatrix& A);
+
     // z = M^{-1} r by one symmetric V-cycle.
     void apply(const ScalarList& r, ScalarList& z) const;
 
@@ -58,11 +70,18 @@ private:
         const CsrMatrix* A = nullptr;
         LabelList aggregate;             // cell -> cell of the next level (empty on the coarsest)
         LabelList memberStart, members;  // the cells of each next-level cell, ascending
+        // Where each off-diagonal entry of A is summed on the next level: an index into its
+        // values, or kIntoDiagonal (both cells in one aggregate).
+        LabelList coarseEntry;
         std::shared_ptr<const GaussSeidelOrdering> smoother;  // the Gauss–Seidel order of A's rows
         mutable ScalarList x, b, r;  // x and b empty on the finest level (apply's r and z)
     };
     // One V-cycle on `level` from a zero guess: x ≈ A⁻¹ b.
     void cycle(std::size_t level, const ScalarList& b, ScalarList& x) const;
+    // The coarsest level's dense factorisation, from its matrix.
+    void factoriseCoarsest();
+
+    static constexpr Label kIntoDiagonal = -1;
 
     std::vector<Level> levels_;
     Eigen::LLT<Eigen::MatrixXd> coarsest_;

@@ -62,12 +62,14 @@ class AggregationMultigrid;
 class GaussSeidelOrdering;
 
 // What repeated solves of one equation on one mesh can share: the CSR addressing of the
-// LDU matrix, the CSR matrix itself, and the multigrid preconditioner, which is rebuilt
-// only when the coefficients differ from those it was built for. The pressure matrix of a
-// PIMPLE step is the same in all its correctors (A⁻¹ is fixed for the step), so its
-// hierarchy is built once a step instead of once a solve. Results are bit for bit those
-// of solves without a workspace. One workspace serves one solve at a time; a copy starts
-// empty.
+// LDU matrix, the CSR matrix itself, and the multigrid preconditioner. The hierarchy is
+// built (aggregates and all) for the first matrix of a structure and only refreshed
+// (AggregationMultigrid::refresh: new coarse coefficients on the same aggregates) when
+// the coefficients change, as they do from one PIMPLE step to the next; the pressure
+// matrix is the same in all correctors of a step (A⁻¹ is fixed for the step), which
+// reuse the hierarchy as it stands. So solves through a workspace agree with solves
+// without one to the solver's tolerance, and to the bit while no refresh has happened.
+// One workspace serves one solve at a time; a copy starts empty.
 class LinearSolverWorkspace {
 public:
     LinearSolverWorkspace();
@@ -79,11 +81,14 @@ public:
     // face); the addressing is built on the first call for these owner/neighbour lists.
     CsrMatrix& matrix(Label nCells, const LabelList& owner, const LabelList& neighbour,
                       const ScalarList& diag, const ScalarList& upper, const ScalarList& lower);
-    // A multigrid hierarchy for A, kept while A's structure and coefficients stay the
-    // same. A must stay alive and unchanged while the hierarchy is used.
+    // A multigrid hierarchy for A: kept as it is while A's coefficients stay the same,
+    // refreshed when only they change, built anew for another matrix or structure. A must
+    // stay alive and unchanged while the hierarchy is used.
     const AggregationMultigrid& multigrid(const CsrMatrix& A);
-    // How many hierarchies have been built (a measure of the reuse).
+    // How many hierarchies have been built, and refreshed for new coefficients (a measure
+    // of the reuse).
     int multigridBuilds() const { return multigridBuilds_; }
+    int multigridRefreshes() const { return multigridRefreshes_; }
     // The Gauss–Seidel row order for A's structure (GaussSeidelOrdering.h), kept while
     // the structure stays the same.
     const GaussSeidelOrdering& gaussSeidelOrdering(const CsrMatrix& A);
@@ -103,8 +108,9 @@ private:
     CsrMatrix matrix_;
     std::unique_ptr<AggregationMultigrid> multigrid_;
     const CsrMatrix* multigridMatrix_ = nullptr;
-    CsrMatrix multigridCoefficients_;  // a copy of the matrix the hierarchy was built for
+    CsrMatrix multigridCoefficients_;  // a copy of the matrix the hierarchy was made for
     int multigridBuilds_ = 0;
+    int multigridRefreshes_ = 0;
     // The Gauss–Seidel order of A's rows, for symGaussSeidel and for the multigrid's finest
     // level alike: it depends on A's structure alone, which stays while the coefficients
     // change from step to step. Kept for A's row-start storage (the matrix() of this

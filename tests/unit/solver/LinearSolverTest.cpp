@@ -258,6 +258,107 @@ TEST(GaussSeidelOrdering, AForwardSweepFromZeroIsZeroingThenSweepingToTheBit)
     }
 }
 
+// The matrix of the next time step: the same structure, every coupling scaled by its own
+// factor (as A⁻¹ and the mixture density change), rows kept diagonally dominant.
+CsrMatrix rescaledCouplings(CsrMatrix A, unsigned seed)
+{
+    std::mt19937 generator(seed);
+    std::uniform_real_distribution<double> factor(0.5, 2.0);
+    for (Label i = 0; i < A.n; ++i) {
+        for (Label k = A.rowStart[i]; k < A.rowStart[i + 1]; ++k) {
+            const Label j = A.column[k];
+            if (j < i) continue;
+            const Scalar old = A.value[k];
+            const Scalar scaled = old * factor(generator);
+            A.value[k] = A.value[A.transposeEntry[k]] = scaled;
+            A.diagonal[i] += old - scaled;
+            A.diagonal[j] += old - scaled;
+        }
+    }
+    return A;
+}
+
+TEST(AggregationMultigrid, ARefreshForTheBuildMatrixGivesTheBuiltCycle)
+{
+    // The refreshed coarse matrices sum the fine entries in another order than the two
+    // pairings of the build, so the cycle agrees to rounding, not to the bit.
+    const CsrMatrix A = gridLaplacian(100, 100, 1.5);
+    AggregationMultigrid mg(A);
+    const ScalarList r = randomVector(A.n, 7);
+    ScalarList built, refreshed;
+    mg.apply(r, built);
+    mg.refresh(A);
+    mg.apply(r, refreshed);
+    double largest = 0;
+    for (double v : built) largest = std::max(largest, std::abs(v));
+    EXPECT_LT(maxError(built, refreshed), 1e-12 * largest);
+}
+
+TEST(AggregationMultigrid, ARefreshedHierarchyPreconditionsTheNewMatrixAsWellAsAFreshOne)
+{
+    const CsrMatrix A = gridLaplacian(100, 100, 1.5);
+    const CsrMatrix next = rescaledCouplings(A, 11);
+    AggregationMultigrid refreshed(A);
+    refreshed.refresh(next);
+    const AggregationMultigrid fresh(next);
+    EXPECT_EQ(refreshed.levelCount(), fresh.levelCount());
+    // PCG on `next` with either preconditioner (the solver's loop, written out here so
+    // that the hierarchy is the one given).
+    const ScalarList b = randomVector(A.n, 3);
+    auto iterations = [&](const AggregationMultigrid& mg) {
+        ScalarList x(A.n, 0.0), r = b, z, p(A.n), q(A.n);
+        double rzOld = 0, bNorm = 0;
+        for (double v : b) bNorm += std::abs(v);
+        for (int it = 1; it <= 200; ++it) {
+            mg.apply(r, z);
+            double rz = 0;
+            for (Label i = 0; i < A.n; ++i) rz += r[i] * z[i];
+            for (Label i = 0; i < A.n; ++i) p[i] = it == 1 ? z[i] : z[i] + rz / rzOld * p[i];
+            rzOld = rz;
+            next.multiply(p, q);
+            double pq = 0;
+            for (Label i = 0; i < A.n; ++i) pq += p[i] * q[i];
+            double rNorm = 0;
+            for (Label i = 0; i < A.n; ++i) {
+                x[i] += rz / pq * p[i];
+                r[i] -= rz / pq * q[i];
+                rNorm += std::abs(r[i]);
+            }
+            if (rNorm < 1e-10 * bNorm) return it;
+        }
+        return 1000;
+    };
+    const int withFresh = iterations(fresh);
+    const int withRefreshed = iterations(refreshed);
+    // Measured: 28 fresh, 29 refreshed (aggregates paired on couplings that have since
+    // changed by up to fourfold, to 1e-10 of |b|).
+    EXPECT_LE(withFresh, 40);
+    EXPECT_LE(withRefreshed, withFresh + withFresh / 4);
+}
+
+TEST(AggregationMultigrid, ARefreshIsTheSameForAnyNumberOfThreadsAndRefusesAnotherStructure)
+{
+    const CsrMatrix A = gridLaplacian(100, 100, 1.5);
+    const CsrMatrix next = rescaledCouplings(A, 19);
+    const ScalarList r = randomVector(A.n, 5);
+    const int threads = omp_get_max_threads();
+    ScalarList one, two;
+    AggregationMultigrid mg(A);
+    omp_set_num_threads(1);
+    mg.refresh(next);
+    mg.apply(r, one);
+    omp_set_num_threads(2);
+    mg.refresh(next);
+    mg.apply(r, two);
+    omp_set_num_threads(threads);
+    EXPECT_EQ(one, two);
+
+    EXPECT_THROW(mg.refresh(gridLaplacian(100, 99, 1.5)), std::invalid_argument);
+    CsrMatrix broken = next;
+    broken.diagonal[42] = -1.0;
+    EXPECT_THROW(mg.refresh(broken), std::invalid_argument);
+}
+
 TEST(AggregationMultigrid, RefusesANonPositiveDiagonalAndAnUnknownPreconditioner)
 {
     CsrMatrix A = gridLaplacian(4, 4);

@@ -1,6 +1,6 @@
 // LinearSolverWorkspace (solver/linearSolvers/LinearSolver.h): repeated solves of one matrix
-// share one multigrid hierarchy, a changed coefficient builds a new one, and the solutions
-// are bit for bit those of solves without a workspace.
+// share one multigrid hierarchy (the solutions bit for bit those of solves without a
+// workspace), changed coefficients refresh it, another structure builds a new one.
 
 #include <cmath>
 
@@ -65,7 +65,7 @@ ScalarList solveFresh(const GridLdu& g, const ScalarList& b)
     return x;
 }
 
-TEST(LinearSolverWorkspace, ReusesTheHierarchyWhileTheCoefficientsStayTheSame)
+TEST(LinearSolverWorkspace, ReusesTheHierarchyAndRefreshesItForNewCoefficients)
 {
     GridLdu g = gridLaplacian(40);
     LinearSolverWorkspace workspace;
@@ -81,16 +81,31 @@ TEST(LinearSolverWorkspace, ReusesTheHierarchyWhileTheCoefficientsStayTheSame)
     }
     EXPECT_EQ(workspace.multigridBuilds(), 1);
 
-    // One changed coefficient (the next time step's A⁻¹) builds a new hierarchy.
-    g.upper[17] = -1.5;
-    g.diag[g.owner[17]] += 0.5;
-    g.diag[g.neighbour[17]] += 0.5;
+    EXPECT_EQ(workspace.multigridRefreshes(), 0);
+
+    // Changed coefficients (the next time step's A⁻¹) refresh the hierarchy's coarse
+    // coefficients on its aggregates: the solution is the fresh solve's to the tolerance.
+    for (std::size_t f = 0; f < g.upper.size(); f += 3) {
+        g.upper[f] = -1.5;
+        g.diag[g.owner[f]] += 0.5;
+        g.diag[g.neighbour[f]] += 0.5;
+    }
     const ScalarList b(g.nCells, 1.0);
     CsrMatrix& A = workspace.matrix(g.nCells, g.owner, g.neighbour, g.diag, g.upper, g.upper);
     ScalarList x(g.nCells, 0.0);
-    solveLinearSystem(A, x, b, multigridPcg(), &workspace);
+    EXPECT_TRUE(solveLinearSystem(A, x, b, multigridPcg(), &workspace).converged);
+    EXPECT_EQ(workspace.multigridBuilds(), 1);
+    EXPECT_EQ(workspace.multigridRefreshes(), 1);
+    const ScalarList fresh = solveFresh(g, b);
+    for (Label c = 0; c < g.nCells; ++c) EXPECT_NEAR(x[c], fresh[c], 1e-8) << "cell " << c;
+
+    // Another structure (another mesh) builds a new one.
+    const GridLdu other = gridLaplacian(30);
+    CsrMatrix& B = workspace.matrix(other.nCells, other.owner, other.neighbour, other.diag,
+                                    other.upper, other.upper);
+    ScalarList y(other.nCells, 0.0);
+    solveLinearSystem(B, y, ScalarList(other.nCells, 1.0), multigridPcg(), &workspace);
     EXPECT_EQ(workspace.multigridBuilds(), 2);
-    EXPECT_TRUE(x == solveFresh(g, b));
 }
 
 TEST(LinearSolverWorkspace, ACopyStartsEmpty)
