@@ -31,6 +31,7 @@
 #include "io/case/CaseFile.h"
 #include "io/geometry/GeometryImport.h"
 #include "io/render/CaseDisks.h"
+#include "io/render/DampingSurfaces.h"
 #include "io/results/ResultsLayout.h"
 
 namespace keelson::gui {
@@ -166,6 +167,9 @@ void MainWindow::connectDocument()
         // Disks are drawn over the mesh on show: no new mesh for them.
         if (!run_.isActive() && (pointer.startsWith("/propulsion") || pointer.isEmpty())) {
             view_->setDisks(render::caseDiskOutlines(document_.caseJson()));
+        }
+        if (pointer.startsWith("/waveDamping") || pointer.isEmpty()) {
+            view_->setDampingZones(render::caseDampingZones(document_.caseJson()));
         }
         for (const char* part : {"/mesh", "/name", "/initialConditions", "/fluids", "/boundaryConditions"}) {
             if (pointer.startsWith(part) || pointer.isEmpty()) {
@@ -327,6 +331,7 @@ void MainWindow::requestPreview()
 {
     if (run_.isActive()) return;
     view_->setDisks(render::caseDiskOutlines(document_.caseJson()));
+    view_->setDampingZones(render::caseDampingZones(document_.caseJson()));
     if (document_.problems().empty()) {
         const json runnable = document_.runnableCase();
         preview_.request(document_.caseJson(), &runnable, caseFileForRun());

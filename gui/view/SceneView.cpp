@@ -58,13 +58,20 @@ constexpr PresetButton presetButtons[] = {
 }  // namespace
 
 SceneView::SceneView(QWidget* parent)
-    : QWidget(parent), widget_(new QVTKOpenGLNativeWidget(this)),
+    : QWidget(parent),
+      widget_(new QVTKOpenGLNativeWidget(this)),
       window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
-      renderer_(vtkSmartPointer<vtkRenderer>::New()), scene_(std::make_unique<render::Scene>(renderer_)),
-      sliceLabel_(new QLabel(tr("Slice:"), this)), field_(new QComboBox(this)),
-      freeSurface_(new QCheckBox(tr("Free surface"), this)), vectors_(new QCheckBox(tr("Vectors"), this)),
+      renderer_(vtkSmartPointer<vtkRenderer>::New()),
+      scene_(std::make_unique<render::Scene>(renderer_)),
+      sliceLabel_(new QLabel(tr("Slice:"), this)),
+      field_(new QComboBox(this)),
+      freeSurface_(new QCheckBox(tr("Free surface"), this)),
+      vectors_(new QCheckBox(tr("Vectors"), this)),
       patchNames_(new QCheckBox(tr("Patch names"), this)),
-      time_(new QSlider(Qt::Horizontal, this)), timeLabel_(new QLabel(this)), info_(new QLabel(this))
+      dampingZonesShown_(new QCheckBox(tr("Damping zones"), this)),
+      time_(new QSlider(Qt::Horizontal, this)),
+      timeLabel_(new QLabel(this)),
+      info_(new QLabel(this))
 {
     widget_->setRenderWindow(window_);
     renderer_->SetBackground(1.0, 1.0, 1.0);  // as the headless figures
@@ -90,6 +97,11 @@ SceneView::SceneView(QWidget* parent)
     patchNames_->setChecked(true);
     patchNames_->setToolTip(tr("A legend of the patches: each is drawn in its own colour; click one to select it"));
     bar->addWidget(patchNames_);
+    dampingZonesShown_->setChecked(true);
+    dampingZonesShown_->setToolTip(
+        tr("Where the case's wave damping zones begin (rose): beyond, the flow is damped"));
+    dampingZonesShown_->setVisible(false);  // while the case has none
+    bar->addWidget(dampingZonesShown_);
     bar->addSpacing(12);
     for (const PresetButton& b : presetButtons) {
         auto* button = new QToolButton(this);
@@ -124,6 +136,7 @@ SceneView::SceneView(QWidget* parent)
     connect(freeSurface_, &QCheckBox::toggled, this, [this] { rebuild(); });
     connect(vectors_, &QCheckBox::toggled, this, [this] { rebuild(); });
     connect(patchNames_, &QCheckBox::toggled, this, [this] { rebuild(); });
+    connect(dampingZonesShown_, &QCheckBox::toggled, this, [this] { rebuild(); });
     connect(time_, &QSlider::valueChanged, this, &SceneView::showWrittenTime);
     refreshTimer_.setSingleShot(true);
     connect(&refreshTimer_, &QTimer::timeout, this, &SceneView::showPendingFields);
@@ -336,6 +349,26 @@ void SceneView::setDisks(std::vector<render::DiskOutline> disks)
     if (cells_ || !ship_.empty()) rebuild();
 }
 
+void SceneView::setDampingZones(std::vector<DampingZone> zones)
+{
+    const auto same = [](const DampingZone& a, const DampingZone& b) {
+        return a.distance == b.distance && a.origin == b.origin && a.direction == b.direction &&
+               a.start == b.start && a.end == b.end;
+    };
+    dampingZonesShown_->setVisible(!zones.empty());
+    if (std::equal(zones.begin(), zones.end(), dampingZones_.begin(), dampingZones_.end(), same)) {
+        return;
+    }
+    dampingZones_ = std::move(zones);
+    ++sceneVersion_;
+    if (cells_ || !ship_.empty()) rebuild();
+}
+
+void SceneView::setDampingZonesShown(bool shown)
+{
+    dampingZonesShown_->setChecked(shown);
+}
+
 void SceneView::setShip(render::ShipDrawing ship)
 {
     const auto layout = [](const render::ShipDrawing& d) {
@@ -389,6 +422,7 @@ render::SceneOptions SceneView::sceneOptions(bool drawsCells, bool fields, doubl
     // Imported surfaces are in ship axes: z up (HydrostaticHull.h).
     if (!drawsCells) options.gravity = Vec3(0, 0, -9.81);
     options.disks = disks_;
+    if (dampingZonesShown_->isChecked()) options.dampingZones = dampingZones_;
     options.ship = ship_;
     if (fields) {
         options.title = tr("%1 \u2014 t = %2 s").arg(caseName_).arg(time, 0, 'f', 3).toStdString();

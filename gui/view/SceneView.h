@@ -26,6 +26,7 @@
 #include "io/render/DiskOutline.h"
 #include "io/render/SceneCamera.h"
 #include "io/render/ShipDrawing.h"
+#include "solver/sources/WaveDamping.h"
 
 class QCheckBox;
 class QThread;
@@ -79,6 +80,9 @@ public:
     void setPatchNamesShown(bool shown);        // the legend of the patches' names and colours
     // The case's actuator disks, drawn over whatever is on show.
     void setDisks(std::vector<render::DiskOutline> disks);
+    // The case's wave damping zones, drawn where they begin while "Damping zones" is on.
+    void setDampingZones(std::vector<DampingZone> zones);
+    void setDampingZonesShown(bool shown);
     // The case's surfaces, the hull's waterplane and the towing-tank box (ShipPreview),
     // drawn with the mesh, or alone while the case has none to show. The camera fits
     // again when surfaces or the box appear or go.
@@ -131,6 +135,7 @@ private:
     QCheckBox* freeSurface_;
     QCheckBox* vectors_;
     QCheckBox* patchNames_;
+    QCheckBox* dampingZonesShown_;
     QSlider* time_;
     QLabel* timeLabel_;
     QLabel* info_;
@@ -163,6 +168,7 @@ private:
     vtkSmartPointer<vtkActor> highlight_;  // the picked patch, drawn over the scene
     QString highlighted_;
     std::vector<render::DiskOutline> disks_;
+    std::vector<DampingZone> dampingZones_;
     render::ShipDrawing ship_;
     bool shipFocus_ = false;
 };

@@ -141,6 +141,8 @@ FigureSpec parseFigureSpec(const std::string& text)
             spec.field = fieldAppearance(value).key;  // throws for an unknown field
         } else if (key == "vectors") {
             spec.vectors = parseSwitch(item, value);
+        } else if (key == "damping") {
+            spec.dampingZones = parseSwitch(item, value);
         } else if (key == "camera") {
             spec.camera = cameraPresetFromString(value);
             if (!spec.camera)

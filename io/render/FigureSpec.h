@@ -8,6 +8,7 @@
 //             monitors | comparison
 //   field     slice colouring: alpha (default) | U | p | p_rgh
 //   vectors   on | off (default): velocity arrows on the slice
+//   damping   on (default) | off: where the case's wave damping zones begin (surface, slice)
 //   camera    side | top | bow | stern | iso | fit; default side for a 2D mesh and for
 //             slices, iso for a 3D free surface
 //   time      written time to draw (the nearest one); default the latest
@@ -65,6 +66,7 @@ struct FigureSpec {
     FigureKind kind = FigureKind::Surface;
     std::string field = "alpha";
     bool vectors = false;
+    bool dampingZones = true;
     std::optional<CameraPreset> camera;
     std::optional<double> time;
     int width = 1600;

@@ -13,6 +13,7 @@
 #include "io/render/Annotation.h"
 #include "io/render/CaseDisks.h"
 #include "io/render/Charts.h"
+#include "io/render/DampingSurfaces.h"
 #include "io/render/OffscreenRenderer.h"
 #include "io/render/PlotFigures.h"
 #include "io/render/Scene.h"
@@ -24,15 +25,14 @@ namespace keelson::render {
 
 namespace {
 
-// The actuator disks of the case the results came from (its copy in the results folder);
-// none when the copy is missing.
-std::vector<DiskOutline> caseDisks(const std::filesystem::path& resultsDir,
-                                   const std::string& caseName)
+// The case the results came from (its copy in the results folder), for its actuator disks
+// and damping zones; null when the copy is missing or unreadable.
+nlohmann::json caseCopy(const std::filesystem::path& resultsDir, const std::string& caseName)
 {
     std::ifstream in(resultsDir / (caseName + ".json"));
-    if (!in) return {};
-    const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
-    return doc.is_discarded() ? std::vector<DiskOutline>{} : caseDiskOutlines(doc);
+    if (!in) return nullptr;
+    nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+    return doc.is_discarded() ? nlohmann::json() : doc;
 }
 
 // The scene removes its actors when destroyed, so it must outlive the rendering.
@@ -59,7 +59,9 @@ std::unique_ptr<Scene> drawScene(vtkRenderer* renderer, const std::filesystem::p
     options.title = spec.title.empty()
                         ? reader.caseName() + " \u2014 t = " + formatTime(reader.time(index)) + " s"
                         : spec.title;
-    options.disks = caseDisks(resultsDir, reader.caseName());
+    const nlohmann::json caseDocument = caseCopy(resultsDir, reader.caseName());
+    options.disks = caseDiskOutlines(caseDocument);
+    if (spec.dampingZones) options.dampingZones = caseDampingZones(caseDocument);
     scene->setOptions(options);
     scene->build();
     CameraPreset camera = CameraPreset::Side;

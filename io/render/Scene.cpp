@@ -206,6 +206,10 @@ vtkPolyData* Scene::disks() const
 {
     return impl_->plan->disks;
 }
+vtkPolyData* Scene::dampingSurfaces() const
+{
+    return impl_->plan->dampingSurfaces;
+}
 const std::array<double, 6>& Scene::viewBounds() const
 {
     return impl_->plan->viewBounds;

@@ -14,6 +14,8 @@
 //    (the GUI's view), each patch in its own colour with a legend of their names
 //    (PatchColours.h);
 //  - propellers: each actuator disk as an orange annulus R_H <= r <= R_P in its plane;
+//  - wave damping: where each damping zone begins (DampingSurfaces.h), a translucent rose
+//    surface with its edges;
 //  - ship: the case's imported surfaces (the hull grey-blue, others light grey), the
 //    hull's waterplane section translucent blue with its waterline, the towing-tank box
 //    and its refinement regions as outlines (ShipDrawing.h); drawn with or without cells;
@@ -42,6 +44,7 @@
 #include "io/render/DiskOutline.h"
 #include "io/render/SceneCamera.h"
 #include "io/render/ShipDrawing.h"
+#include "solver/sources/WaveDamping.h"
 
 class vtkLegendBoxActor;
 class vtkPolyData;
@@ -68,6 +71,7 @@ struct SceneOptions {
     double isoValue = 0.5;  // the volume fraction of the free surface
     std::string title;
     std::vector<DiskOutline> disks;
+    std::vector<DampingZone> dampingZones;  // drawn where they begin, inside the cells' box
     ShipDrawing ship;
 };
 
@@ -113,6 +117,7 @@ public:
     vtkPolyData* freeSurface() const;  // null when not drawn
     vtkPolyData* slice() const;        // null when not drawn
     vtkPolyData* disks() const;        // the annuli of all disks; null when there are none
+    vtkPolyData* dampingSurfaces() const;  // where the zones begin; null when none is drawn
     // The bounds the camera fits: the cells' and the ship geometry's together.
     const std::array<double, 6>& viewBounds() const;
     int shipActorCount() const;  // surfaces, waterplane and outlines drawn by the last build

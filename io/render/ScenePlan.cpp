@@ -1,16 +1,19 @@
 #include "io/render/ScenePlan.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFeatureEdges.h>
 #include <vtkNew.h>
 #include <vtkOutlineSource.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
 
+#include "io/render/DampingSurfaces.h"
 #include "io/render/FieldAppearance.h"
 #include "io/render/PatchColours.h"
 #include "io/render/SceneLayers.h"
@@ -22,6 +25,10 @@ namespace {
 constexpr double wallGrey = 0.55;
 constexpr double tankWallOpacity = 0.3;
 constexpr double lineGrey = 0.25;
+// Wave damping zones: rose, apart from viridis's fields, the greys of the walls and the
+// orange of the disks.
+const Rgb dampingRose{0.86, 0.27, 0.47};
+constexpr double dampingOpacity = 0.25;
 
 // Line widths, like fonts, follow the image height (2 px at 1000 px).
 float lineWidth(double atReference, int imageHeight)
@@ -65,6 +72,7 @@ struct Planner {
     void freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName, const Vec3& origin,
                      const Vec3& normal);
     void context(const Vec3& origin, const Vec3& normal);
+    void dampingZones();
 };
 
 void Planner::slice(const Vec3& origin, const Vec3& normal, const FieldAppearance& field,
@@ -112,6 +120,17 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
         const auto& b = plan.bounds;
         range = {plan.frame.up.dot(Vec3(b[0], b[2], b[4])), plan.frame.up.dot(Vec3(b[1], b[3], b[5]))};
         if (range.first > range.second) std::swap(range.first, range.second);
+    }
+    // A surface at rest is flat to rounding: its own range (a few 1e-9 m) would print the
+    // colour bar's labels to nine digits. It gets a span of a thousandth of the domain's
+    // height, centred on a multiple of that span (so on 0 for a surface at z = 0).
+    const auto& b = plan.bounds;
+    const double height = std::abs(plan.frame.up.dot(Vec3(b[1] - b[0], b[3] - b[2], b[5] - b[4])));
+    const double leastSpan = 1e-3 * height;
+    if (range.second - range.first < leastSpan && leastSpan > 0) {
+        const double centre =
+            leastSpan * std::round(0.5 * (range.first + range.second) / leastSpan);
+        range = {centre - 0.5 * leastSpan, centre + 0.5 * leastSpan};
     }
     if (options.colourRange) range = *options.colourRange;
     LayerLook look;
@@ -191,6 +210,32 @@ void Planner::context(const Vec3& origin, const Vec3& normal)
     plan.layers.push_back({outline->GetOutput(), box});
 }
 
+// Where the zones begin, translucent, with the surfaces' edges drawn as lines: a 2D mesh
+// seen from the side shows a planar zone's surface edge-on, as its edge alone.
+void Planner::dampingZones()
+{
+    plan.dampingSurfaces = dampingSurfaces(options.dampingZones, plan.bounds);
+    if (plan.dampingSurfaces->GetNumberOfCells() == 0) {
+        plan.dampingSurfaces = nullptr;
+        return;
+    }
+    LayerLook surface;
+    surface.colour = dampingRose;
+    surface.opacity = dampingOpacity;
+    surface.pickable = false;
+    plan.layers.push_back({plan.dampingSurfaces, surface});
+    vtkNew<vtkFeatureEdges> edges;
+    edges->SetInputData(plan.dampingSurfaces);
+    edges->BoundaryEdgesOn();
+    edges->FeatureEdgesOff();
+    edges->NonManifoldEdgesOff();
+    edges->ManifoldEdgesOff();
+    edges->Update();
+    LayerLook edgeLook = plainLine(dampingRose, lineWidth(2, plan.imageHeight));
+    edgeLook.pickable = false;
+    plan.layers.push_back({edges->GetOutput(), edgeLook});
+}
+
 }  // namespace
 
 std::shared_ptr<const ScenePlan> planScene(vtkUnstructuredGrid* cells, vtkPolyData* boundary,
@@ -247,6 +292,7 @@ std::shared_ptr<const ScenePlan> planScene(vtkUnstructuredGrid* cells, vtkPolyDa
         planner.freeSurface(pointAlpha, alphaName, origin, normal);
     }
     if (hasCells && options.patches) planner.context(origin, normal);
+    if (hasCells && !options.dampingZones.empty()) planner.dampingZones();
     plan.ship = options.ship;
     plan.shipLineWidth = lineWidth(1.5, plan.imageHeight);
     if (!options.disks.empty()) {

@@ -64,7 +64,7 @@ struct ScenePlan {
     bool twoDimensional = false;
     std::array<double, 6> bounds{0, 1, 0, 1, 0, 1};      // the cells'
     std::array<double, 6> viewBounds{0, 1, 0, 1, 0, 1};  // with the ship geometry
-    vtkSmartPointer<vtkPolyData> freeSurface, slice, disks;
+    vtkSmartPointer<vtkPolyData> freeSurface, slice, disks, dampingSurfaces;
 };
 
 // Throws std::invalid_argument as Scene::build() does (nothing to draw, a missing field).

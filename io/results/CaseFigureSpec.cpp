@@ -91,6 +91,9 @@ std::string caseFigureSpecText(const nlohmann::json& figure, double time,
     if (figure.contains("colourRange") && isFieldView(figure)) {
         s << ",range=" << numbers(figure["colourRange"]);
     }
+    if (figure.contains("dampingZones") && isFieldView(figure)) {
+        s << ",damping=" << (figure["dampingZones"].get<bool>() ? "on" : "off");
+    }
     if (figure.contains("isoValue") && kind == "freeSurface") {
         s << ",iso=" << figure["isoValue"].dump();
     }

@@ -9,12 +9,13 @@
 #include <limits>
 #include <set>
 
+#include <QVTKOpenGLNativeWidget.h>
+#include <QCheckBox>
 #include <QElapsedTimer>
 #include <QImage>
 #include <QMouseEvent>
 #include <QSurfaceFormat>
 #include <QThread>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
@@ -34,6 +35,7 @@
 #include "GuiTestSupport.h"
 #include "XvfbDisplay.h"
 #include "gui/view/SceneView.h"
+#include "io/render/DampingSurfaces.h"
 #include "io/render/Scene.h"
 #include "io/results/MeshToVtk.h"
 #include "io/setup/MeshFromCase.h"
@@ -214,6 +216,36 @@ TEST_F(ScenePatchesTest, AClickOnAPatchNamesAndHighlightsIt)
     QCoreApplication::sendEvent(widget, &release);
     EXPECT_EQ(picked.toStdString(), "lowerWall");
     EXPECT_EQ(view.highlightedPatch().toStdString(), "lowerWall");
+}
+
+TEST_F(ScenePatchesTest, DampingZonesAreDrawnWhileTheirBoxIsTicked)
+{
+    QCheckBox* shown = nullptr;
+    for (QCheckBox* box : view.findChildren<QCheckBox*>()) {
+        if (box->text() == "Damping zones") shown = box;
+    }
+    ASSERT_NE(shown, nullptr);
+    EXPECT_FALSE(shown->isVisibleTo(&view));  // the dam break has no zones
+    EXPECT_EQ(view.scene().dampingSurfaces(), nullptr);
+
+    // A beach over the last 0.1 m of the tank (x = 0.484 to 0.584 m), as the case file puts it.
+    nlohmann::json doc = test::exampleCase();
+    doc["waveDamping"] = nlohmann::json::parse(R"([{"name": "beach", "type": "planar",
+        "origin": [0.484, 0, 0], "direction": [1, 0, 0], "start": 0, "end": 0.1, "rate": 5}])");
+    view.setDampingZones(render::caseDampingZones(doc));
+    pump(200);
+    EXPECT_TRUE(shown->isVisibleTo(&view));
+    ASSERT_NE(view.scene().dampingSurfaces(), nullptr);
+    double bounds[6];
+    view.scene().dampingSurfaces()->GetBounds(bounds);
+    EXPECT_NEAR(bounds[0], 0.484, 1e-12);
+
+    shown->setChecked(false);
+    pump(200);
+    EXPECT_EQ(view.scene().dampingSurfaces(), nullptr);
+    shown->setChecked(true);
+    pump(200);
+    EXPECT_NE(view.scene().dampingSurfaces(), nullptr);
 }
 
 }  // namespace

@@ -52,6 +52,16 @@ TEST(CaseFigureSpec, AFreeSurfaceKeepsItsIsoValueAndIsColouredByElevation)
               "kind=surface,camera=iso,range=-0.05;0.05,iso=0.3,time=2");
 }
 
+TEST(CaseFigureSpec, AFieldViewCanLeaveTheDampingZonesOut)
+{
+    const json off = json::parse(R"({"name": "s", "kind": "freeSurface", "dampingZones": false})");
+    EXPECT_EQ(results::caseFigureSpecText(off, 1, monitorsFile(), "case.json"),
+              "kind=surface,damping=off,time=1");
+    const json on = json::parse(R"({"name": "s", "kind": "slice", "dampingZones": true})");
+    EXPECT_EQ(results::caseFigureSpecText(on, 1, monitorsFile(), "case.json"),
+              "kind=slice,damping=on,time=1");
+}
+
 TEST(CaseFigureSpec, PlotsNameTheMonitorsColumns)
 {
     const json figure = json::parse(R"({"name": "gauges", "kind": "timeSeries",

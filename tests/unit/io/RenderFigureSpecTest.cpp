@@ -22,6 +22,9 @@ TEST(RenderFigureSpec, DefaultsAreAFreeSurfaceAtTheLatestTime)
 {
     const FigureSpec spec = parseFigureSpec("");
     EXPECT_EQ(spec.kind, FigureKind::Surface);
+    EXPECT_TRUE(spec.dampingZones);
+    EXPECT_FALSE(parseFigureSpec("damping=off").dampingZones);
+    EXPECT_NE(errorOf("damping=maybe"), "");
     EXPECT_FALSE(spec.time.has_value());
     EXPECT_FALSE(spec.camera.has_value());
     EXPECT_EQ(spec.width, 1600);

@@ -354,5 +354,63 @@ TEST(RenderScene, ActuatorDisksAreDrawnAsTheirAnnuli)
     EXPECT_EQ(scene.disks(), nullptr);
 }
 
+TEST(RenderScene, AFlatSurfaceAtRestIsColouredOverAThousandthOfTheDomainsHeight)
+{
+    // A tank 0.8 m high, water up to z = 0 on a cell face: the iso-surface is flat to
+    // rounding, and its own elevation range would print the colour bar to nine digits.
+    testing::HexBlock block;
+    block.min = Vec3(-1.0, -0.5, -0.6);
+    block.max = Vec3(1.0, 0.5, 0.2);
+    block.cells = {8, 4, 8};
+    block.sides = {std::pair{"walls", PatchType::Wall},  std::pair{"walls", PatchType::Wall},
+                   std::pair{"walls", PatchType::Wall},  std::pair{"walls", PatchType::Wall},
+                   std::pair{"bottom", PatchType::Wall}, std::pair{"atmosphere", PatchType::Patch}};
+    const PolyMesh mesh = testing::buildHexBlock(block);
+    ScalarList alpha(mesh.nCells());
+    for (Label c = 0; c < mesh.nCells(); ++c) alpha[c] = mesh.cellCentres()[c].z() < 0 ? 1 : 0;
+    const fs::path dir =
+        fs::path(KEELSON_BINARY_DIR) / "tests" / "scratch" / "RenderSceneTest_flat";
+    fs::remove_all(dir);
+    results::ResultsWriter(dir, "flat", Vec3(0, 0, -9.81))
+        .write(0.0, mesh, {{{"alpha", &alpha}}, {}});
+    const results::ResultsReader reader(dir);
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    build(scene, {reader.readCells(0), reader.readBoundary(0)});
+    ASSERT_GT(scene.freeSurface()->GetNumberOfPoints(), 0);
+    const auto [low, high] = scene.colourRange();
+    EXPECT_NEAR(low, -0.0004, 1e-15);
+    EXPECT_NEAR(high, 0.0004, 1e-15);
+}
+
+TEST(RenderScene, DampingZonesAreDrawnWhereTheyBeginInsideTheCells)
+{
+    const Result r = damBreak();
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    SceneOptions options;
+    DampingZone outlet;
+    outlet.distance = DampingDistance::Planar;
+    outlet.origin = Vec3(0.3, 0, 0);
+    outlet.direction = Vec3::UnitX();
+    outlet.end = 0.1;
+    options.dampingZones = {outlet};
+    build(scene, r, options);
+    ASSERT_NE(scene.dampingSurfaces(), nullptr);
+    double bounds[6];
+    scene.dampingSurfaces()->GetBounds(bounds);
+    EXPECT_NEAR(bounds[0], 0.3, 1e-12);
+    EXPECT_NEAR(bounds[1], 0.3, 1e-12);
+    // Across the cells' box, no further.
+    double cells[6];
+    r.cells->GetBounds(cells);
+    for (int i = 2; i < 6; ++i) EXPECT_NEAR(bounds[i], cells[i], 1e-12);
+    // A zone beyond the cells draws nothing.
+    outlet.origin = Vec3(5, 0, 0);
+    options.dampingZones = {outlet};
+    build(scene, r, options);
+    EXPECT_EQ(scene.dampingSurfaces(), nullptr);
+}
+
 }  // namespace
 }  // namespace keelson::render
