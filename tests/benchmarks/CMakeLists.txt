@@ -28,19 +28,18 @@ if(NOT TARGET keelson-batch)
   return()
 endif()
 
-add_test(NAME validation.benchmarks.damBreakAgainstInterFoam
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/damBreakAgainstInterFoam.sh
-          $<TARGET_FILE:keelson-batch> ${CMAKE_CURRENT_BINARY_DIR}/damBreakAgainstInterFoam)
-set_tests_properties(validation.benchmarks.damBreakAgainstInterFoam PROPERTIES
-  LABELS validation
-  SKIP_RETURN_CODE 77
-  TIMEOUT 3600
-  ENVIRONMENT "OMP_NUM_THREADS=1")
-add_test(NAME validation.benchmarks.damBreakExportedToInterFoam
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/damBreakExportedToInterFoam.sh
-          $<TARGET_FILE:keelson-batch> ${CMAKE_CURRENT_BINARY_DIR}/damBreakExportedToInterFoam)
-set_tests_properties(validation.benchmarks.damBreakExportedToInterFoam PROPERTIES
-  LABELS validation
-  SKIP_RETURN_CODE 77
-  TIMEOUT 3600
-  ENVIRONMENT "OMP_NUM_THREADS=1")
+# A validation script NAME.sh of this folder, run with keelson-batch and a work folder of
+# its own: labelled validation (not in CI), skipped (77) where OpenFOAM is not installed.
+function(keelson_peer_validation name)
+  add_test(NAME validation.benchmarks.${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh
+            $<TARGET_FILE:keelson-batch> ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(validation.benchmarks.${name} PROPERTIES
+    LABELS validation
+    SKIP_RETURN_CODE 77
+    TIMEOUT 3600
+    ENVIRONMENT "OMP_NUM_THREADS=1")
+endfunction()
+keelson_peer_validation(damBreakAgainstInterFoam)
+keelson_peer_validation(damBreakExportedToInterFoam)
+keelson_peer_validation(damBreakRotated)
