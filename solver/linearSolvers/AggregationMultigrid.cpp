@@ -211,6 +211,7 @@ AggregationMultigrid::AggregationMultigrid(const CsrMatrix& A, Label coarsestSiz
     }
     if (coarsestSize < 1) throw std::invalid_argument("AggregationMultigrid: coarsestSize < 1");
     requirePositiveDiagonal(A);
+    fineEntries_ = A.column.size();
     levels_.emplace_back();
     levels_.back().A = &A;
     while (levels_.back().A->n > coarsestSize) {
@@ -268,7 +269,7 @@ void AggregationMultigrid::factoriseCoarsest()
 
 void AggregationMultigrid::refresh(const CsrMatrix& A)
 {
-    if (A.n != levels_.front().A->n || A.column.size() != levels_.front().coarseEntry.size()) {
+    if (A.n != levels_.front().A->n || A.column.size() != fineEntries_) {
         throw std::invalid_argument(
             "AggregationMultigrid::refresh: the matrix has another structure than the one "
             "the hierarchy was built for");

@@ -50,12 +50,12 @@ public:
     // The same aggregates and coarse structure for new coefficients: `A` must have the
     // structure of the matrix the hierarchy was built for (the same rows and columns; a
     // different row or entry count is refused) and takes its place (it must outlive this
-    // object). Only the coarse coefficients (the Galerkin sums, by
-    // all threads) and the coarsest level's factorisation are computed again, none of the
-    // aggregation, member lists and Gauss–Seidel orderings, which are most of a build and
-    // run on one thread. Aggregates chosen from older coefficients couple less strongly
-    // than fresh ones would, so a cycle may do a little less (LinearSolverWorkspace decides
-    // when to build anew). The result does not depend on the number of threads.
+    // object). Only the coarse coefficients (the Galerkin sums, by all threads) and the
+    // coarsest level's factorisation are computed again, none of the aggregation, member
+    // lists and Gauss–Seidel orderings, which are most of a build and run on one thread.
+    // Aggregates chosen from older coefficients may couple less strongly than fresh ones
+    // would, so a cycle may do a little less (LinearSolverWorkspace.cpp gives what was
+    // measured). The result does not depend on the number of threads.
     void refresh(const CsrMatrix& A);
 
     // z = M^{-1} r by one symmetric V-cycle.
@@ -82,6 +82,8 @@ private:
     void factoriseCoarsest();
 
     static constexpr Label kIntoDiagonal = -1;
+
+    std::size_t fineEntries_ = 0;  // the off-diagonal entries of the matrix built for
 
     std::vector<Level> levels_;
     Eigen::LLT<Eigen::MatrixXd> coarsest_;

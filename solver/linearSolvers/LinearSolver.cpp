@@ -13,9 +13,8 @@ namespace keelson {
 
 namespace {
 
-// Whether a and b have the same rows, columns and coefficients, compared by all threads
-// (the multigrid checks it every solve). The coefficients first: they are what differs
-// when the matrix has changed.
+// Whether a and b have the same rows and columns, and the same coefficients, compared by
+// all threads (the multigrid checks both every solve).
 bool sameStructure(const CsrMatrix& a, const CsrMatrix& b)
 {
     return a.n == b.n && equalInParallel(a.column, b.column) &&

@@ -354,6 +354,17 @@ TEST(AggregationMultigrid, ARefreshIsTheSameForAnyNumberOfThreadsAndRefusesAnoth
     EXPECT_EQ(one, two);
 
     EXPECT_THROW(mg.refresh(gridLaplacian(100, 99, 1.5)), std::invalid_argument);
+    // A matrix small enough for one level, solved exactly: refreshed, it solves the new one.
+    const CsrMatrix small = gridLaplacian(10, 10, 1.5);
+    const CsrMatrix smallNext = rescaledCouplings(small, 23);
+    AggregationMultigrid oneLevel(small);
+    ASSERT_EQ(oneLevel.levelCount(), 1);
+    oneLevel.refresh(smallNext);
+    const ScalarList b = randomVector(small.n, 29);
+    ScalarList x, Ax;
+    oneLevel.apply(b, x);
+    smallNext.multiply(x, Ax);
+    EXPECT_LT(maxError(Ax, b), 1e-12);
     CsrMatrix broken = next;
     broken.diagonal[42] = -1.0;
     EXPECT_THROW(mg.refresh(broken), std::invalid_argument);
