@@ -149,6 +149,7 @@ void MainWindow::connectDocument()
     connect(&document_, &CaseDocument::documentReset, this, [this] {
         updateTitle();
         requestPreview();
+        if (!run_.isActive()) showCaseTimeSpan();
         QTimer::singleShot(0, this, [this] {
             if (tree_->currentItem() == nullptr) tree_->selectPointer("/solver");
         });
@@ -170,6 +171,9 @@ void MainWindow::connectDocument()
         }
         if (pointer.startsWith("/waveDamping") || pointer.isEmpty()) {
             view_->setDampingZones(render::caseDampingZones(document_.caseJson()));
+        }
+        if (!run_.isActive() && (pointer.startsWith("/solver") || pointer.isEmpty())) {
+            showCaseTimeSpan();
         }
         for (const char* part : {"/mesh", "/name", "/initialConditions", "/fluids", "/boundaryConditions"}) {
             if (pointer.startsWith(part) || pointer.isEmpty()) {
@@ -313,12 +317,26 @@ void MainWindow::startRun()
     options.resultsDirectory = runResultsDirectory().toStdString();
     options.threads = runnable.value("/solver/threads"_json_pointer, 0);
     resultsDirectory_ = runResultsDirectory();
+    plots_->setTimeSpan(runnable["solver"].value("startTime", 0.0),
+                        runnable["solver"]["endTime"].get<double>());
     plots_->clear();
     view_->setLive(true);
     progress_->begin(runnable["solver"].value("startTime", 0.0), runnable["solver"]["endTime"].get<double>());
     log(tr("Running %1 into %2").arg(document_.caseName(), resultsDirectory_));
     latency_.start();
     run_.start(runnable, caseFileForRun(), options);
+}
+
+void MainWindow::showCaseTimeSpan()
+{
+    const json& doc = document_.caseJson();
+    const json* solver = doc.is_object() && doc.contains("solver") ? &doc["solver"] : nullptr;
+    if (solver == nullptr || !solver->is_object()) return;
+    const auto number = [&](const char* key, double fallback) {
+        const auto it = solver->find(key);
+        return it != solver->end() && it->is_number() ? it->get<double>() : fallback;
+    };
+    plots_->setTimeSpan(number("startTime", 0.0), number("endTime", 0.0));
 }
 
 QString MainWindow::caseFileForRun() const

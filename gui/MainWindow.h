@@ -107,6 +107,8 @@ private:
     QString runResultsDirectory() const;
     QString caseFileForRun() const;
     void requestPreview();
+    // The plots' time axes over the case's start and end time while they have no data.
+    void showCaseTimeSpan();
 
     // MainWindowOpenFoam.cpp
     void createOpenFoamActions();

@@ -117,6 +117,7 @@ void LivePlots::clear()
     for (QCustomPlot* plot : {residuals_, courant_, water_, monitors_}) {
         plot->clearGraphs();
         plot->legend->setVisible(false);
+        plot->xAxis->setRange(spanStart_, spanEnd_);
         plot->replot();
     }
     residualGraphs_.clear();
@@ -129,6 +130,18 @@ void LivePlots::clear()
     dirty_ = false;
     waiting_.invalidate();
     drawDelays_.clear();
+}
+
+void LivePlots::setTimeSpan(double start, double end)
+{
+    if (!(end > start)) return;
+    spanStart_ = start;
+    spanEnd_ = end;
+    for (QCustomPlot* plot : {residuals_, courant_, water_, monitors_}) {
+        if (plot->graphCount() > 0) continue;
+        plot->xAxis->setRange(start, end);
+        plot->replot(QCustomPlot::rpQueuedReplot);
+    }
 }
 
 void LivePlots::addSteps(const StepBatch& steps)

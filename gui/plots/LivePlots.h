@@ -34,6 +34,9 @@ public:
 
     // Empties every plot (a new run).
     void clear();
+    // The case's time span [s]: the time axes of plots without data show it, so that an
+    // empty plot before a run reads as the run to come.
+    void setTimeSpan(double start, double end);
     void addSteps(const StepBatch& steps);
     // Starts following the monitors CSV of a run (read at each redraw).
     void followMonitors(const QString& file);
@@ -78,6 +81,7 @@ private:
     bool dirty_ = false;
     std::map<QCustomPlot*, bool> stale_;  // replotted when its tab is shown
     long samples_ = 0;
+    double spanStart_ = 0, spanEnd_ = 1;  // [s]
     long redraws_ = 0;
     QElapsedTimer waiting_;           // since the oldest step not drawn yet
     std::vector<double> drawDelays_;  // [ms]

@@ -115,6 +115,26 @@ TEST(LivePlots, EveryStepBecomesAPointOfEveryCurveAndExportsAsCsv)
     EXPECT_EQ(plots.residuals()->graphCount(), 0);
 }
 
+TEST(LivePlots, EmptyPlotsSpanTheCasesTimeAndPlotsWithDataTheirData)
+{
+    test::application();
+    LivePlots plots;
+    plots.setTimeSpan(0.5, 3.0);
+    for (QCustomPlot* plot : {plots.residuals(), plots.courant(), plots.waterVolume()}) {
+        EXPECT_DOUBLE_EQ(plot->xAxis->range().lower, 0.5);
+        EXPECT_DOUBLE_EQ(plot->xAxis->range().upper, 3.0);
+    }
+    plots.setTimeSpan(2.0, 1.0);  // not a span: ignored
+    EXPECT_DOUBLE_EQ(plots.residuals()->xAxis->range().upper, 3.0);
+    // With data a plot leaves the span alone; emptied for the next run, it shows it again.
+    plots.addSteps(batch(1, 30));
+    plots.setTimeSpan(0.0, 10.0);
+    EXPECT_DOUBLE_EQ(plots.residuals()->xAxis->range().upper, 3.0);
+    plots.clear();
+    EXPECT_DOUBLE_EQ(plots.residuals()->xAxis->range().lower, 0.0);
+    EXPECT_DOUBLE_EQ(plots.residuals()->xAxis->range().upper, 10.0);
+}
+
 TEST(LiveSettings, IterationControlsApplyOthersAreRefused)
 {
     EXPECT_EQ(classifyLiveEdit("/solver/nCorrectors"), LiveEdit::NextStep);

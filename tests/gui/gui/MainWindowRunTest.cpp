@@ -112,6 +112,11 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
         << "the initial state of the default case was never drawn: "
         << window.sceneView()->lastError().toStdString();
     waitFor([] { return false; }, 300);
+    // The empty plots span the case's time, 0 to its end time (1 s for the default case).
+    if (caseFile == nullptr) {
+        EXPECT_DOUBLE_EQ(window.plots()->residuals()->xAxis->range().lower, 0.0);
+        EXPECT_DOUBLE_EQ(window.plots()->residuals()->xAxis->range().upper, 1.0);
+    }
 
     // Choosing a patch in the tree shows it in the 3D view; the boundary-condition table is
     // on show during the run (and in the screenshot).
