@@ -24,6 +24,35 @@ std::vector<std::string> split(const std::string& text, char separator)
     return parts;
 }
 
+// The settings of the text form: parted at the commas outside double quotes, so that a
+// quoted value may hold commas (title="KCS, Fn = 0.26").
+std::vector<std::string> splitSettings(const std::string& text)
+{
+    std::vector<std::string> items(1);
+    bool quoted = false;
+    for (const char ch : text) {
+        if (ch == '"') quoted = !quoted;
+        if (ch == ',' && !quoted) {
+            items.emplace_back();
+        } else {
+            items.back() += ch;
+        }
+    }
+    if (quoted) {
+        throw std::invalid_argument("figure '" + text + "': a double quote is not closed");
+    }
+    return items;
+}
+
+// A value without the double quotes around it, if it has them.
+std::string unquoted(const std::string& value)
+{
+    if (value.size() >= 2 && value.front() == '"' && value.back() == '"') {
+        return value.substr(1, value.size() - 2);
+    }
+    return value;
+}
+
 std::string trim(const std::string& text)
 {
     const auto first = text.find_first_not_of(" \t");
@@ -121,13 +150,13 @@ const char* toString(FigureKind kind)
 FigureSpec parseFigureSpec(const std::string& text)
 {
     FigureSpec spec;
-    for (const std::string& rawItem : split(text, ',')) {
+    for (const std::string& rawItem : splitSettings(text)) {
         const std::string item = trim(rawItem);
         if (item.empty()) continue;
         const std::size_t equals = item.find('=');
         if (equals == std::string::npos) fail(item, "expected key=value");
         const std::string key = trim(item.substr(0, equals));
-        const std::string value = trim(item.substr(equals + 1));
+        const std::string value = unquoted(trim(item.substr(equals + 1)));
         ComparisonSpec& c = spec.comparison;
         if (key == "kind") {
             const auto kind = figureKindFromString(value);

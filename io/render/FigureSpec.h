@@ -3,7 +3,8 @@
 // batch CLI reads it from text (`--figure kind=slice,field=U,vectors=on,time=0.4`), the case
 // file from its "figures" entries.
 //
-// Text form: comma-separated key=value pairs; lists are separated by ';'.
+// Text form: comma-separated key=value pairs; a value in double quotes may hold commas
+// (title="KCS, Fn = 0.26"), no value can hold a double quote; lists are separated by ';'.
 //   kind      surface (default) | slice | residuals | forces | motions | waterVolume |
 //             monitors | comparison
 //   field     slice colouring: alpha (default) | U | p | p_rgh

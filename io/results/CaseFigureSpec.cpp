@@ -31,15 +31,17 @@ std::string seriesColumn(const std::string& name, const fs::path& monitorsFile)
     return name;  // the renderer names the columns there are
 }
 
-// A value of the text form: no ',' (it parts the pairs).
-std::string plain(const nlohmann::json& figure, const std::string& what, const std::string& value)
+// A value of the text form: in double quotes when it holds a comma (commas part the
+// settings); a double quote cannot be carried.
+std::string carried(const nlohmann::json& figure, const std::string& what, const std::string& value)
 {
-    if (value.find(',') != std::string::npos) {
+    if (value.find('"') != std::string::npos) {
         throw std::invalid_argument("figure '" + figure.value("name", std::string("figure")) +
                                     "': the " + what + " '" + value +
-                                    "' has a comma, which a figure's settings cannot carry");
+                                    "' has a double quote, which a figure's settings cannot carry");
     }
-    return value;
+    // The text form parts its settings at commas outside double quotes.
+    return value.find(',') == std::string::npos ? value : '"' + value + '"';
 }
 
 // x;y;z, numbers as JSON writes them (shortest round trip).
@@ -100,17 +102,17 @@ std::string caseFigureSpecText(const nlohmann::json& figure, double time,
     if (kind == "comparison") {
         const nlohmann::json& reference = figure.at("reference");
         const std::string series = figure.at("series").at(0).get<std::string>();
-        s << ",computed=" << plain(figure, "monitors file", fs::absolute(monitorsFile).string())
-          << ",x=time,y=" << plain(figure, "series", seriesColumn(series, monitorsFile))
-          << ",label=" << plain(figure, "series", series) << ",reference="
-          << plain(figure, "reference file", comparisonReferenceFile(figure, caseFile).string())
+        s << ",computed=" << carried(figure, "monitors file", fs::absolute(monitorsFile).string())
+          << ",x=time,y=" << carried(figure, "series", seriesColumn(series, monitorsFile))
+          << ",label=" << carried(figure, "series", series) << ",reference="
+          << carried(figure, "reference file", comparisonReferenceFile(figure, caseFile).string())
           << ",refx="
-          << plain(figure, "reference column", reference.at("xColumn").get<std::string>())
+          << carried(figure, "reference column", reference.at("xColumn").get<std::string>())
           << ",refy="
-          << plain(figure, "reference column", reference.at("yColumn").get<std::string>());
+          << carried(figure, "reference column", reference.at("yColumn").get<std::string>());
         if (reference.contains("label")) {
             s << ",reflabel="
-              << plain(figure, "reference label", reference["label"].get<std::string>());
+              << carried(figure, "reference label", reference["label"].get<std::string>());
         }
     } else if (figure.contains("series")) {
         s << ",columns=";

@@ -6,8 +6,9 @@
 // series (as the monitors' column names), and for a comparison the monitors' time against
 // its series with the reference data's file (relative to the case file), columns and label.
 //
-// Text form: comma-separated key=value pairs, so a value with a comma in it (a file name)
-// cannot be carried; such an entry is refused with std::invalid_argument naming it.
+// Text form: comma-separated key=value pairs, a value with a comma in it (a file name, a
+// label) in double quotes; a value with a double quote cannot be carried, and such an
+// entry is refused with std::invalid_argument naming it.
 
 #include <filesystem>
 #include <string>

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "io/render/FigureSpec.h"
 #include "io/results/CaseFigureSpec.h"
 
 using namespace keelson;
@@ -86,15 +87,21 @@ TEST(CaseFigureSpec, AComparisonDrawsItsSeriesAgainstTheReferenceBesideTheCase)
     json absolute = figure;
     absolute["reference"]["file"] = "/data/front.csv";
     EXPECT_EQ(results::comparisonReferenceFile(absolute, caseFile), "/data/front.csv");
-    // The text form parts its settings at commas: a value with one is refused, named.
+    // The text form parts its settings at commas outside double quotes: a value with one
+    // is quoted, and reads back whole; a value with a double quote is refused, named.
     json comma = figure;
     comma["reference"]["label"] = "Martin, Moyce";
+    const std::string text = results::caseFigureSpecText(comma, 1, monitors, caseFile);
+    EXPECT_NE(text.find(",reflabel=\"Martin, Moyce\""), std::string::npos) << text;
+    EXPECT_EQ(render::parseFigureSpec(text).comparison.referenceLabel, "Martin, Moyce");
+    json quote = figure;
+    quote["reference"]["label"] = "the \"best\" data";
     try {
-        results::caseFigureSpecText(comma, 1, monitors, caseFile);
-        ADD_FAILURE() << "a label with a comma was accepted";
+        results::caseFigureSpecText(quote, 1, monitors, caseFile);
+        ADD_FAILURE() << "a label with a double quote was accepted";
     } catch (const std::invalid_argument& e) {
         EXPECT_STREQ(e.what(),
-                     "figure 'front': the reference label 'Martin, Moyce' has a comma, "
-                     "which a figure's settings cannot carry");
+                     "figure 'front': the reference label 'the \"best\" data' has a double "
+                     "quote, which a figure's settings cannot carry");
     }
 }

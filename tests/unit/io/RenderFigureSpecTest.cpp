@@ -31,6 +31,17 @@ TEST(RenderFigureSpec, DefaultsAreAFreeSurfaceAtTheLatestTime)
     EXPECT_EQ(spec.height, 1000);
 }
 
+TEST(RenderFigureSpec, AValueInDoubleQuotesMayHoldCommas)
+{
+    const FigureSpec spec =
+        parseFigureSpec(R"(kind=slice, title="KCS, Fn = 0.26, drift 10 deg" ,field=U)");
+    EXPECT_EQ(spec.title, "KCS, Fn = 0.26, drift 10 deg");
+    EXPECT_EQ(spec.field, "U");
+    EXPECT_EQ(parseFigureSpec("title=\"plain\"").title, "plain");
+    EXPECT_NE(errorOf(R"(kind=slice,title="open, never closed)").find("not closed"),
+              std::string::npos);
+}
+
 TEST(RenderFigureSpec, ReadsEveryKey)
 {
     const FigureSpec spec = parseFigureSpec(
