@@ -66,6 +66,7 @@ SceneView::SceneView(QWidget* parent)
       sliceLabel_(new QLabel(tr("Slice:"), this)),
       field_(new QComboBox(this)),
       freeSurface_(new QCheckBox(tr("Free surface"), this)),
+      surfaceColour_(new QComboBox(this)),
       vectors_(new QCheckBox(tr("Vectors"), this)),
       patchNames_(new QCheckBox(tr("Patch names"), this)),
       dampingZonesShown_(new QCheckBox(tr("Damping zones"), this)),
@@ -92,6 +93,14 @@ SceneView::SceneView(QWidget* parent)
     freeSurface_->setChecked(true);
     freeSurface_->setToolTip(tr("The alpha = 0.5 iso-surface, coloured by elevation"));
     bar->addWidget(freeSurface_);
+    surfaceColour_->addItem(tr("by elevation"), QString());
+    surfaceColour_->addItem(tr("by |U|"), QStringLiteral("U"));
+    surfaceColour_->addItem(tr("by p"), QStringLiteral("p"));
+    surfaceColour_->addItem(tr("by p_rgh"), QStringLiteral("p_rgh"));
+    surfaceColour_->setToolTip(
+        tr("What colours the free surface (its colour bar shows when no "
+           "slice is drawn)"));
+    bar->addWidget(surfaceColour_);
     vectors_->setToolTip(tr("Velocity arrows on the slice"));
     bar->addWidget(vectors_);
     patchNames_->setChecked(true);
@@ -133,7 +142,12 @@ SceneView::SceneView(QWidget* parent)
     layout->addLayout(footer);
 
     connect(field_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { rebuild(); });
-    connect(freeSurface_, &QCheckBox::toggled, this, [this] { rebuild(); });
+    connect(freeSurface_, &QCheckBox::toggled, this, [this](bool on) {
+        surfaceColour_->setEnabled(on);
+        rebuild();
+    });
+    connect(surfaceColour_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this] { rebuild(); });
     connect(vectors_, &QCheckBox::toggled, this, [this] { rebuild(); });
     connect(patchNames_, &QCheckBox::toggled, this, [this] { rebuild(); });
     connect(dampingZonesShown_, &QCheckBox::toggled, this, [this] { rebuild(); });
@@ -393,6 +407,12 @@ void SceneView::setShipFocus(bool focus)
 
 void SceneView::setVectorsShown(bool shown) { vectors_->setChecked(shown); }
 
+void SceneView::setSurfaceColour(const QString& field)
+{
+    const int index = surfaceColour_->findData(field);
+    if (index >= 0) surfaceColour_->setCurrentIndex(index);
+}
+
 void SceneView::setPatchNamesShown(bool shown) { patchNames_->setChecked(shown); }
 
 bool SceneView::fieldControlsShown() const
@@ -415,6 +435,7 @@ render::SceneOptions SceneView::sceneOptions(bool drawsCells, bool fields, doubl
     options.freeSurface = fields && freeSurface_->isChecked();
     options.sliceField = fields ? field_->currentData().toString().toStdString() : std::string();
     options.vectors = fields && vectors_->isChecked() && !options.sliceField.empty();
+    options.surfaceField = surfaceColour_->currentData().toString().toStdString();
     options.patches = true;
     options.patchColours = true;
     options.patchLegend = patchNames_->isChecked();

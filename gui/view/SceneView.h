@@ -77,6 +77,8 @@ public:
     QString highlightedPatch() const { return highlighted_; }
     void setSliceField(const QString& field);  // "alpha", "U", "p", "p_rgh" or "" for none
     void setVectorsShown(bool shown);           // velocity arrows on the slice
+    // What colours the free surface: "" its elevation, or "U", "p", "p_rgh".
+    void setSurfaceColour(const QString& field);
     void setPatchNamesShown(bool shown);        // the legend of the patches' names and colours
     // The case's actuator disks, drawn over whatever is on show.
     void setDisks(std::vector<render::DiskOutline> disks);
@@ -133,6 +135,7 @@ private:
     QLabel* sliceLabel_;
     QComboBox* field_;
     QCheckBox* freeSurface_;
+    QComboBox* surfaceColour_;
     QCheckBox* vectors_;
     QCheckBox* patchNames_;
     QCheckBox* dampingZonesShown_;

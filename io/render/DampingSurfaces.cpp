@@ -8,6 +8,7 @@
 #include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCleanPolyData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -165,8 +166,14 @@ vtkSmartPointer<vtkPolyData> dampingSurfaces(const std::vector<DampingZone>& zon
         empty->SetPoints(vtkNew<vtkPoints>());
         return empty;
     }
-    append->Update();
-    return append->GetOutput();
+    // Neighbouring polygons share their corners, so that only a surface's rim is its edge.
+    vtkNew<vtkCleanPolyData> merged;
+    merged->SetInputConnection(append->GetOutputPort());
+    merged->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    merged->PointMergingOn();
+    merged->SetTolerance(0.0);
+    merged->Update();
+    return merged->GetOutput();
 }
 
 }  // namespace keelson::render

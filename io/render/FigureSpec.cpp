@@ -202,6 +202,16 @@ FigureSpec parseFigureSpec(const std::string& text)
             if (!(spec.isoValue > 0 && spec.isoValue < 1)) {
                 fail(item, "the free surface's volume fraction must lie between 0 and 1");
             }
+        } else if (key == "surfaceColour") {
+            if (value == "elevation") {
+                spec.surfaceField.clear();
+            } else {
+                spec.surfaceField = fieldAppearance(value).key;  // throws for an unknown field
+                // On the surface alpha is the iso value itself: nothing to show.
+                if (spec.surfaceField == "alpha") {
+                    fail(item, "expected elevation, U, p or p_rgh");
+                }
+            }
         } else if (key == "columns") {
             spec.columns.clear();
             for (const std::string& column : split(value, ';')) {

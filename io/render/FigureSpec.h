@@ -20,6 +20,7 @@
 //             elevation in m); default the field's own range (alpha: 0;1) or the drawn values'
 //   iso       surface: the volume fraction of the drawn free surface, between 0 and 1
 //             (default 0.5)
+//   surfaceColour  surface: elevation (default) | U | p | p_rgh, what colours the surface
 //   columns   monitors: monitor names to plot (names or full headers), e.g. deltaT;Courant
 //   title     replaces the default title
 //   comparison figures (an x-y plot of a computed curve against reference points):
@@ -76,6 +77,7 @@ struct FigureSpec {
     std::optional<Vec3> sliceNormal;
     std::optional<std::pair<double, double>> colourRange;
     double isoValue = 0.5;
+    std::string surfaceField;  // "" (elevation), "U", "p" or "p_rgh"
     std::vector<std::string> columns;
     std::string title;
     ComparisonSpec comparison;

@@ -56,6 +56,7 @@ std::unique_ptr<Scene> drawScene(vtkRenderer* renderer, const std::filesystem::p
     options.sliceNormal = spec.sliceNormal;
     options.colourRange = spec.colourRange;
     options.isoValue = spec.isoValue;
+    options.surfaceField = spec.kind == FigureKind::Surface ? spec.surfaceField : "";
     options.title = spec.title.empty()
                         ? reader.caseName() + " \u2014 t = " + formatTime(reader.time(index)) + " s"
                         : spec.title;

@@ -5,7 +5,8 @@
 //
 // Layers:
 //  - free surface: the alpha = 0.5 iso-surface, coloured (viridis) by elevation against
-//    gravity; on a 2D mesh also its trace on the mid-plane as a line;
+//    gravity or by a field (|U|, p, p_rgh); on a 2D mesh also its trace on the mid-plane
+//    as a line;
 //  - slice: a plane through the cells (the mid-plane of a 2D mesh) coloured cell by cell
 //    by alpha, |U|, p or p_rgh, with the alpha = 0.5 line on it and optional velocity
 //    arrows on a regular grid;
@@ -65,10 +66,13 @@ struct SceneOptions {
     std::optional<Vec3> sliceOrigin;  // default: the centre of the domain
     std::optional<Vec3> sliceNormal;  // default: a 2D mesh's thickness direction, else transverse
     std::optional<Vec3> gravity;      // default: the results' "gravity", else (0, 0, -9.81)
-    // The colour map's range (a slice's field, the free surface's elevation [m]); default
-    // the field's own (alpha: [0, 1]) or the drawn values' range.
+    // The colour map's range (a slice's field, the free surface's elevation [m] or its
+    // field); default the field's own (alpha: [0, 1]) or the drawn values' range.
     std::optional<std::pair<double, double>> colourRange;
     double isoValue = 0.5;  // the volume fraction of the free surface
+    // What colours the free surface: "" its elevation, or "U", "p", "p_rgh" (interpolated
+    // to the surface from the cells).
+    std::string surfaceField;
     std::string title;
     std::vector<DiskOutline> disks;
     std::vector<DampingZone> dampingZones;  // drawn where they begin, inside the cells' box

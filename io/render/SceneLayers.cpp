@@ -114,12 +114,13 @@ std::optional<Vec3> thicknessDirection(vtkPolyData* boundary)
     return std::nullopt;
 }
 
-vtkSmartPointer<vtkDataSet> withPointData(vtkUnstructuredGrid* cells, const std::string& arrayName)
+vtkSmartPointer<vtkDataSet> withPointData(vtkUnstructuredGrid* cells,
+                                          const std::vector<std::string>& arrayNames)
 {
     vtkNew<vtkCellDataToPointData> toPoints;
     toPoints->SetInputData(cells);
     toPoints->ProcessAllArraysOff();
-    toPoints->AddCellDataArray(arrayName.c_str());
+    for (const std::string& name : arrayNames) toPoints->AddCellDataArray(name.c_str());
     toPoints->PassCellDataOn();
     toPoints->Update();
     vtkSmartPointer<vtkDataSet> result;

@@ -32,8 +32,9 @@ std::optional<Vec3> storedGravity(vtkDataSet* data);
 // faces of its "empty" patches; none for a 3D mesh.
 std::optional<Vec3> thicknessDirection(vtkPolyData* boundary);
 
-// `cells` with point data interpolated from the cell array `arrayName` (cell data kept).
-vtkSmartPointer<vtkDataSet> withPointData(vtkUnstructuredGrid* cells, const std::string& arrayName);
+// `cells` with point data interpolated from the cell arrays `arrayNames` (cell data kept).
+vtkSmartPointer<vtkDataSet> withPointData(vtkUnstructuredGrid* cells,
+                                          const std::vector<std::string>& arrayNames);
 
 // The iso-surface `arrayName` = value of point data, with smooth normals and an
 // "elevation" point array (x . up).

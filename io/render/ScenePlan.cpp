@@ -69,8 +69,9 @@ struct Planner {
     }
     void slice(const Vec3& origin, const Vec3& normal, const FieldAppearance& field,
                vtkDataSet* pointAlpha, const std::string& alphaName);
-    void freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName, const Vec3& origin,
-                     const Vec3& normal);
+    // `surfaceArray`: the point array that colours it, "" for the elevation.
+    void freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
+                     const std::string& surfaceArray, const Vec3& origin, const Vec3& normal);
     void context(const Vec3& origin, const Vec3& normal);
     void dampingZones();
 };
@@ -111,9 +112,11 @@ void Planner::slice(const Vec3& origin, const Vec3& normal, const FieldAppearanc
 }
 
 void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
-                          const Vec3& origin, const Vec3& normal)
+                          const std::string& surfaceArray, const Vec3& origin, const Vec3& normal)
 {
     plan.freeSurface = layers::isoSurface(pointAlpha, alphaName, options.isoValue, plan.frame.up);
+    const FieldAppearance field =
+        fieldAppearance(surfaceArray.empty() ? "alpha" : options.surfaceField);
     auto range = valueRange(plan.freeSurface->GetPointData()->GetArray("elevation"), false);
     if (plan.freeSurface->GetNumberOfPoints() == 0) {
         // No interface in the domain: colour the (empty) layer over the domain's height.
@@ -132,9 +135,16 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
             leastSpan * std::round(0.5 * (range.first + range.second) / leastSpan);
         range = {centre - 0.5 * leastSpan, centre + 0.5 * leastSpan};
     }
+    if (!surfaceArray.empty()) {
+        range = field.fixedRange
+                    ? *field.fixedRange
+                    : valueRange(plan.freeSurface->GetPointData()->GetArray(surfaceArray.c_str()),
+                                 field.magnitude);
+    }
     if (options.colourRange) range = *options.colourRange;
     LayerLook look;
-    look.colourArray = "elevation";
+    look.colourArray = surfaceArray.empty() ? std::string("elevation") : surfaceArray;
+    look.magnitude = !surfaceArray.empty() && field.magnitude;
     look.range = range;
     // Mostly ambient, so shading shows the shape without darkening the colours (which
     // carry the elevation) far from the map's.
@@ -148,6 +158,7 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
         // mid-plane shows where it is.
         LayerLook traceLook;
         traceLook.colourArray = look.colourArray;
+        traceLook.magnitude = look.magnitude;
         traceLook.range = look.range;
         traceLook.lineWidth = lineWidth(4, plan.imageHeight);
         traceLook.lighting = false;
@@ -155,7 +166,7 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
                                                 alphaName, options.isoValue, plan.frame.up),
                                traceLook});
     }
-    colourBar(elevationLabel(), range);
+    colourBar(surfaceArray.empty() ? elevationLabel() : field.label, range);
 }
 
 void Planner::context(const Vec3& origin, const Vec3& normal)
@@ -280,16 +291,22 @@ std::shared_ptr<const ScenePlan> planScene(vtkUnstructuredGrid* cells, vtkPolyDa
     Planner planner{cells, boundary, options, plan};
     const bool needAlpha = hasCells && (options.freeSurface || !options.sliceField.empty());
     vtkSmartPointer<vtkDataSet> pointAlpha;
-    std::string alphaName;
+    std::string alphaName, surfaceArray;
     if (needAlpha) {
         alphaName = layers::requireCellArray(cells, fieldAppearance("alpha"))->GetName();
-        pointAlpha = layers::withPointData(cells, alphaName);
+        std::vector<std::string> arrays{alphaName};
+        if (options.freeSurface && !options.surfaceField.empty()) {
+            surfaceArray =
+                layers::requireCellArray(cells, fieldAppearance(options.surfaceField))->GetName();
+            arrays.push_back(surfaceArray);
+        }
+        pointAlpha = layers::withPointData(cells, arrays);
     }
     if (needAlpha && !options.sliceField.empty()) {
         planner.slice(origin, normal, fieldAppearance(options.sliceField), pointAlpha, alphaName);
     }
     if (needAlpha && options.freeSurface) {
-        planner.freeSurface(pointAlpha, alphaName, origin, normal);
+        planner.freeSurface(pointAlpha, alphaName, surfaceArray, origin, normal);
     }
     if (hasCells && options.patches) planner.context(origin, normal);
     if (hasCells && !options.dampingZones.empty()) planner.dampingZones();

@@ -96,6 +96,9 @@ std::string caseFigureSpecText(const nlohmann::json& figure, double time,
     if (figure.contains("dampingZones") && isFieldView(figure)) {
         s << ",damping=" << (figure["dampingZones"].get<bool>() ? "on" : "off");
     }
+    if (figure.contains("surfaceColour") && kind == "freeSurface") {
+        s << ",surfaceColour=" << figure["surfaceColour"].get<std::string>();
+    }
     if (figure.contains("isoValue") && kind == "freeSurface") {
         s << ",iso=" << figure["isoValue"].dump();
     }

@@ -30,6 +30,7 @@
 #include "gui/plots/LivePlots.h"
 #include "gui/plots/PlotTools.h"
 #include "gui/view/SceneView.h"
+#include "io/render/Scene.h"
 
 namespace keelson::gui {
 namespace {
@@ -218,6 +219,19 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
     }
     waitFor([] { return false; }, 300);  // the view renders in the next turns of the loop
     window.grab().toImage().save(QStringLiteral(KEELSON_BINARY_DIR "/keelson-main-window-vectors.png"));
+    // Without a slice the free surface's colour bar is on show: by elevation, or by the
+    // field chosen for it.
+    window.sceneView()->setSliceField("");
+    window.sceneView()->setSurfaceColour("U");
+    EXPECT_TRUE(
+        waitFor([&] { return window.sceneView()->scene().colourBarTitle() == "|U| [m/s]"; }, 5000))
+        << window.sceneView()->scene().colourBarTitle() << " "
+        << window.sceneView()->lastError().toStdString();
+    window.sceneView()->setSurfaceColour("");
+    EXPECT_TRUE(waitFor(
+        [&] { return window.sceneView()->scene().colourBarTitle() == "elevation [m]"; }, 5000))
+        << window.sceneView()->scene().colourBarTitle();
+    window.sceneView()->setSliceField("alpha");
 
     // After Stop the written results are on the time slider, ending at the last step.
     EXPECT_FALSE(window.resultsDirectory().isEmpty());

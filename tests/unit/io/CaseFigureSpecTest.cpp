@@ -53,6 +53,14 @@ TEST(CaseFigureSpec, AFreeSurfaceKeepsItsIsoValueAndIsColouredByElevation)
               "kind=surface,camera=iso,range=-0.05;0.05,iso=0.3,time=2");
 }
 
+TEST(CaseFigureSpec, AFreeSurfaceKeepsItsColouringField)
+{
+    const json figure =
+        json::parse(R"({"name": "s", "kind": "freeSurface", "surfaceColour": "U"})");
+    EXPECT_EQ(results::caseFigureSpecText(figure, 1, monitorsFile(), "case.json"),
+              "kind=surface,surfaceColour=U,time=1");
+}
+
 TEST(CaseFigureSpec, AFieldViewCanLeaveTheDampingZonesOut)
 {
     const json off = json::parse(R"({"name": "s", "kind": "freeSurface", "dampingZones": false})");

@@ -71,6 +71,8 @@ TEST(RenderDampingSurfaces, ARadialZoneIsItsCylinderCutToTheBox)
     const auto whole =
         dampingSurfaces({radial(Vec3(0, 0, 0), Vec3(0, 0, 1), 0.4)}, {-1, 1, -1, 1, 0, 1});
     EXPECT_NEAR(area(whole), perimeter, 1e-12);
+    // The quadrilaterals share their corners (two rings of 96): only the rims are edges.
+    EXPECT_EQ(whole->GetNumberOfPoints(), 2 * 96);
     // A quarter domain (symmetry planes x = 0 and y = 0) holds a quarter of it.
     const auto quarter =
         dampingSurfaces({radial(Vec3(0, 0, 0), Vec3(0, 0, 1), 0.4)}, {0, 1, 0, 1, 0, 1});

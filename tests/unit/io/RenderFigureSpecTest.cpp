@@ -31,6 +31,17 @@ TEST(RenderFigureSpec, DefaultsAreAFreeSurfaceAtTheLatestTime)
     EXPECT_EQ(spec.height, 1000);
 }
 
+TEST(RenderFigureSpec, ASurfaceIsColouredByElevationOrByAField)
+{
+    EXPECT_EQ(parseFigureSpec("").surfaceField, "");
+    EXPECT_EQ(parseFigureSpec("surfaceColour=p_rgh").surfaceField, "p_rgh");
+    EXPECT_EQ(parseFigureSpec("surfaceColour=|U|").surfaceField, "U");
+    EXPECT_EQ(parseFigureSpec("surfaceColour=U,surfaceColour=elevation").surfaceField, "");
+    EXPECT_NE(errorOf("surfaceColour=alpha").find("expected elevation, U, p or p_rgh"),
+              std::string::npos);
+    EXPECT_NE(errorOf("surfaceColour=T"), "");
+}
+
 TEST(RenderFigureSpec, AValueInDoubleQuotesMayHoldCommas)
 {
     const FigureSpec spec =

@@ -383,6 +383,29 @@ TEST(RenderScene, AFlatSurfaceAtRestIsColouredOverAThousandthOfTheDomainsHeight)
     EXPECT_NEAR(high, 0.0004, 1e-15);
 }
 
+TEST(RenderScene, AFreeSurfaceCanBeColouredByAField)
+{
+    const Result r = damBreak();
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    SceneOptions options;
+    options.surfaceField = "p";
+    build(scene, r, options);
+    // The cells' pressure interpolated to the surface's points colours it, over its range.
+    vtkDataArray* p = scene.freeSurface()->GetPointData()->GetArray("p");
+    ASSERT_NE(p, nullptr);
+    double range[2];
+    p->GetRange(range);
+    EXPECT_LT(range[0], range[1]);
+    EXPECT_EQ(scene.colourRange(), std::make_pair(range[0], range[1]));
+    EXPECT_EQ(scene.colourBarTitle(), "p [Pa]");
+    options.surfaceField = "U";
+    build(scene, r, options);
+    EXPECT_EQ(scene.colourBarTitle(), "|U| [m/s]");
+    options.surfaceField = "T";
+    EXPECT_THROW(build(scene, r, options), std::invalid_argument);
+}
+
 TEST(RenderScene, DampingZonesAreDrawnWhereTheyBeginInsideTheCells)
 {
     const Result r = damBreak();
