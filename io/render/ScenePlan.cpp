@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include <vtkCellData.h>
@@ -115,8 +116,9 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
                           const std::string& surfaceArray, const Vec3& origin, const Vec3& normal)
 {
     plan.freeSurface = layers::isoSurface(pointAlpha, alphaName, options.isoValue, plan.frame.up);
-    const FieldAppearance field =
-        fieldAppearance(surfaceArray.empty() ? "alpha" : options.surfaceField);
+    // The field that colours the surface; none for the elevation.
+    std::optional<FieldAppearance> field;
+    if (!surfaceArray.empty()) field = fieldAppearance(options.surfaceField);
     auto range = valueRange(plan.freeSurface->GetPointData()->GetArray("elevation"), false);
     if (plan.freeSurface->GetNumberOfPoints() == 0) {
         // No interface in the domain: colour the (empty) layer over the domain's height.
@@ -135,16 +137,16 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
             leastSpan * std::round(0.5 * (range.first + range.second) / leastSpan);
         range = {centre - 0.5 * leastSpan, centre + 0.5 * leastSpan};
     }
-    if (!surfaceArray.empty()) {
-        range = field.fixedRange
-                    ? *field.fixedRange
+    if (field) {
+        range = field->fixedRange
+                    ? *field->fixedRange
                     : valueRange(plan.freeSurface->GetPointData()->GetArray(surfaceArray.c_str()),
-                                 field.magnitude);
+                                 field->magnitude);
     }
     if (options.colourRange) range = *options.colourRange;
     LayerLook look;
-    look.colourArray = surfaceArray.empty() ? std::string("elevation") : surfaceArray;
-    look.magnitude = !surfaceArray.empty() && field.magnitude;
+    look.colourArray = field ? surfaceArray : std::string("elevation");
+    look.magnitude = field && field->magnitude;
     look.range = range;
     // Mostly ambient, so shading shows the shape without darkening the colours (which
     // carry the elevation) far from the map's.
@@ -166,7 +168,7 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
                                                 alphaName, options.isoValue, plan.frame.up),
                                traceLook});
     }
-    colourBar(surfaceArray.empty() ? elevationLabel() : field.label, range);
+    colourBar(field ? field->label : elevationLabel(), range);
 }
 
 void Planner::context(const Vec3& origin, const Vec3& normal)

@@ -26,12 +26,15 @@ bool sameCoefficients(const CsrMatrix& a, const CsrMatrix& b)
     return equalInParallel(a.value, b.value) && equalInParallel(a.diagonal, b.diagonal);
 }
 
-// to = the rows, columns and coefficients of from, copied by all threads.
-void copyMatrixCoefficients(const CsrMatrix& from, CsrMatrix& to)
+// to = the coefficients of from, and with `structure` its rows and columns too, copied by
+// all threads.
+void copyMatrixCoefficients(const CsrMatrix& from, CsrMatrix& to, bool structure)
 {
-    to.n = from.n;
-    assignInParallel(to.rowStart, from.rowStart);
-    assignInParallel(to.column, from.column);
+    if (structure) {
+        to.n = from.n;
+        assignInParallel(to.rowStart, from.rowStart);
+        assignInParallel(to.column, from.column);
+    }
     assignInParallel(to.value, from.value);
     assignInParallel(to.diagonal, from.diagonal);
 }
@@ -420,7 +423,8 @@ const AggregationMultigrid& LinearSolverWorkspace::multigrid(const CsrMatrix& A)
         multigridMatrix_ = &A;
         ++multigridBuilds_;
     }
-    copyMatrixCoefficients(A, multigridCoefficients_);
+    // A refresh kept the structure, which the copy holds already.
+    copyMatrixCoefficients(A, multigridCoefficients_, !knownStructure);
     return *multigrid_;
 }
 

@@ -12,17 +12,9 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/damBreakCommon.sh"
 
-[[ $# -eq 2 ]] || die "usage: $0 KEELSON_BATCH WORKDIR"
-batch=$1
-work=$2
+validation_start tutorial "$@"
 end=0.4
 tolerance_cells=2
-if ! peer_installed; then
-    say "skipped: OpenFOAM v1912 is not installed ($FOAM_BASHRC, $DAMBREAK_TUTORIAL);"
-    say "         apt-get install -y openfoam openfoam-examples"
-    exit 77
-fi
-[[ -x "$batch" ]] || die "$batch is not an executable keelson-batch"
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
 

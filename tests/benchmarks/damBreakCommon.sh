@@ -1,6 +1,6 @@
 # shellcheck shell=bash
-# Shared by damBreakVsInterFoam.sh (benchmark) and damBreakAgainstInterFoam.sh (validation
-# test): the OpenFOAM v1912 peer (DESIGN.md, "Peers on this machine"), its damBreak
+# Shared by damBreakVsInterFoam.sh (benchmark) and the validation tests
+# damBreakAgainstInterFoam.sh, damBreakExportedToInterFoam.sh and damBreakRotated.sh: the OpenFOAM v1912 peer (DESIGN.md, "Peers on this machine"), its damBreak
 # tutorial meshed by its own blockMesh, and the Keelson case on that very polyMesh.
 # Source it from a bash script running with set -euo pipefail.
 
@@ -14,6 +14,24 @@ say() { printf '%s\n' "$*" >&2; }
 die() { say "error: $*"; exit 1; }
 
 peer_installed() { [[ -f "$FOAM_BASHRC" && -d "$DAMBREAK_TUTORIAL" ]]; }
+
+# validation_start NEEDS KEELSON_BATCH WORKDIR: the validation scripts' arguments into
+# $batch and $work. Exits 77 (CTest's skip) when OpenFOAM is not installed, or with NEEDS
+# "tutorial" its damBreak tutorial (openfoam-examples) either; NEEDS "solver" asks for
+# OpenFOAM alone.
+validation_start() {
+    local needs=$1
+    shift
+    [[ $# -eq 2 ]] || die "usage: $0 KEELSON_BATCH WORKDIR"
+    batch=$1
+    work=$2
+    if [[ ! -f "$FOAM_BASHRC" || ( "$needs" == tutorial && ! -d "$DAMBREAK_TUTORIAL" ) ]]; then
+        say "skipped: OpenFOAM v1912 is not installed ($FOAM_BASHRC, $DAMBREAK_TUTORIAL);"
+        say "         apt-get install -y openfoam openfoam-examples"
+        exit 77
+    fi
+    [[ -x "$batch" ]] || die "$batch is not an executable keelson-batch"
+}
 
 install_peer() {
     if ! peer_installed; then

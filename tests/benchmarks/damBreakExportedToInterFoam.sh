@@ -16,16 +16,9 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/damBreakCommon.sh"
 
-[[ $# -eq 2 ]] || die "usage: $0 KEELSON_BATCH WORKDIR"
-batch=$1
-work=$2
+validation_start solver "$@"
 end=0.4
 tolerance_cells=2
-if [[ ! -f "$FOAM_BASHRC" ]]; then
-    say "skipped: OpenFOAM v1912 is not installed ($FOAM_BASHRC); apt-get install -y openfoam"
-    exit 77
-fi
-[[ -x "$batch" ]] || die "$batch is not an executable keelson-batch"
 source_root="$(cd "$BENCH_DIR/../.." && pwd)"
 rm -rf "$work"
 mkdir -p "$work/keelson"
