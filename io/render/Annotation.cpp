@@ -110,7 +110,6 @@ ColourBar makeColourBar(vtkScalarsToColors* colours, const std::string& title, i
     styleText(bar->GetLabelTextProperty(), TextRole::TickLabel, imageHeight);
     bar->GetLabelTextProperty()->SetJustificationToLeft();
     bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    bar->SetPosition(barLeft, barBottom);
     // The actor's box holds the bar and its labels; the bar takes barWidth of it.
     bar->SetWidth(0.97 - barLeft);
     bar->SetHeight(barHeight);
@@ -124,8 +123,14 @@ ColourBar makeColourBar(vtkScalarsToColors* colours, const std::string& title, i
     result.title->GetTextProperty()->SetJustificationToRight();
     result.title->GetTextProperty()->SetVerticalJustificationToBottom();
     result.title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    result.title->SetPosition(0.985, 0.86);
+    placeColourBar(result, 0.0);
     return result;
+}
+
+void placeColourBar(const ColourBar& bar, double offset)
+{
+    bar.bar->SetPosition(barLeft + offset, barBottom);
+    bar.title->SetPosition(0.985 + offset, 0.86);
 }
 
 std::string formatTime(double seconds)

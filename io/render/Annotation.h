@@ -42,6 +42,10 @@ struct ColourBar {
 };
 ColourBar makeColourBar(vtkScalarsToColors* colours, const std::string& title, int imageHeight);
 
+// Puts the bar and its title `offset` (normalised viewport width; negative to the left)
+// from their place at the right of the viewport.
+void placeColourBar(const ColourBar& bar, double offset);
+
 // "0.35" for 0.35 s, "1.2e-05" for very small times: 4 significant digits, no padding.
 std::string formatTime(double seconds);
 

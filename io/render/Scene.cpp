@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <vtkActor.h>
+#include <vtkCamera.h>
 #include <vtkLegendBoxActor.h>
 #include <vtkLookupTable.h>
 #include <vtkMapper.h>
@@ -76,6 +77,7 @@ struct Scene::Impl {
     std::shared_ptr<const ScenePlan> plan;
     int shipActors = 0;
     vtkSmartPointer<vtkLegendBoxActor> legend;
+    ColourBar colourBar;
 
     void add(vtkProp* prop)
     {
@@ -89,6 +91,7 @@ struct Scene::Impl {
         props.clear();
         shipActors = 0;
         legend = nullptr;
+        colourBar = {};
     }
 };
 
@@ -156,6 +159,7 @@ void Scene::show(std::shared_ptr<const ScenePlan> plan)
             p.imageHeight);
         s.add(bar.bar);
         s.add(bar.title);
+        s.colourBar = bar;
     }
     for (const vtkSmartPointer<vtkProp>& prop : shipActors(p.ship, p.shipLineWidth)) {
         s.add(prop);
@@ -182,8 +186,20 @@ void Scene::setCamera(CameraPreset preset)
         const int* size = s.renderer->GetSize();
         if (size[0] > 0 && size[1] > 0) aspect = double(size[0]) / size[1];
     }
-    placeCamera(s.renderer->GetActiveCamera(), preset, s.plan->frame, s.plan->viewBounds, aspect,
-                dataRegion(s.plan->hasColourBar));
+    ViewRegion region = dataRegion(s.plan->hasColourBar);
+    vtkCamera* camera = s.renderer->GetActiveCamera();
+    const double emptyLeft =
+        placeCamera(camera, preset, s.plan->frame, s.plan->viewBounds, aspect, region);
+    // A view narrower than the room beside the colour bar would leave the image's left
+    // empty: the view and the bar move left together by half that room, so the pair sits
+    // in the middle. Not with a patch legend, which takes the top left.
+    double shift = 0;
+    if (emptyLeft > 1e-6 && !s.legend) {
+        shift = 0.5 * emptyLeft;
+        region.xMax -= shift;
+        placeCamera(camera, preset, s.plan->frame, s.plan->viewBounds, aspect, region);
+    }
+    if (s.colourBar.bar) placeColourBar(s.colourBar, -shift);
 }
 
 bool Scene::isTwoDimensional() const

@@ -81,9 +81,10 @@ CameraFrame cameraFrame(const Vec3& gravity, const std::optional<Vec3>& thicknes
     return frame;
 }
 
-void placeCamera(vtkCamera* camera, CameraPreset preset, const CameraFrame& frame,
-                 const std::array<double, 6>& bounds, double aspect, const ViewRegion& region)
+double placeCamera(vtkCamera* camera, CameraPreset preset, const CameraFrame& frame,
+                   const std::array<double, 6>& bounds, double aspect, const ViewRegion& region)
 {
+    double emptyLeft = 0;
     Vec3 direction = frame.transverse;  // from the camera towards the data
     Vec3 viewUp = frame.up;
     bool perspective = false;
@@ -147,6 +148,8 @@ void placeCamera(vtkCamera* camera, CameraPreset preset, const CameraFrame& fram
             const double halfWidth = halfRight / (scale * aspect);
             const double centre = 2.0 * region.xMax - 1.0 - margin * halfWidth;
             camera->SetWindowCenter(-centre, 1.0 - region.yMin - region.yMax);
+            const double leftEdge = 0.5 * (centre - margin * halfWidth + 1.0);
+            emptyLeft = std::max(0.0, leftEdge - region.xMin);
         }
     } else {
         // Perspective: the nearest distance at which every corner projects inside the
@@ -170,6 +173,7 @@ void placeCamera(vtkCamera* camera, CameraPreset preset, const CameraFrame& fram
         camera->SetPosition(position.data());
     }
     camera->SetClippingRange(0.01 * diagonal, 10.0 * diagonal);
+    return emptyLeft;
 }
 
 }  // namespace keelson::render

@@ -32,7 +32,8 @@ const char* toString(CameraPreset preset);
 struct ViewRegion {
     double xMin = 0.0, xMax = 1.0, yMin = 0.0, yMax = 1.0;
     // An orthographic view narrower than the region moves to its right side (next to a
-    // colour bar) instead of its middle.
+    // colour bar) instead of its middle; placeCamera returns the width it leaves empty on
+    // the left.
     bool alignRight = false;
 };
 
@@ -49,7 +50,9 @@ CameraFrame cameraFrame(const Vec3& gravity, const std::optional<Vec3>& thicknes
 // Points `camera` as `preset` says and fits `bounds` (xmin, xmax, ymin, ymax, zmin, zmax)
 // into `region` of a viewport of width/height `aspect`: orthographic for the axis views,
 // perspective (30 degree view angle) for iso; fit keeps the projection the camera has.
-void placeCamera(vtkCamera* camera, CameraPreset preset, const CameraFrame& frame,
-                 const std::array<double, 6>& bounds, double aspect, const ViewRegion& region);
+// Returns the part of the region's width (normalised viewport) an orthographic view with
+// `region.alignRight` leaves empty at its left, zero otherwise.
+double placeCamera(vtkCamera* camera, CameraPreset preset, const CameraFrame& frame,
+                   const std::array<double, 6>& bounds, double aspect, const ViewRegion& region);
 
 }  // namespace keelson::render

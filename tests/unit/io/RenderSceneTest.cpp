@@ -14,15 +14,17 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
-#include <vtkMatrix4x4.h>
 #include <vtkMassProperties.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
-#include <vtkTriangleFilter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkStringArray.h>
+#include <vtkTriangleFilter.h>
 #include <vtkUnstructuredGrid.h>
 
 #include "io/render/Scene.h"
@@ -248,6 +250,70 @@ TEST(RenderScene, EveryCameraPresetFitsTheDomainIntoTheRegionLeftForData)
     vtkNew<vtkCamera> bow;
     placeCamera(bow, CameraPreset::Bow, frame, bounds, 1.6, region);
     EXPECT_NEAR(bow->GetDirectionOfProjection()[0], -1.0, 1e-12);
+}
+
+// The viewport fractions [0, 1] that `bounds` spans across the view.
+std::pair<double, double> horizontalExtent(vtkCamera* camera, const double* bounds, double aspect)
+{
+    vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+    double low = 1e300, high = -1e300;
+    for (int i = 0; i < 8; ++i) {
+        const double x[4] = {bounds[(i & 1) ? 1 : 0], bounds[(i & 2) ? 3 : 2],
+                             bounds[(i & 4) ? 5 : 4], 1.0};
+        double p[4];
+        m->MultiplyPoint(x, p);
+        const double u = 0.5 * (p[0] / p[3] + 1);
+        low = std::min(low, u);
+        high = std::max(high, u);
+    }
+    return {low, high};
+}
+
+TEST(RenderScene, AViewAlignedRightTellsTheWidthItLeavesEmpty)
+{
+    const CameraFrame frame = cameraFrame(Vec3(0, 0, -9.81), std::nullopt);
+    // Square in the side view (x-z), in a region twice as wide as high.
+    const std::array<double, 6> bounds{0.0, 1.0, -0.1, 0.1, 0.0, 1.0};
+    ViewRegion region{0.1, 0.9, 0.1, 0.9};
+    region.alignRight = true;
+    vtkNew<vtkCamera> camera;
+    const double emptyLeft = placeCamera(camera, CameraPreset::Side, frame, bounds, 2.0, region);
+    const auto [left, right] = horizontalExtent(camera, bounds.data(), 2.0);
+    // The square is 0.8 / 1.04 of the height high, so half of that wide, at the right.
+    EXPECT_NEAR(right - left, 0.4 / 1.04, 1e-9);
+    EXPECT_NEAR(0.9 - right, 0.02 * (right - left), 1e-9);
+    EXPECT_NEAR(emptyLeft, left - 0.02 * (right - left) - 0.1, 1e-9);
+    // Filling the region's width, or centred in it: nothing to tell.
+    EXPECT_NEAR(placeCamera(camera, CameraPreset::Side, frame, bounds, 0.5, region), 0.0, 1e-12);
+    region.alignRight = false;
+    EXPECT_EQ(placeCamera(camera, CameraPreset::Side, frame, bounds, 2.0, region), 0.0);
+}
+
+// A slice narrower than the room beside its colour bar: the view and the bar move left
+// together, so the image has as much white on the left of the data as on the right of the
+// bar's labels (within the 4 % margin), not the whole slack on the left.
+TEST(RenderScene, ANarrowViewAndItsColourBarSitInTheMiddleTogether)
+{
+    const Result r = damBreak();
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    SceneOptions options;
+    options.freeSurface = false;
+    options.sliceField = "alpha";
+    build(scene, r, options);
+    scene.setCamera(CameraPreset::Side);
+    vtkScalarBarActor* bar = nullptr;
+    vtkPropCollection* props = renderer->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* prop = props->GetNextProp())
+        if (auto* b = vtkScalarBarActor::SafeDownCast(prop)) bar = b;
+    ASSERT_NE(bar, nullptr);
+    const auto [left, right] =
+        horizontalExtent(renderer->GetActiveCamera(), r.cells->GetBounds(), 1.6);
+    const double barRight = bar->GetPosition()[0] + bar->GetWidth();
+    EXPECT_GT(left, 0.15);  // a square domain in a 16:10 image leaves room
+    EXPECT_NEAR(left, 1.0 - barRight, 0.02 * (right - left) + 1e-9);
+    EXPECT_LT(right, bar->GetPosition()[0]);
 }
 
 TEST(RenderScene, TheThicknessOfA2DMeshIsKnownWithoutItsEmptyFaces)
