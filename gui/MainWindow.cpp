@@ -5,10 +5,12 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QScreen>
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStandardPaths>
@@ -57,7 +59,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connectShipPreview();
 
     QSettings settings;
-    resize(1500, 940);
+    // At first (no saved geometry) 1500 x 940 px, or nine tenths of a larger screen, so the
+    // view's tool bar has room beside the case tree and the properties.
+    QSize size(1500, 940);
+    if (const QScreen* screen = QGuiApplication::primaryScreen()) {
+        const QSize available = screen->availableGeometry().size();
+        size = size.expandedTo(available * 0.9).boundedTo(available);
+    }
+    resize(size);
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
     updateRecentMenu();
@@ -117,8 +126,9 @@ void MainWindow::createDocks()
     editorDock->setWidget(editors_);
     editorDock->setMinimumWidth(380);
     addDockWidget(Qt::RightDockWidgetArea, editorDock);
-    // Wide enough at first for the boundary-condition table's longest type names.
-    resizeDocks({editorDock}, {660}, Qt::Horizontal);
+    // Wide enough at first for the case tree's titles and for the boundary-condition
+    // table's longest type names.
+    resizeDocks({treeDock, editorDock}, {tree_->sizeHint().width(), 560}, Qt::Horizontal);
 
     plots_ = new LivePlots(this);
     log_ = new QPlainTextEdit(this);

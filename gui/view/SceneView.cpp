@@ -8,10 +8,10 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMouseEvent>
-#include <QSlider>
 #include <QPointer>
+#include <QSlider>
 #include <QThread>
-#include <QToolButton>
+#include <QToolBar>
 #include <QVBoxLayout>
 
 #include <QVTKOpenGLNativeWidget.h>
@@ -79,20 +79,29 @@ SceneView::SceneView(QWidget* parent)
     window_->AddRenderer(renderer_);
     widget_->installEventFilter(this);
 
-    auto* bar = new QHBoxLayout();
-    bar->setContentsMargins(4, 2, 4, 2);
-    bar->addWidget(sliceLabel_);
+    // A tool bar, not a row of widgets: narrower than its controls (beside the case tree and
+    // the properties on a small screen) it puts the last ones in its extension menu (>>)
+    // instead of holding the view wide and squeezing the case tree to a sliver. So the
+    // slice's and the free surface's controls and the camera come first, the legends last.
+    auto* bar = new QToolBar(this);
+    const auto add = [this, bar](QWidget* control) {
+        controlActions_[control] = bar->addWidget(control);
+    };
+    add(sliceLabel_);
     field_->addItem(tr("none"), QString());
-    field_->addItem(tr("alpha (water fraction)"), QStringLiteral("alpha"));
+    field_->addItem(tr("α (water)"), QStringLiteral("alpha"));
     field_->addItem(tr("|U| (velocity)"), QStringLiteral("U"));
     field_->addItem(tr("p (pressure)"), QStringLiteral("p"));
     field_->addItem(tr("p_rgh"), QStringLiteral("p_rgh"));
     field_->setCurrentIndex(1);
     field_->setToolTip(tr("The field the slice through the domain is coloured by"));
-    bar->addWidget(field_);
+    add(field_);
+    vectors_->setToolTip(tr("Velocity arrows on the slice"));
+    add(vectors_);
+    bar->addSeparator();
     freeSurface_->setChecked(true);
     freeSurface_->setToolTip(tr("The alpha = 0.5 iso-surface, coloured by elevation"));
-    bar->addWidget(freeSurface_);
+    add(freeSurface_);
     surfaceColour_->addItem(tr("by elevation"), QString());
     surfaceColour_->addItem(tr("by |U|"), QStringLiteral("U"));
     surfaceColour_->addItem(tr("by p"), QStringLiteral("p"));
@@ -100,27 +109,23 @@ SceneView::SceneView(QWidget* parent)
     surfaceColour_->setToolTip(
         tr("What colours the free surface (its colour bar shows when no "
            "slice is drawn)"));
-    bar->addWidget(surfaceColour_);
-    vectors_->setToolTip(tr("Velocity arrows on the slice"));
-    bar->addWidget(vectors_);
+    add(surfaceColour_);
+    bar->addSeparator();
+    for (const PresetButton& b : presetButtons) {
+        QAction* action = bar->addAction(tr(b.label));
+        action->setToolTip(tr(b.tip));
+        const render::CameraPreset preset = b.preset;
+        connect(action, &QAction::triggered, this, [this, preset] { setCamera(preset); });
+    }
+    bar->addSeparator();
     patchNames_->setChecked(true);
     patchNames_->setToolTip(tr("A legend of the patches: each is drawn in its own colour; click one to select it"));
-    bar->addWidget(patchNames_);
+    add(patchNames_);
     dampingZonesShown_->setChecked(true);
     dampingZonesShown_->setToolTip(
         tr("Where the case's wave damping zones begin (rose): beyond, the flow is damped"));
-    dampingZonesShown_->setVisible(false);  // while the case has none
-    bar->addWidget(dampingZonesShown_);
-    bar->addSpacing(12);
-    for (const PresetButton& b : presetButtons) {
-        auto* button = new QToolButton(this);
-        button->setText(tr(b.label));
-        button->setToolTip(tr(b.tip));
-        const render::CameraPreset preset = b.preset;
-        connect(button, &QToolButton::clicked, this, [this, preset] { setCamera(preset); });
-        bar->addWidget(button);
-    }
-    bar->addStretch(1);
+    add(dampingZonesShown_);
+    showControl(dampingZonesShown_, false);  // while the case has none
 
     // Below the view: what is shown, and the written times of the results folder.
     auto* footer = new QHBoxLayout();
@@ -137,7 +142,7 @@ SceneView::SceneView(QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
-    layout->addLayout(bar);
+    layout->addWidget(bar);
     layout->addWidget(widget_, 1);
     layout->addLayout(footer);
 
@@ -369,7 +374,7 @@ void SceneView::setDampingZones(std::vector<DampingZone> zones)
         return a.distance == b.distance && a.origin == b.origin && a.direction == b.direction &&
                a.start == b.start && a.end == b.end;
     };
-    dampingZonesShown_->setVisible(!zones.empty());
+    showControl(dampingZonesShown_, !zones.empty());
     if (std::equal(zones.begin(), zones.end(), dampingZones_.begin(), dampingZones_.end(), same)) {
         return;
     }
@@ -425,8 +430,14 @@ void SceneView::updateFieldControls()
     // The ship alone has no fields to slice or show.
     const bool shown = fieldControlsShown();
     for (QWidget* w : std::initializer_list<QWidget*>{sliceLabel_, field_, freeSurface_, vectors_}) {
-        w->setVisible(shown);
+        showControl(w, shown);
     }
+}
+
+void SceneView::showControl(QWidget* control, bool shown)
+{
+    // A widget in a tool bar is shown and hidden through its action.
+    controlActions_.at(control)->setVisible(shown);
 }
 
 render::SceneOptions SceneView::sceneOptions(bool drawsCells, bool fields, double time) const

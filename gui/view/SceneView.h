@@ -12,6 +12,7 @@
 // thread; the window's thread only swaps the actors and renders, so the view costs the
 // event loop a few tens of milliseconds per snapshot, not the whole pipeline.
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -28,6 +29,7 @@
 #include "io/render/ShipDrawing.h"
 #include "solver/sources/WaveDamping.h"
 
+class QAction;
 class QCheckBox;
 class QThread;
 class QComboBox;
@@ -119,6 +121,7 @@ private:
     // The pending snapshot planned in the worker (shown by planFinished).
     void startPlan();
     void updateFieldControls();
+    void showControl(QWidget* control, bool shown);
     // Renders in a later turn of the event loop: the scene's build and its rendering are
     // two shorter pauses of the window instead of one long one.
     void requestRender();
@@ -142,6 +145,7 @@ private:
     QSlider* time_;
     QLabel* timeLabel_;
     QLabel* info_;
+    std::map<QWidget*, QAction*> controlActions_;  // the tool bar's action of each control
 
     MeshSnapshotPtr mesh_;
     vtkSmartPointer<vtkUnstructuredGrid> cells_;  // what is drawn (with fields, or bare)

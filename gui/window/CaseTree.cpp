@@ -1,6 +1,9 @@
 #include "gui/window/CaseTree.h"
 
+#include <algorithm>
+
 #include <QHeaderView>
+#include <QScrollBar>
 #include <QTimer>
 
 #include "gui/document/CaseDocument.h"
@@ -49,6 +52,13 @@ CaseTree::CaseTree(CaseDocument& document, QWidget* parent) : QTreeWidget(parent
         }
     });
     rebuild();
+}
+
+QSize CaseTree::sizeHint() const
+{
+    const int contents =
+        sizeHintForColumn(0) + 2 * frameWidth() + verticalScrollBar()->sizeHint().width();
+    return {std::clamp(contents, 160, 360), QTreeWidget::sizeHint().height()};
 }
 
 QTreeWidgetItem* CaseTree::addItem(QTreeWidgetItem* parent, const QString& title, CaseSection section,

@@ -40,6 +40,10 @@ public:
     bool selectPatch(const std::string& patch);
     CaseTreeSelection selection() const;
 
+    // Wide enough for every title without eliding (within 160-360 px), so the dock opens
+    // showing "Boundary Conditions" and the patch names whole.
+    QSize sizeHint() const override;
+
 signals:
     void selected(const keelson::gui::CaseTreeSelection& selection);
 

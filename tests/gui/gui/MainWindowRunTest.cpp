@@ -113,6 +113,8 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
         << "the initial state of the default case was never drawn: "
         << window.sceneView()->lastError().toStdString();
     waitFor([] { return false; }, 300);
+    // The case tree opens wide enough for its titles ("Boundary Conditions", the patches).
+    EXPECT_GE(window.caseTree()->width(), window.caseTree()->sizeHint().width());
     // The empty plots span the case's time, 0 to its end time (1 s for the default case).
     if (caseFile == nullptr) {
         EXPECT_DOUBLE_EQ(window.plots()->residuals()->xAxis->range().lower, 0.0);

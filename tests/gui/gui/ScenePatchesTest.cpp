@@ -16,6 +16,7 @@
 #include <QMouseEvent>
 #include <QSurfaceFormat>
 #include <QThread>
+#include <QToolBar>
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
@@ -225,7 +226,16 @@ TEST_F(ScenePatchesTest, DampingZonesAreDrawnWhileTheirBoxIsTicked)
         if (box->text() == "Damping zones") shown = box;
     }
     ASSERT_NE(shown, nullptr);
-    EXPECT_FALSE(shown->isVisibleTo(&view));  // the dam break has no zones
+    // Offered or not is the tool bar action's visibility: the box itself may sit in the
+    // bar's extension menu when the view is narrow.
+    QAction* offered = nullptr;
+    for (QToolBar* bar : view.findChildren<QToolBar*>()) {
+        for (QAction* action : bar->actions()) {
+            if (bar->widgetForAction(action) == shown) offered = action;
+        }
+    }
+    ASSERT_NE(offered, nullptr);
+    EXPECT_FALSE(offered->isVisible());  // the dam break has no zones
     EXPECT_EQ(view.scene().dampingSurfaces(), nullptr);
 
     // A beach over the last 0.1 m of the tank (x = 0.484 to 0.584 m), as the case file puts it.
@@ -234,7 +244,7 @@ TEST_F(ScenePatchesTest, DampingZonesAreDrawnWhileTheirBoxIsTicked)
         "origin": [0.484, 0, 0], "direction": [1, 0, 0], "start": 0, "end": 0.1, "rate": 5}])");
     view.setDampingZones(render::caseDampingZones(doc));
     pump(200);
-    EXPECT_TRUE(shown->isVisibleTo(&view));
+    EXPECT_TRUE(offered->isVisible());
     ASSERT_NE(view.scene().dampingSurfaces(), nullptr);
     double bounds[6];
     view.scene().dampingSurfaces()->GetBounds(bounds);
