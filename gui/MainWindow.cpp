@@ -1,5 +1,7 @@
 #include "gui/MainWindow.h"
 
+#include <algorithm>
+
 #include <QCloseEvent>
 #include <QDateTime>
 #include <QDir>
@@ -67,6 +69,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         size = size.expandedTo(available * 0.9).boundedTo(available);
     }
     resize(size);
+    // At first the case tree as wide as its titles, and the properties given 37 % of the
+    // window (660 px, room for the boundary-condition table's longest type names, from an
+    // 1800 px window), leaving the 3D view room for its tool bar.
+    auto* treeDock = findChild<QDockWidget*>(QStringLiteral("caseDock"));
+    auto* editorDock = findChild<QDockWidget*>(QStringLiteral("propertiesDock"));
+    resizeDocks({treeDock, editorDock},
+                {tree_->sizeHint().width(), std::clamp(size.width() * 37 / 100, 380, 660)},
+                Qt::Horizontal);
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
     updateRecentMenu();
@@ -126,9 +136,6 @@ void MainWindow::createDocks()
     editorDock->setWidget(editors_);
     editorDock->setMinimumWidth(380);
     addDockWidget(Qt::RightDockWidgetArea, editorDock);
-    // Wide enough at first for the case tree's titles and for the boundary-condition
-    // table's longest type names.
-    resizeDocks({treeDock, editorDock}, {tree_->sizeHint().width(), 560}, Qt::Horizontal);
 
     plots_ = new LivePlots(this);
     log_ = new QPlainTextEdit(this);
