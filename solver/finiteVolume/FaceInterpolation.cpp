@@ -113,20 +113,13 @@ VectorList reconstruct(const PolyMesh& mesh, const ScalarList& faceValues)
     const auto& S = mesh.faceAreas();
     const auto& magS = mesh.faceAreaMagnitudes();
     const CellFaceAddressing& cellFaces = mesh.cellFaceAddressing();
-    // In 2D the face projections span only the solved plane; the unit diagonal in the
-    // empty direction makes the tensor invertible and keeps that component zero.
-    const Vec3 emptyDirections = Vec3::Ones() - mesh.solutionDirections();
+    const std::vector<Tensor3>& inverses = mesh.reconstructionInverses();
     return forEachCell<Vec3>(mesh, [&](Label c) {
-        Tensor3 t = Tensor3::Zero();
         Vec3 rhs = Vec3::Zero();
-        // Both sides of a face add the same terms (S Sᵀ and S F are even in the sign of S).
-        auto add = [&](Label f) {
-            t += S[f] * S[f].transpose() / magS[f];
-            rhs += S[f] * (faceValues[f] / magS[f]);
-        };
+        // Both sides of a face add the same term (S F is even in the sign of S).
+        auto add = [&](Label f) { rhs += S[f] * (faceValues[f] / magS[f]); };
         forEachCellFace(cellFaces, c, add, add);
-        for (int k = 0; k < 3; ++k) t(k, k) += emptyDirections[k];
-        const Vec3 U = t.inverse() * rhs;
+        const Vec3 U = inverses[c] * rhs;
         return Vec3(U.cwiseProduct(mesh.solutionDirections()));
     });
 }

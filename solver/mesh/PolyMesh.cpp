@@ -131,6 +131,7 @@ PolyMesh::PolyMesh(VectorList points, LabelRows faces, LabelList owner, LabelLis
     buildCellFaces();
     computeGeometry();
     computeSolutionDirections();
+    computeReconstructionInverses();
 }
 
 void PolyMesh::buildCellFaceAddressing()
@@ -325,6 +326,31 @@ void PolyMesh::computeSolutionDirections()
     }
 }
 
+void PolyMesh::computeReconstructionInverses()
+{
+    // In 2D the face projections span only the solved plane; the unit diagonal in the
+    // empty direction makes the tensor invertible (and reconstruct zeroes that component).
+    const Vec3 emptyDirections = Vec3::Ones() - solutionDirections_;
+    reconstructionInverses_.resize(static_cast<std::size_t>(nCells_));
+    parallelFor(nCells_, [&](Label c) {
+        Tensor3 t = Tensor3::Zero();
+        // Both sides of a face add the same term (S Sᵀ is even in the sign of S).
+        auto add = [&](Label f) {
+            if (magFaceAreas_[f] > 0)
+                t += faceAreas_[f] * faceAreas_[f].transpose() / magFaceAreas_[f];
+        };
+        forEachCellFace(cellFaceAddressing_, c, add, add);
+        for (int k = 0; k < 3; ++k) t(k, k) += emptyDirections[k];
+        // A cell whose faces span fewer directions than the mesh solves (a row of cells
+        // between empty patches on two sides) has no inverse: it reconstructs zero
+        // instead of dividing by a zero determinant.
+        const Scalar scale = t.trace();
+        const bool invertible =
+            scale > 0 && std::abs(t.determinant()) > 1e-12 * scale * scale * scale;
+        reconstructionInverses_[c] = invertible ? Tensor3(t.inverse()) : Tensor3::Zero();
+    });
+}
+
 Label PolyMesh::findPatch(const std::string& name) const
 {
     for (std::size_t i = 0; i < patches_.size(); ++i) {
@@ -454,6 +480,7 @@ ScalarList PolyMesh::movePoints(const VectorList& newPoints, FaceGeometry newFac
     });
     points_ = newPoints;
     computeGeometry(std::move(newFaces));
+    computeReconstructionInverses();
     return swept;
 }
 

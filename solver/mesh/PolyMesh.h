@@ -127,6 +127,11 @@ public:
     int nSolvedDimensions() const { return nSolvedDimensions_; }
     // Unit vector with 1 in the solved directions, 0 in the empty direction.
     const Vec3& solutionDirections() const { return solutionDirections_; }
+    // Per cell (Σ_f S_f S_fᵀ / |S_f| + the empty directions' unit diagonal)⁻¹ over its
+    // faces but those of empty patches: the inverse that turns face fluxes into a cell
+    // vector (reconstruct, FaceInterpolation.h). It depends on the geometry alone, so it
+    // is formed with it instead of in each of a step's reconstructions.
+    const std::vector<Tensor3>& reconstructionInverses() const { return reconstructionInverses_; }
 
     // Moves the points and recomputes the geometry. Returns the volume swept by each
     // face on the way (positive along the old area vector), from which mesh fluxes
@@ -147,6 +152,7 @@ private:
     // From the faces' geometry when it is given (faceGeometry(points_)), else worked out.
     void computeGeometry(FaceGeometry faces = {});
     void computeSolutionDirections();
+    void computeReconstructionInverses();
 
     VectorList points_;
     LabelRows faces_;
@@ -167,6 +173,7 @@ private:
     VectorList correctionVectors_;
     int nSolvedDimensions_ = 3;
     Vec3 solutionDirections_ = Vec3::Ones();
+    std::vector<Tensor3> reconstructionInverses_;
 
     CellFaceAddressing cellFaceAddressing_;
     LabelRows cellFaces_;

@@ -15,6 +15,7 @@
 #include "solver/mesh/CellFaceGather.h"
 #include "solver/twoPhase/MulesLimiter.h"
 #include "tests/support/DamBreakMesh.h"
+#include "tests/unit/solver/BlockMesherTestCases.h"
 
 namespace keelson {
 namespace {
@@ -123,6 +124,32 @@ TEST(CellFaceGather, SurfaceSumAndReconstructionEqualTheSerialFaceLoopsToTheLast
         EXPECT_TRUE(reconstruct(mesh, F) == U) << n << " threads";
     }
     omp_set_num_threads(threads);
+}
+
+// A row of cells whose boundary faces are all empty (blockMesh's defaultFaces): the faces
+// left span one direction while the mesh solves two, so no cell's projection tensor has an
+// inverse. The mesh keeps zero for it instead of dividing by a zero determinant (with
+// floating-point traps on, as in these tests, that stopped the mesh's construction), and a
+// flux reconstructs to zero there; a cell of a proper mesh gets the tensor's inverse.
+TEST(CellFaceGather, ACellWhoseFacesSpanTooFewDirectionsReconstructsZero)
+{
+    BlockMeshDescription d;
+    d.vertices = meshtest::boxVertices({0, 0, 0}, {1, 1, 1});
+    d.blocks = {{{0, 1, 2, 3, 4, 5, 6, 7}, {5, 1, 1}, {1, 1, 1}}};
+    const PolyMesh row = generateBlockMesh(d);
+    ASSERT_EQ(row.nCells(), 5);
+    for (const Tensor3& inverse : row.reconstructionInverses()) EXPECT_TRUE(inverse.isZero(0));
+    for (const Vec3& U : reconstruct(row, ScalarList(row.nFaces(), 1.0))) EXPECT_TRUE(U.isZero(0));
+
+    const PolyMesh& mesh = damBreakMesh();
+    const Tensor3 expected = mesh.reconstructionInverses()[0].inverse();
+    // The first cell, dx by dy by the depth (the first block, 46 x 16 cells): S Sᵀ / |S|
+    // sums to twice a face's area on each solved axis, the empty one has its unit diagonal.
+    const Scalar dx = 0.146 * 2.0 / 46.0, dy = 0.146 * 0.32876 / 16.0, depth = 0.146 * 0.1;
+    EXPECT_NEAR(expected(0, 0), 2 * dy * depth, 1e-15);
+    EXPECT_NEAR(expected(1, 1), 2 * dx * depth, 1e-15);
+    EXPECT_NEAR(expected(2, 2), 1.0, 1e-12);
+    EXPECT_NEAR(expected(0, 1), 0.0, 1e-15);
 }
 
 TEST(CellFaceGather, TheMulesLimiterIsTheSameForAnyNumberOfThreadsAndBounded)
