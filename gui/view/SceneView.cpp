@@ -100,15 +100,17 @@ SceneView::SceneView(QWidget* parent)
     add(vectors_);
     bar->addSeparator();
     freeSurface_->setChecked(true);
-    freeSurface_->setToolTip(tr("The alpha = 0.5 iso-surface, coloured by elevation"));
+    freeSurface_->setToolTip(
+        tr("The alpha = 0.5 iso-surface: pale blue beside a slice, else coloured as the list "
+           "beside says"));
     add(freeSurface_);
     surfaceColour_->addItem(tr("by elevation"), QString());
     surfaceColour_->addItem(tr("by |U|"), QStringLiteral("U"));
     surfaceColour_->addItem(tr("by p"), QStringLiteral("p"));
     surfaceColour_->addItem(tr("by p_rgh"), QStringLiteral("p_rgh"));
     surfaceColour_->setToolTip(
-        tr("What colours the free surface (its colour bar shows when no "
-           "slice is drawn)"));
+        tr("What colours the free surface, with its colour bar, while no slice is drawn "
+           "(Slice: none); beside a slice the bar is the slice's and the surface is plain"));
     add(surfaceColour_);
     bar->addSeparator();
     for (const PresetButton& b : presetButtons) {
@@ -146,9 +148,19 @@ SceneView::SceneView(QWidget* parent)
     layout->addWidget(widget_, 1);
     layout->addLayout(footer);
 
-    connect(field_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { rebuild(); });
-    connect(freeSurface_, &QCheckBox::toggled, this, [this](bool on) {
-        surfaceColour_->setEnabled(on);
+    // The surface's colouring is offered while it has the colour bar: shown, with no slice.
+    const auto offerSurfaceColour = [this] {
+        surfaceColour_->setEnabled(freeSurface_->isChecked() &&
+                                   field_->currentData().toString().isEmpty());
+    };
+    offerSurfaceColour();
+    connect(field_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this, offerSurfaceColour] {
+                offerSurfaceColour();
+                rebuild();
+            });
+    connect(freeSurface_, &QCheckBox::toggled, this, [this, offerSurfaceColour] {
+        offerSurfaceColour();
         rebuild();
     });
     connect(surfaceColour_, qOverload<int>(&QComboBox::currentIndexChanged), this,

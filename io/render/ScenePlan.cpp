@@ -30,6 +30,8 @@ constexpr double lineGrey = 0.25;
 // orange of the disks.
 const Rgb dampingRose{0.86, 0.27, 0.47};
 constexpr double dampingOpacity = 0.25;
+// A free surface drawn beside a slice's colour bar (Planner::freeSurface).
+const Rgb surfacePale{0.85, 0.92, 0.98};
 
 // Line widths, like fonts, follow the image height (2 px at 1000 px).
 float lineWidth(double atReference, int imageHeight)
@@ -144,10 +146,19 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
                                  field->magnitude);
     }
     if (options.colourRange) range = *options.colourRange;
+    // With a slice the colour bar is the slice's: a surface coloured by its own map beside
+    // it would read as values of the slice's field (a flat surface at rest, mid-map teal,
+    // as alpha 0.5). It is drawn plain, in a pale blue that is neither on viridis nor among
+    // the patch colours.
+    const bool plain = plan.hasColourBar;
     LayerLook look;
-    look.colourArray = field ? surfaceArray : std::string("elevation");
-    look.magnitude = field && field->magnitude;
-    look.range = range;
+    if (plain) {
+        look.colour = surfacePale;
+    } else {
+        look.colourArray = field ? surfaceArray : std::string("elevation");
+        look.magnitude = field && field->magnitude;
+        look.range = range;
+    }
     // Mostly ambient, so shading shows the shape without darkening the colours (which
     // carry the elevation) far from the map's.
     look.ambient = 0.45;
@@ -155,10 +166,13 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
     look.specular = 0.15;
     look.specularPower = 40;
     plan.layers.push_back({plan.freeSurface, look});
-    if (plan.twoDimensional) {
+    // The slice draws the alpha = 0.5 line itself.
+    const bool traceOnSlice = plain && options.isoValue == 0.5;
+    if (plan.twoDimensional && !traceOnSlice) {
         // Seen along its thickness a 2D mesh's iso-surface is edge-on; its trace on the
         // mid-plane shows where it is.
         LayerLook traceLook;
+        traceLook.colour = look.colour;
         traceLook.colourArray = look.colourArray;
         traceLook.magnitude = look.magnitude;
         traceLook.range = look.range;

@@ -29,6 +29,7 @@
 
 #include "io/render/Scene.h"
 #include "io/render/SceneLayers.h"
+#include "io/render/ScenePlan.h"
 #include "io/results/MeshToVtk.h"
 #include "io/results/ResultsReader.h"
 #include "tests/image/HexBlockMesh.h"
@@ -470,6 +471,42 @@ TEST(RenderScene, AFreeSurfaceCanBeColouredByAField)
     EXPECT_EQ(scene.colourBarTitle(), "|U| [m/s]");
     options.surfaceField = "T";
     EXPECT_THROW(build(scene, r, options), std::invalid_argument);
+}
+
+// Beside a slice the colour bar is the slice's: the free surface is drawn plain (a map of
+// its own would read as the slice's values), and on a 2D mesh its trace is left to the
+// slice's white alpha = 0.5 line. Without a slice the surface has the bar.
+TEST(RenderScene, BesideASliceTheFreeSurfaceIsPlain)
+{
+    const Result r = damBreak();
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    SceneOptions options;
+    options.sliceField = "alpha";
+    build(scene, r, options);
+    const std::shared_ptr<const ScenePlan> plan = scene.plan();  // planned anew, as build() does
+    const ScenePlan& withSlice = *plan;
+    ASSERT_NE(withSlice.freeSurface, nullptr);
+    EXPECT_EQ(scene.colourBarTitle(), "α (water) [-]");
+    int surfaceLayers = 0, colouredBySurface = 0;
+    for (const PlannedLayer& layer : withSlice.layers) {
+        if (layer.data == withSlice.freeSurface) {
+            ++surfaceLayers;
+            EXPECT_TRUE(layer.look.colourArray.empty());
+        }
+        if (layer.look.colourArray == "elevation") ++colouredBySurface;
+    }
+    EXPECT_EQ(surfaceLayers, 1);
+    EXPECT_EQ(colouredBySurface, 0);  // nor its trace on the mid-plane
+
+    options.sliceField = "";
+    build(scene, r, options);
+    EXPECT_EQ(scene.colourBarTitle(), "elevation [m]");
+    int byElevation = 0;
+    for (const PlannedLayer& layer : scene.plan()->layers) {  // the plan lives to the loop's end
+        if (layer.look.colourArray == "elevation") ++byElevation;
+    }
+    EXPECT_EQ(byElevation, 2);  // the surface and its trace
 }
 
 TEST(RenderScene, DampingZonesAreDrawnWhereTheyBeginInsideTheCells)
