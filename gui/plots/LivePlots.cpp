@@ -202,10 +202,16 @@ void LivePlots::pollMonitors()
         follower_.reset();
         return;
     }
-    QStringList groups;
+    // The case's monitors (motions, forces, probes, gauges, fronts: "kind:name" columns)
+    // first, so that the list opens on the first of them; the solver's own diagnostics
+    // (the continuity error) after them.
+    QStringList groups, diagnostics;
     for (const results::CsvColumn& column : follower_->columns()) {
-        if (!shownElsewhere(column) && !groups.contains(groupOf(column))) groups << groupOf(column);
+        if (shownElsewhere(column)) continue;
+        QStringList& list = column.name.find(':') != std::string::npos ? groups : diagnostics;
+        if (!list.contains(groupOf(column))) list << groupOf(column);
     }
+    groups << diagnostics;
     if (groups != monitorGroups()) {
         const QString current = monitorGroup_->currentText();
         const QSignalBlocker block(monitorGroup_);

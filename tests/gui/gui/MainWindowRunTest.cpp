@@ -185,6 +185,11 @@ TEST(MainWindowRun, RunsTheDefaultCaseInARealWindow)
     // The case's monitors (probes, gauges, fronts) were followed from the monitors file.
     EXPECT_TRUE(plots->monitorGroups().contains("probe [Pa]")) << plots->monitorGroups().join(", ").toStdString();
     EXPECT_GE(plots->monitors()->graphCount(), 1);
+    // The list opens on the case's monitors; the solver's continuity error comes last.
+    ASSERT_GE(plots->monitorGroups().size(), 2);
+    EXPECT_EQ(plots->monitorGroups().last().toStdString(), "continuityError [-]");
+    EXPECT_TRUE(plots->monitorGroups().first().startsWith("probe"))
+        << plots->monitorGroups().join(", ").toStdString();
     // Redrawn at least twice a second while data came (the refresh rate): new steps
     // waited at most half a second to be drawn, but for a late tick now and then.
     const double drawDelay95 = plots->drawDelayQuantile(0.95);
