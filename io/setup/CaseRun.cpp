@@ -19,6 +19,7 @@
 #include "io/setup/InitialAlpha.h"
 #include "io/setup/InitialWaterCheck.h"
 #include "io/setup/MeshFromCase.h"
+#include "io/setup/MonitorPlacement.h"
 #include "io/setup/MonitorWriter.h"
 #include "io/setup/MotionFromCase.h"
 #include "io/setup/PropulsionFromCase.h"
@@ -383,6 +384,9 @@ CaseRun::CaseRun(const nlohmann::json& doc, const std::filesystem::path& caseFil
         }
     }
     simulation_ = std::make_unique<Simulation>(*model_, timeControls(solver));
+
+    // A monitor outside the mesh is refused here, so that `check` reports it too.
+    checkMonitorsInsideMesh(doc.value("monitors", json::object()), *mesh_, caseFile);
 
     // Outputs.
     const json output = doc.value("output", json::object());
