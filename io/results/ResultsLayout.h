@@ -16,6 +16,9 @@
 //
 // Cell field names (VTU cell data): "alpha" (water volume fraction, also read as
 // "alpha.water"), "U" (m/s), "p" (Pa), "p_rgh" (Pa), "k", "omega", "nut".
+// Boundary face fields (VTP cell data) besides those: on meshes with wall patches
+// "wallShearStress" (Pa, the fluid's traction on the wall) and "yPlus" (-), zero off the
+// walls (solver/forces/WallShear.h).
 //
 // monitors.csv: comma-separated; '#' starts a comment line; the first other line is the
 // header; every header reads "name [unit]" ("[-]" when dimensionless); the first column is

@@ -495,7 +495,47 @@ void CaseRun::writeFields()
         cells.vectors.push_back({"U", &m.U().internal()});
         boundary.vectors.push_back({"U", &uBoundary});
     }
+    // On the walls, the shear the flow puts on them and the y+ of their first cells.
+    const WallShear shear = wallShearNow();
+    const bool walls = std::any_of(mesh_->patches().begin(), mesh_->patches().end(),
+                                   [](const Patch& p) { return p.type == PatchType::Wall; });
+    if (walls) {
+        boundary.vectors.push_back({"wallShearStress", &shear.stress});
+        boundary.scalars.push_back({"yPlus", &shear.yPlus});
+        logWallYPlus(shear);
+    }
     fields_->write(simulation_->time(), *mesh_, cells, boundary);
+}
+
+WallShear CaseRun::wallShearNow() const
+{
+    const TwoPhasePimple& m = *model_;
+    const ScalarList alphaB = m.alpha().boundaryValues();
+    const ScalarList muB = m.mixture().dynamicViscosity(alphaB);
+    const ScalarList rhoB = m.mixture().density(alphaB);
+    if (coupling_) {
+        return computeWallShear(*mesh_, muB, rhoB, m.U().internal(), m.U().boundaryValues(),
+                                coupling_->bodyPatches(),
+                                coupling_->body().state().earthAngularVelocity());
+    }
+    return computeWallShear(*mesh_, muB, rhoB, m.U().internal(), m.U().boundaryValues());
+}
+
+void CaseRun::logWallYPlus(const WallShear& shear) const
+{
+    if (!options_.log) return;
+    std::ostringstream line;
+    line << "y+ at t = " << simulation_->time() << " s (largest):";
+    line.precision(3);
+    const Label nInternal = mesh_->nInternalFaces();
+    const char* separator = " ";
+    for (const Patch& patch : mesh_->patches()) {
+        if (patch.type != PatchType::Wall || patch.size == 0) continue;
+        const auto first = shear.yPlus.begin() + (patch.start - nInternal);
+        line << separator << patch.name << " " << *std::max_element(first, first + patch.size);
+        separator = ", ";
+    }
+    options_.log(line.str());
 }
 
 }  // namespace keelson

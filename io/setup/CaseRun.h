@@ -14,6 +14,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "solver/algorithms/TwoPhasePimple.h"
+#include "solver/forces/WallShear.h"
 #include "solver/mesh/PolyMesh.h"
 #include "solver/simulation/Simulation.h"
 
@@ -76,8 +77,12 @@ public:
 
     // Writes the current fields now (also used to keep the last good state on stop).
     void writeFields();
+    // τ_w and y+ on the wall patches now (solver/forces/WallShear.h).
+    WallShear wallShearNow() const;
 
 private:
+    void logWallYPlus(const WallShear& shear) const;
+
     std::string name_;
     std::unique_ptr<PolyMesh> mesh_;
     std::unique_ptr<TwoPhasePimple> model_;

@@ -69,6 +69,8 @@ public:
     int outerCorrectorsOfLastStep() const { return outerCorrectors_; }
 
     const RigidBody& body() const { return body_; }
+    // The body's wall patches (indices into the mesh's patches).
+    const LabelList& bodyPatches() const { return bodyPatches_; }
 
 private:
     ScalarList moveBody(Scalar deltaT, int outerCorrector);

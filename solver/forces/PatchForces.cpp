@@ -51,16 +51,13 @@ RigidBodyLoad patchViscousLoad(const PolyMesh& mesh, const Patch& patch,
 {
     RigidBodyLoad load;
     const Label nInternal = mesh.nInternalFaces();
-    const bool tangential = settings.viscousTraction == ViscousTraction::Tangential;
     for (Label f = patch.start; f < patch.start + patch.size; ++f) {
         const Label b = f - nInternal;
         const Scalar magS = mesh.faceAreaMagnitudes()[f];
-        const Vec3 n = mesh.faceAreas()[f] / magS;
-        Vec3 normalGradient =
-            (boundaryVelocity[b] - cellVelocity[mesh.owner()[f]]) * mesh.deltaCoeffs()[f];
-        if (tangential) normalGradient -= n.dot(normalGradient) * n;
         const Vec3 dF =
-            -boundaryViscosity[b] * magS * (normalGradient - settings.bodyAngularVelocity.cross(n));
+            -boundaryViscosity[b] * magS *
+            wallTractionGradient(mesh, f, cellVelocity[mesh.owner()[f]], boundaryVelocity[b],
+                                 settings.bodyAngularVelocity, settings.viscousTraction);
         load.force += dF;
         load.moment += (mesh.faceCentres()[f] - settings.referencePoint).cross(dF);
     }
@@ -68,6 +65,16 @@ RigidBodyLoad patchViscousLoad(const PolyMesh& mesh, const Patch& patch,
 }
 
 }  // namespace
+
+Vec3 wallTractionGradient(const PolyMesh& mesh, Label f, const Vec3& cellVelocity,
+                          const Vec3& boundaryVelocity, const Vec3& angularVelocity,
+                          ViscousTraction traction)
+{
+    const Vec3 n = mesh.faceAreas()[f] / mesh.faceAreaMagnitudes()[f];
+    Vec3 normalGradient = (boundaryVelocity - cellVelocity) * mesh.deltaCoeffs()[f];
+    if (traction == ViscousTraction::Tangential) normalGradient -= n.dot(normalGradient) * n;
+    return normalGradient - angularVelocity.cross(n);
+}
 
 RigidBodyLoad pressureLoad(const PolyMesh& mesh, std::span<const Label> patches,
                            std::span<const Scalar> boundaryPressure, const Vec3& referencePoint,

@@ -103,6 +103,13 @@ struct NamedPatchForces {
     PatchForces forces;
 };
 
+// On boundary face f, the velocity gradient the viscous traction acts on,
+// T (U_b − U_P) δ_f − ω × n (above): the fluid's traction on the wall is −μ_f times it
+// [Pa], its load that times |S_f|.
+Vec3 wallTractionGradient(const PolyMesh& mesh, Label f, const Vec3& cellVelocity,
+                          const Vec3& boundaryVelocity, const Vec3& angularVelocity,
+                          ViscousTraction traction);
+
 // Pressure part only, Σ (p_f − p_ref) S_f and its moment about referencePoint.
 RigidBodyLoad pressureLoad(const PolyMesh& mesh, std::span<const Label> patches,
                            std::span<const Scalar> boundaryPressure, const Vec3& referencePoint,
