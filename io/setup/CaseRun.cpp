@@ -496,10 +496,11 @@ void CaseRun::writeFields()
         boundary.vectors.push_back({"U", &uBoundary});
     }
     // On the walls, the shear the flow puts on them and the y+ of their first cells.
-    const WallShear shear = wallShearNow();
     const bool walls = std::any_of(mesh_->patches().begin(), mesh_->patches().end(),
                                    [](const Patch& p) { return p.type == PatchType::Wall; });
+    WallShear shear;
     if (walls) {
+        shear = wallShearNow();
         boundary.vectors.push_back({"wallShearStress", &shear.stress});
         boundary.scalars.push_back({"yPlus", &shear.yPlus});
         logWallYPlus(shear);
