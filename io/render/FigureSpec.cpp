@@ -212,6 +212,14 @@ FigureSpec parseFigureSpec(const std::string& text)
                     fail(item, "expected elevation, U, p or p_rgh");
                 }
             }
+        } else if (key == "walls") {
+            if (value == "plain") {
+                spec.wallField.clear();
+            } else if (value == "yPlus" || value == "wallShearStress") {
+                spec.wallField = value;
+            } else {
+                fail(item, "expected plain, yPlus or wallShearStress");
+            }
         } else if (key == "columns") {
             spec.columns.clear();
             for (const std::string& column : split(value, ';')) {
@@ -259,6 +267,12 @@ FigureSpec parseFigureSpec(const std::string& text)
     }
     if (spec.kind == FigureKind::Monitors && spec.columns.empty()) {
         fail(text, "kind=monitors needs columns=NAME;NAME...");
+    }
+    // One colour bar: a slice's field and coloured walls would share it.
+    if (!spec.wallField.empty() && spec.kind != FigureKind::Surface) {
+        fail(text, "walls=" + spec.wallField +
+                       " colours the walls of a surface figure (kind=surface): a slice's "
+                       "colour bar is its field's");
     }
     return spec;
 }

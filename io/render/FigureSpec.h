@@ -78,6 +78,7 @@ struct FigureSpec {
     std::optional<std::pair<double, double>> colourRange;
     double isoValue = 0.5;
     std::string surfaceField;  // "" (elevation), "U", "p" or "p_rgh"
+    std::string wallField;     // "" (plain walls), "yPlus" or "wallShearStress"
     std::vector<std::string> columns;
     std::string title;
     ComparisonSpec comparison;

@@ -57,6 +57,7 @@ std::unique_ptr<Scene> drawScene(vtkRenderer* renderer, const std::filesystem::p
     options.colourRange = spec.colourRange;
     options.isoValue = spec.isoValue;
     options.surfaceField = spec.kind == FigureKind::Surface ? spec.surfaceField : "";
+    options.wallField = spec.wallField;
     options.title = spec.title.empty()
                         ? reader.caseName() + " \u2014 t = " + formatTime(reader.time(index)) + " s"
                         : spec.title;

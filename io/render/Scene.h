@@ -73,6 +73,9 @@ struct SceneOptions {
     // What colours the free surface: "" its elevation, or "U", "p", "p_rgh" (interpolated
     // to the surface from the cells).
     std::string surfaceField;
+    // The wall patches coloured by a field of the results' boundary files, with the colour
+    // bar: "yPlus" or "wallShearStress" (drawn as |τ_w|); "" for plain walls.
+    std::string wallField;
     std::string title;
     std::vector<DiskOutline> disks;
     std::vector<DampingZone> dampingZones;  // drawn where they begin, inside the cells' box

@@ -316,10 +316,22 @@ private:
 struct FaceSet {
     vtkNew<vtkCellArray> polygons;
     vtkNew<vtkIntArray> patch;
-    void add(vtkIdList* ids, int p)
+    // A boundary cell array whose values go along with the faces (or none).
+    vtkDataArray* source = nullptr;
+    vtkSmartPointer<vtkDoubleArray> values;
+    void carry(vtkDataArray* array)
+    {
+        if (array == nullptr) return;
+        source = array;
+        values = vtkSmartPointer<vtkDoubleArray>::New();
+        values->SetName(array->GetName());
+        values->SetNumberOfComponents(array->GetNumberOfComponents());
+    }
+    void add(vtkIdList* ids, int p, vtkIdType face)
     {
         polygons->InsertNextCell(ids);
         patch->InsertNextValue(p);
+        if (source != nullptr) values->InsertNextTuple(source->GetTuple(face));
     }
     vtkSmartPointer<vtkPolyData> polyData(vtkPoints* points)
     {
@@ -328,6 +340,7 @@ struct FaceSet {
         data->SetPolys(polygons);
         patch->SetName("patch");
         data->GetCellData()->AddArray(patch);
+        if (values) data->GetCellData()->AddArray(values);
         return data;
     }
 };
@@ -336,9 +349,11 @@ struct FaceSet {
 
 vtkSmartPointer<vtkPolyData> selectPatches(vtkPolyData* boundary, const std::vector<int>& patches,
                                            FacePlacement placement,
-                                           const std::array<double, 6>& domain)
+                                           const std::array<double, 6>& domain,
+                                           const std::string& carried)
 {
     FaceSet selected;
+    if (!carried.empty()) selected.carry(boundary->GetCellData()->GetArray(carried.c_str()));
     vtkDataArray* index = boundary->GetCellData()->GetArray("patch");
     const BoxTest onBox(boundary, domain);
     vtkNew<vtkIdList> ids;
@@ -350,7 +365,7 @@ vtkSmartPointer<vtkPolyData> selectPatches(vtkPolyData* boundary, const std::vec
             onBox(ids) != (placement == FacePlacement::OnDomainBox)) {
             continue;
         }
-        selected.add(ids, p);
+        selected.add(ids, p, c);
     }
     return selected.polyData(boundary->GetPoints());
 }
@@ -367,7 +382,7 @@ std::vector<PatchFaces> facesByPatch(vtkPolyData* boundary, int patchCount,
         const int p = static_cast<int>(index->GetTuple1(c));
         if (p < 0 || p >= patchCount) continue;
         boundary->GetCellPoints(c, ids);
-        (onBox(ids) ? onBoxFaces : insideFaces)[static_cast<std::size_t>(p)].add(ids, p);
+        (onBox(ids) ? onBoxFaces : insideFaces)[static_cast<std::size_t>(p)].add(ids, p, c);
     }
     std::vector<PatchFaces> faces(n);
     for (std::size_t p = 0; p < n; ++p) {

@@ -71,10 +71,12 @@ std::vector<PatchInfo> patchInfo(vtkPolyData* boundary);
 enum class FacePlacement { Any, OnDomainBox, InsideDomain };
 
 // The faces of `patches` (indices) with the given placement, sharing the boundary's points,
-// with the boundary's "patch" cell array (what a pick reads).
+// with the boundary's "patch" cell array (what a pick reads) and, when `carried` names one
+// of the boundary's cell arrays, that array's values of the faces kept.
 vtkSmartPointer<vtkPolyData> selectPatches(vtkPolyData* boundary, const std::vector<int>& patches,
                                            FacePlacement placement = FacePlacement::Any,
-                                           const std::array<double, 6>& domain = {});
+                                           const std::array<double, 6>& domain = {},
+                                           const std::string& carried = {});
 
 // Every patch's faces in one pass over the boundary: those on the domain's bounding box
 // (tank walls, inlets, outlets, atmosphere, symmetry planes) and those inside (a body), each

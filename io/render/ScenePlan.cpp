@@ -32,6 +32,7 @@ const Rgb dampingRose{0.86, 0.27, 0.47};
 constexpr double dampingOpacity = 0.25;
 // A free surface drawn beside a slice's colour bar (Planner::freeSurface).
 const Rgb surfacePale{0.85, 0.92, 0.98};
+const Rgb traceBlue{0.15, 0.45, 0.8};
 
 // Line widths, like fonts, follow the image height (2 px at 1000 px).
 float lineWidth(double atReference, int imageHeight)
@@ -76,6 +77,8 @@ struct Planner {
     void freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
                      const std::string& surfaceArray, const Vec3& origin, const Vec3& normal);
     void context(const Vec3& origin, const Vec3& normal);
+    // The wall patches coloured by options.wallField (planned first: it takes the bar).
+    void walls(const Vec3& origin, const Vec3& normal);
     void dampingZones();
 };
 
@@ -146,10 +149,10 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
                                  field->magnitude);
     }
     if (options.colourRange) range = *options.colourRange;
-    // With a slice the colour bar is the slice's: a surface coloured by its own map beside
-    // it would read as values of the slice's field (a flat surface at rest, mid-map teal,
-    // as alpha 0.5). It is drawn plain, in a pale blue that is neither on viridis nor among
-    // the patch colours.
+    // With a slice (or coloured walls) the colour bar is theirs: a surface coloured by its
+    // own map beside it would read as values of their field (a flat surface at rest,
+    // mid-map teal, as alpha 0.5). It is drawn plain, in a pale blue that is neither on
+    // viridis nor among the patch colours.
     const bool plain = plan.hasColourBar;
     LayerLook look;
     if (plain) {
@@ -166,13 +169,13 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
     look.specular = 0.15;
     look.specularPower = 40;
     plan.layers.push_back({plan.freeSurface, look});
-    // The slice draws the alpha = 0.5 line itself.
-    const bool traceOnSlice = plain && options.isoValue == 0.5;
+    // A slice draws the alpha = 0.5 line itself.
+    const bool traceOnSlice = !options.sliceField.empty() && options.isoValue == 0.5;
     if (plan.twoDimensional && !traceOnSlice) {
         // Seen along its thickness a 2D mesh's iso-surface is edge-on; its trace on the
-        // mid-plane shows where it is.
+        // mid-plane shows where it is (plain, in a blue that reads on white).
         LayerLook traceLook;
-        traceLook.colour = look.colour;
+        traceLook.colour = plain ? traceBlue : look.colour;
         traceLook.colourArray = look.colourArray;
         traceLook.magnitude = look.magnitude;
         traceLook.range = look.range;
@@ -185,6 +188,67 @@ void Planner::freeSurface(vtkDataSet* pointAlpha, const std::string& alphaName,
     colourBar(field ? field->label : elevationLabel(), range);
 }
 
+void Planner::walls(const Vec3& origin, const Vec3& normal)
+{
+    const std::string& name = options.wallField;
+    if (!options.sliceField.empty()) {
+        throw std::invalid_argument("Scene: walls coloured by '" + name + "' and a slice of '" +
+                                    options.sliceField + "' would share the one colour bar");
+    }
+    const bool stress = name == "wallShearStress";
+    if (!stress && name != "yPlus") {
+        throw std::invalid_argument("Scene: unknown wall field '" + name +
+                                    "' (valid: yPlus, wallShearStress)");
+    }
+    if (boundary == nullptr || boundary->GetCellData()->GetArray(name.c_str()) == nullptr) {
+        throw std::invalid_argument("Scene: the results' boundary has no '" + name +
+                                    "' (Keelson runs write it on the wall patches)");
+    }
+    std::vector<int> wallPatches;
+    for (const layers::PatchInfo& patch : layers::patchInfo(boundary)) {
+        if (patch.type == "wall") wallPatches.push_back(patch.index);
+    }
+    LayerLook look;
+    look.colourArray = name;
+    look.cellColours = true;
+    look.magnitude = stress;
+    look.ambient = 0.35;
+    look.diffuse = 0.65;
+    std::pair<double, double> range{0.0, 0.0};
+    bool first = true;
+    const auto widen = [&](vtkPolyData* data) {
+        vtkDataArray* values = data->GetCellData()->GetArray(name.c_str());
+        if (values == nullptr || values->GetNumberOfTuples() == 0) return;
+        const auto r = valueRange(values, stress);
+        range =
+            first ? r : std::pair{std::min(range.first, r.first), std::max(range.second, r.second)};
+        first = false;
+    };
+    std::vector<vtkSmartPointer<vtkPolyData>> drawn;
+    if (plan.twoDimensional) {
+        // Edge-on in 2D: the walls' traces on the mid-plane, drawn thick.
+        look.lighting = false;
+        look.lineWidth = lineWidth(6, plan.imageHeight);
+        drawn.push_back(layers::planeCut(
+            layers::selectPatches(boundary, wallPatches, layers::FacePlacement::Any, {}, name),
+            origin, normal));
+    } else {
+        drawn.push_back(layers::selectPatches(
+            boundary, wallPatches, layers::FacePlacement::InsideDomain, plan.bounds, name));
+        drawn.push_back(layers::selectPatches(
+            boundary, wallPatches, layers::FacePlacement::OnDomainBox, plan.bounds, name));
+    }
+    for (const auto& data : drawn) widen(data);
+    look.range = options.colourRange ? *options.colourRange : range;
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+        LayerLook layerLook = look;
+        // Tank walls face outwards: culling front faces hides the near ones.
+        layerLook.cullFrontFaces = !plan.twoDimensional && i == 1;
+        plan.layers.push_back({drawn[i], layerLook});
+    }
+    colourBar(stress ? "|\u03c4_w| [Pa]" : "y+ [-]", look.range);
+}
+
 void Planner::context(const Vec3& origin, const Vec3& normal)
 {
     if (options.patchColours) {
@@ -193,10 +257,12 @@ void Planner::context(const Vec3& origin, const Vec3& normal)
     } else {
         std::vector<int> walls, others;
         for (const layers::PatchInfo& patch : layers::patchInfo(boundary)) {
-            if (patch.type == "wall")
-                walls.push_back(patch.index);
-            else if (patch.type != "empty" && patch.type != "wedge")
+            if (patch.type == "wall") {
+                // Drawn coloured by their field instead (Planner::walls).
+                if (options.wallField.empty()) walls.push_back(patch.index);
+            } else if (patch.type != "empty" && patch.type != "wedge") {
                 others.push_back(patch.index);
+            }
         }
         if (plan.twoDimensional) {
             // The patches' traces on the mid-plane: walls dark and thick, open boundaries thin.
@@ -318,6 +384,7 @@ std::shared_ptr<const ScenePlan> planScene(vtkUnstructuredGrid* cells, vtkPolyDa
         }
         pointAlpha = layers::withPointData(cells, arrays);
     }
+    if (hasCells && !options.wallField.empty()) planner.walls(origin, normal);
     if (needAlpha && !options.sliceField.empty()) {
         planner.slice(origin, normal, fieldAppearance(options.sliceField), pointAlpha, alphaName);
     }

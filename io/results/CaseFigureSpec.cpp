@@ -99,6 +99,9 @@ std::string caseFigureSpecText(const nlohmann::json& figure, double time,
     if (figure.contains("surfaceColour") && kind == "freeSurface") {
         s << ",surfaceColour=" << figure["surfaceColour"].get<std::string>();
     }
+    if (figure.contains("walls") && kind == "freeSurface") {
+        s << ",walls=" << figure["walls"].get<std::string>();
+    }
     if (figure.contains("isoValue") && kind == "freeSurface") {
         s << ",iso=" << figure["isoValue"].dump();
     }

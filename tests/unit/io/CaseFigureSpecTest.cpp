@@ -61,6 +61,13 @@ TEST(CaseFigureSpec, AFreeSurfaceKeepsItsColouringField)
               "kind=surface,surfaceColour=U,time=1");
 }
 
+TEST(CaseFigureSpec, AFreeSurfaceKeepsHowItsWallsAreColoured)
+{
+    const json figure = json::parse(R"({"name": "s", "kind": "freeSurface", "walls": "yPlus"})");
+    EXPECT_EQ(results::caseFigureSpecText(figure, 1, monitorsFile(), "case.json"),
+              "kind=surface,walls=yPlus,time=1");
+}
+
 TEST(CaseFigureSpec, AFieldViewCanLeaveTheDampingZonesOut)
 {
     const json off = json::parse(R"({"name": "s", "kind": "freeSurface", "dampingZones": false})");

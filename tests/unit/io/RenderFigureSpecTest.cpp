@@ -42,6 +42,20 @@ TEST(RenderFigureSpec, ASurfaceIsColouredByElevationOrByAField)
     EXPECT_NE(errorOf("surfaceColour=T"), "");
 }
 
+// The wall patches of a surface figure are plain or coloured by a boundary field; a slice
+// keeps the colour bar for its own field, so walls=... is refused with one.
+TEST(RenderFigureSpec, TheWallsOfASurfaceAreColouredByYPlusOrTheirShear)
+{
+    EXPECT_EQ(parseFigureSpec("").wallField, "");
+    EXPECT_EQ(parseFigureSpec("walls=yPlus").wallField, "yPlus");
+    EXPECT_EQ(parseFigureSpec("walls=wallShearStress").wallField, "wallShearStress");
+    EXPECT_EQ(parseFigureSpec("walls=yPlus,walls=plain").wallField, "");
+    EXPECT_NE(errorOf("walls=tau").find("expected plain, yPlus or wallShearStress"),
+              std::string::npos);
+    EXPECT_NE(errorOf("kind=slice,walls=yPlus").find("a slice's colour bar is its field's"),
+              std::string::npos);
+}
+
 TEST(RenderFigureSpec, AValueInDoubleQuotesMayHoldCommas)
 {
     const FigureSpec spec =

@@ -12,6 +12,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkMassProperties.h>
@@ -507,6 +508,66 @@ TEST(RenderScene, BesideASliceTheFreeSurfaceIsPlain)
         if (layer.look.colourArray == "elevation") ++byElevation;
     }
     EXPECT_EQ(byElevation, 2);  // the surface and its trace
+}
+
+// Walls coloured by a field of the boundary files (here y+ = the face's index on the wall
+// faces, zero elsewhere): the wall traces of the 2D mesh carry it, the colour bar is its,
+// over the walls' values, and the free surface is drawn plain, its trace in blue. A slice
+// would share the one bar, and results without the field are told so.
+TEST(RenderScene, WallsAreColouredByTheirYPlusWithTheColourBar)
+{
+    Result r = damBreak();
+    vtkNew<vtkDoubleArray> yPlus;
+    yPlus->SetName("yPlus");
+    vtkDataArray* patch = r.boundary->GetCellData()->GetArray("patch");
+    const std::vector<layers::PatchInfo> patches = layers::patchInfo(r.boundary);
+    double low = 1e300, high = -1e300;
+    for (vtkIdType c = 0; c < r.boundary->GetNumberOfCells(); ++c) {
+        const auto p = static_cast<std::size_t>(patch->GetTuple1(c));
+        const bool wall = patches.at(p).type == "wall";
+        yPlus->InsertNextValue(wall ? double(c) : 0.0);
+        if (wall) {
+            low = std::min(low, double(c));
+            high = std::max(high, double(c));
+        }
+    }
+    r.boundary->GetCellData()->AddArray(yPlus);
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    SceneOptions options;
+    options.wallField = "yPlus";
+    build(scene, r, options);
+    EXPECT_EQ(scene.colourBarTitle(), "y+ [-]");
+    EXPECT_EQ(scene.colourRange(), std::make_pair(low, high));
+    const std::shared_ptr<const ScenePlan> plan = scene.plan();
+    int coloured = 0, plainTraces = 0;
+    for (const PlannedLayer& layer : plan->layers) {
+        if (layer.look.colourArray == "yPlus") {
+            ++coloured;
+            EXPECT_GT(layer.data->GetNumberOfCells(), 0);
+        }
+        if (layer.look.colourArray.empty() && layer.data != plan->freeSurface &&
+            layer.look.colour[2] == 0.8) {
+            ++plainTraces;  // the free surface's trace, blue
+        }
+        if (layer.data == plan->freeSurface) {
+            EXPECT_TRUE(layer.look.colourArray.empty());
+        }
+    }
+    EXPECT_EQ(coloured, 1);
+    EXPECT_EQ(plainTraces, 1);
+
+    options.sliceField = "alpha";
+    EXPECT_THROW(build(scene, r, options), std::invalid_argument);
+    options.sliceField = "";
+    options.wallField = "wallShearStress";
+    try {
+        build(scene, r, options);
+        FAIL() << "walls were coloured by a field the results lack";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("no 'wallShearStress'"), std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(RenderScene, DampingZonesAreDrawnWhereTheyBeginInsideTheCells)
