@@ -30,7 +30,8 @@ constexpr double lineGrey = 0.25;
 // orange of the disks.
 const Rgb dampingRose{0.86, 0.27, 0.47};
 constexpr double dampingOpacity = 0.25;
-// A free surface drawn beside a slice's colour bar (Planner::freeSurface).
+// A free surface drawn beside the colour bar of a slice or of coloured walls
+// (Planner::freeSurface), and its trace on a 2D mesh, which must read on white.
 const Rgb surfacePale{0.85, 0.92, 0.98};
 const Rgb traceBlue{0.15, 0.45, 0.8};
 
