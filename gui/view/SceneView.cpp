@@ -441,7 +441,8 @@ void SceneView::updateFieldControls()
 {
     // The ship alone has no fields to slice or show.
     const bool shown = fieldControlsShown();
-    for (QWidget* w : std::initializer_list<QWidget*>{sliceLabel_, field_, freeSurface_, vectors_}) {
+    for (QWidget* w : std::initializer_list<QWidget*>{sliceLabel_, field_, freeSurface_,
+                                                      surfaceColour_, vectors_}) {
         showControl(w, shown);
     }
 }

@@ -378,7 +378,10 @@ std::shared_ptr<const ScenePlan> planScene(vtkUnstructuredGrid* cells, vtkPolyDa
     if (needAlpha) {
         alphaName = layers::requireCellArray(cells, fieldAppearance("alpha"))->GetName();
         std::vector<std::string> arrays{alphaName};
-        if (options.freeSurface && !options.surfaceField.empty()) {
+        // The surface's field colours it only while the colour bar is the surface's: with a
+        // slice or coloured walls it is drawn plain, and its field is not interpolated.
+        const bool surfaceHasTheBar = options.sliceField.empty() && options.wallField.empty();
+        if (options.freeSurface && !options.surfaceField.empty() && surfaceHasTheBar) {
             surfaceArray =
                 layers::requireCellArray(cells, fieldAppearance(options.surfaceField))->GetName();
             arrays.push_back(surfaceArray);

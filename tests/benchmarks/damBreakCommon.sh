@@ -1,7 +1,8 @@
 # shellcheck shell=bash
 # Shared by damBreakVsInterFoam.sh (benchmark) and the validation tests
-# damBreakAgainstInterFoam.sh, damBreakExportedToInterFoam.sh and damBreakRotated.sh: the OpenFOAM v1912 peer (DESIGN.md, "Peers on this machine"), its damBreak
-# tutorial meshed by its own blockMesh, and the Keelson case on that very polyMesh.
+# damBreakAgainstInterFoam.sh, damBreakExportedToInterFoam.sh and damBreakRotated.sh: the
+# OpenFOAM v1912 peer (DESIGN.md, "Peers on this machine"), its damBreak tutorial meshed by
+# its own blockMesh, and the Keelson case on that very polyMesh.
 # Source it from a bash script running with set -euo pipefail.
 
 BENCH_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"

@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <fstream>
 
+#include <QVTKOpenGLNativeWidget.h>
+#include <QComboBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QElapsedTimer>
@@ -21,7 +23,7 @@
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QThread>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QToolBar>
 
 #include "GuiTestSupport.h"
 #include "XvfbDisplay.h"
@@ -136,6 +138,17 @@ TEST(GeometryImportWindow, ImportsAHullAndShowsItsWaterplaneTableAndTank)
     const ShipPreviewResult& r = *window.shipPreview().result();
     EXPECT_TRUE(window.hydrostaticsPanel()->isVisible());
     EXPECT_TRUE(window.sceneView()->shipFocus());
+    // The ship alone has no fields: the slice's and the free surface's lists are not offered.
+    int lists = 0;
+    for (QToolBar* bar : window.sceneView()->findChildren<QToolBar*>()) {
+        for (QAction* action : bar->actions()) {
+            if (auto* list = qobject_cast<QComboBox*>(bar->widgetForAction(action))) {
+                ++lists;
+                EXPECT_FALSE(action->isVisible()) << list->itemText(0).toStdString();
+            }
+        }
+    }
+    EXPECT_EQ(lists, 2);
     EXPECT_GT(window.hydrostaticsPanel()->table()->rowCount(), 0);
     if (hullOverride == nullptr) {
         // The 2 m x 0.5 m box at 0.16 m: 0.16 m^3 (exact triangulation, 1e-12 for round-off).

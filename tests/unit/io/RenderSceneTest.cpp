@@ -484,10 +484,13 @@ TEST(RenderScene, BesideASliceTheFreeSurfaceIsPlain)
     Scene scene(renderer);
     SceneOptions options;
     options.sliceField = "alpha";
+    options.surfaceField = "p";  // as the GUI's list may hold: not used beside a slice
     build(scene, r, options);
     const std::shared_ptr<const ScenePlan> plan = scene.plan();  // planned anew, as build() does
     const ScenePlan& withSlice = *plan;
     ASSERT_NE(withSlice.freeSurface, nullptr);
+    // Nor interpolated to the surface for nothing.
+    EXPECT_EQ(withSlice.freeSurface->GetPointData()->GetArray("p"), nullptr);
     EXPECT_EQ(scene.colourBarTitle(), "α (water) [-]");
     int surfaceLayers = 0, colouredBySurface = 0;
     for (const PlannedLayer& layer : withSlice.layers) {
@@ -501,6 +504,7 @@ TEST(RenderScene, BesideASliceTheFreeSurfaceIsPlain)
     EXPECT_EQ(colouredBySurface, 0);  // nor its trace on the mid-plane
 
     options.sliceField = "";
+    options.surfaceField = "";
     build(scene, r, options);
     EXPECT_EQ(scene.colourBarTitle(), "elevation [m]");
     int byElevation = 0;
